@@ -1,0 +1,90 @@
+cmake_minimum_required(VERSION 3.18)
+project(ShearerSim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SHEARER_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(SHEARER_BUILD_VIZ "Build the OSMesa renderer and video export" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Optimized CACHE STRING "Build type" FORCE)
+endif()
+# Debian's Simbody 3.7 was built without NDEBUG and its State layout depends on it
+# (PITFALLS.md #1): never define NDEBUG, whatever the build type.
+set(CMAKE_CXX_FLAGS_OPTIMIZED "-O2 -g" CACHE STRING "Optimized, NDEBUG off" FORCE)
+foreach(cfg RELEASE RELWITHDEBINFO MINSIZEREL)
+  string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${cfg} "${CMAKE_CXX_FLAGS_${cfg}}")
+endforeach()
+
+find_package(Simbody REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+set(SHEARER_WARNINGS -Wall -Wextra)
+
+# ---- forces/: the Simbody force-element plugin, installable on its own --------------------
+file(GLOB SHEARER_FORCES_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/forces/*.cpp)
+file(GLOB SHEARER_FORCES_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/forces/*.h)
+add_library(shearer_forces ${SHEARER_FORCES_SOURCES})
+target_include_directories(shearer_forces PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/shearer>
+  ${Simbody_INCLUDE_DIR})
+target_link_libraries(shearer_forces PUBLIC SimTKsimbody SimTKmath SimTKcommon)
+target_compile_options(shearer_forces PRIVATE ${SHEARER_WARNINGS})
+set_target_properties(shearer_forces PROPERTIES POSITION_INDEPENDENT_CODE ON
+  EXPORT_NAME forces)
+
+# ---- src/: model loading, system assembly, simulation, analyses ---------------------------
+file(GLOB_RECURSE SHEARER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+add_library(shearer ${SHEARER_SOURCES})
+target_include_directories(shearer PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(shearer PUBLIC shearer_forces Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
+target_compile_options(shearer PRIVATE ${SHEARER_WARNINGS})
+target_compile_definitions(shearer PUBLIC
+  SHEARER_VERSION="${PROJECT_VERSION}"
+  SHEARER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# ---- scenarios/: one executable per scenario ----------------------------------------------
+file(GLOB SHEARER_SCENARIO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.cpp)
+list(FILTER SHEARER_SCENARIO_SOURCES EXCLUDE REGEX "scenario_common\\.cpp$")
+add_library(shearer_scenario_common STATIC ${PROJECT_SOURCE_DIR}/scenarios/scenario_common.cpp)
+target_link_libraries(shearer_scenario_common PUBLIC shearer CLI11::CLI11)
+target_include_directories(shearer_scenario_common PUBLIC ${PROJECT_SOURCE_DIR}/scenarios)
+target_compile_options(shearer_scenario_common PRIVATE ${SHEARER_WARNINGS})
+foreach(src ${SHEARER_SCENARIO_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE shearer_scenario_common)
+  target_compile_options(${name} PRIVATE ${SHEARER_WARNINGS})
+endforeach()
+
+# ---- install: the forces plugin as a CMake package ----------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS shearer_forces EXPORT ShearerForcesTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ${SHEARER_FORCES_HEADERS} DESTINATION include/shearer/forces)
+install(EXPORT ShearerForcesTargets NAMESPACE shearer::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ShearerForces)
+configure_package_config_file(cmake/ShearerForcesConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/ShearerForcesConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ShearerForces)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/ShearerForcesConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/ShearerForcesConfig.cmake
+  ${PROJECT_BINARY_DIR}/ShearerForcesConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ShearerForces)
+
+if(SHEARER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,173 @@
+#include "forces/gear_mesh.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace shearer {
+namespace {
+
+void requirePositive(double v, const char* what) {
+  if (!(v > 0) || !std::isfinite(v))
+    throw std::invalid_argument(std::string("gear mesh: ") + what + " must be > 0, got " +
+                                std::to_string(v));
+}
+void requireNonNegative(double v, const char* what) {
+  if (!(v >= 0) || !std::isfinite(v))
+    throw std::invalid_argument(std::string("gear mesh: ") + what + " must be >= 0, got " +
+                                std::to_string(v));
+}
+
+double fracPart(double x) {
+  const double f = x - std::floor(x);
+  return f >= 1.0 ? 0.0 : f;
+}
+
+SimTK::Vec2 unit(double a) {
+  return {std::cos(a), std::sin(a)};
+}
+
+}  // namespace
+
+void GearMeshLaw::validate() const {
+  requirePositive(k_single, "k_single (N/m)");
+  requirePositive(k_double, "k_double (N/m)");
+  if (!(eps >= 1.0) || !std::isfinite(eps))
+    throw std::invalid_argument("gear mesh: contact ratio eps must be >= 1, got " +
+                                std::to_string(eps));
+  requireNonNegative(c, "damping c (N s/m)");
+  requireNonNegative(e_a, "profile error e_a (m)");
+  requireNonNegative(backlash, "backlash (m)");
+}
+
+double GearMeshLaw::stiffness(double xi) const {
+  return fracPart(xi) < eps - 1.0 ? k_double : k_single;
+}
+
+double GearMeshLaw::error(double xi) const {
+  return e_a * std::sin(2.0 * M_PI * xi + e_phase);
+}
+
+double GearMeshLaw::errorSlope(double xi) const {
+  return 2.0 * M_PI * e_a * std::cos(2.0 * M_PI * xi + e_phase);
+}
+
+double GearMeshLaw::effectiveDeflection(double delta) const {
+  if (backlash <= 0) return delta;
+  const double half = 0.5 * backlash;
+  if (delta > half) return delta - half;
+  if (delta < -half) return delta + half;
+  return 0.0;
+}
+
+double GearMeshLaw::force(double delta, double delta_dot, double xi) const {
+  if (backlash > 0 && std::abs(delta) <= 0.5 * backlash) return 0.0;
+  return stiffness(xi) * effectiveDeflection(delta) + c * delta_dot;
+}
+
+const GearMesh& GearMesh::add(SimTK::GeneralForceSubsystem& forces,
+                              const SimTK::MobilizedBody& gear1, const SimTK::MobilizedBody& gear2,
+                              const SimTK::MobilizedBody& frame, const GearMeshLaw& law,
+                              const GearMeshGeometry& geometry, MeshForceForm form) {
+  auto* impl = new GearMesh(gear1, gear2, frame, law, geometry, form);
+  SimTK::Force::Custom(forces, impl);
+  return *impl;
+}
+
+GearMesh::GearMesh(const SimTK::MobilizedBody& gear1, const SimTK::MobilizedBody& gear2,
+                   const SimTK::MobilizedBody& frame, const GearMeshLaw& law,
+                   const GearMeshGeometry& geometry, MeshForceForm form)
+    : gear1_(gear1), gear2_(gear2), frame_(frame), law_(law), geom_(geometry), form_(form) {
+  law_.validate();
+  requirePositive(geom_.r_b1, "base radius r_b1 (m)");
+  requirePositive(geom_.r_b2, "base radius r_b2 (m)");
+  if (geom_.z_1 < 1)
+    throw std::invalid_argument("gear mesh: z_1 must be >= 1, got " + std::to_string(geom_.z_1));
+}
+
+double GearMesh::rel1(const SimTK::State& s) const {
+  const double q = gear1_.getOneQ(s, 0);
+  return geom_.gear1_absolute && hasFrame() ? q - frame_.getOneQ(s, 0) : q;
+}
+double GearMesh::rel2(const SimTK::State& s) const {
+  const double q = gear2_.getOneQ(s, 0);
+  return geom_.gear2_absolute && hasFrame() ? q - frame_.getOneQ(s, 0) : q;
+}
+double GearMesh::rel1Dot(const SimTK::State& s) const {
+  const double u = gear1_.getOneU(s, 0);
+  return geom_.gear1_absolute && hasFrame() ? u - frame_.getOneU(s, 0) : u;
+}
+double GearMesh::rel2Dot(const SimTK::State& s) const {
+  const double u = gear2_.getOneU(s, 0);
+  return geom_.gear2_absolute && hasFrame() ? u - frame_.getOneU(s, 0) : u;
+}
+
+double GearMesh::calcMeshCycle(const SimTK::State& s) const {
+  return sign2() * geom_.z_1 * rel1(s) / (2.0 * M_PI) + geom_.gamma;
+}
+
+double GearMesh::calcDeflection(const SimTK::State& s) const {
+  return geom_.r_b1 * rel1(s) + sign2() * geom_.r_b2 * rel2(s) - law_.error(calcMeshCycle(s));
+}
+
+double GearMesh::calcDeflectionRate(const SimTK::State& s) const {
+  const double xi_dot = sign2() * geom_.z_1 * rel1Dot(s) / (2.0 * M_PI);
+  return geom_.r_b1 * rel1Dot(s) + sign2() * geom_.r_b2 * rel2Dot(s) -
+         law_.errorSlope(calcMeshCycle(s)) * xi_dot;
+}
+
+double GearMesh::calcStiffness(const SimTK::State& s) const {
+  return law_.stiffness(calcMeshCycle(s));
+}
+
+double GearMesh::calcMeshForce(const SimTK::State& s) const {
+  return law_.force(calcDeflection(s), calcDeflectionRate(s), calcMeshCycle(s));
+}
+
+double GearMesh::calcDissipatedPower(const SimTK::State& s) const {
+  const double delta = calcDeflection(s);
+  if (law_.backlash > 0 && std::abs(delta) <= 0.5 * law_.backlash) return 0.0;
+  const double r = calcDeflectionRate(s);
+  return law_.c * r * r;
+}
+
+void GearMesh::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                         SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const {
+  const double F = calcMeshForce(s);
+  if (form_ == MeshForceForm::Generalized) {
+    // -dV/dq of the deflection's linear form.
+    gear1_.applyOneMobilityForce(s, 0, -F * geom_.r_b1, mobilityForces);
+    gear2_.applyOneMobilityForce(s, 0, -F * sign2() * geom_.r_b2, mobilityForces);
+    if (hasFrame()) {
+      double on_frame = 0;
+      if (geom_.gear1_absolute) on_frame += F * geom_.r_b1;
+      if (geom_.gear2_absolute) on_frame += F * sign2() * geom_.r_b2;
+      frame_.applyOneMobilityForce(s, 0, on_frame, mobilityForces);
+    }
+    return;
+  }
+  // Spatial form: equal and opposite forces at the tangent points of the line of action.
+  const SimTK::Vec2 d12 = geom_.c_2 - geom_.c_1;
+  const double phi = std::atan2(d12[1], d12[0]);
+  const double a = geom_.internal ? phi + geom_.alpha : phi - geom_.alpha;
+  const SimTK::Vec2 n = unit(a);
+  const SimTK::Vec2 t1 = geom_.c_1 + geom_.r_b1 * n;
+  const SimTK::Vec2 t2 = geom_.internal ? geom_.c_2 + geom_.r_b2 * n : geom_.c_2 - geom_.r_b2 * n;
+  const SimTK::Vec2 dir = unit(a - 0.5 * M_PI);
+  const double qf = hasFrame() ? frame_.getOneQ(s, 0) : 0.0;
+  const SimTK::Rotation R_GF(qf, SimTK::ZAxis);
+  const SimTK::Vec3 p1_G = R_GF * SimTK::Vec3(t1[0], t1[1], 0);
+  const SimTK::Vec3 p2_G = R_GF * SimTK::Vec3(t2[0], t2[1], 0);
+  const SimTK::Vec3 f_G = R_GF * SimTK::Vec3(F * dir[0], F * dir[1], 0);
+  const SimTK::Transform& X1 = gear1_.getBodyTransform(s);
+  const SimTK::Transform& X2 = gear2_.getBodyTransform(s);
+  gear1_.applyForceToBodyPoint(s, ~X1 * p1_G, f_G, bodyForces);
+  gear2_.applyForceToBodyPoint(s, ~X2 * p2_G, -f_G, bodyForces);
+}
+
+SimTK::Real GearMesh::calcPotentialEnergy(const SimTK::State& s) const {
+  const double d = law_.effectiveDeflection(calcDeflection(s));
+  return 0.5 * calcStiffness(s) * d * d;
+}
+
+}  // namespace shearer

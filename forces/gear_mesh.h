@@ -1,0 +1,114 @@
+// Gear mesh as a spring-damper along its line of action with a position-dependent
+// stiffness (MODEL.md 3.1-3.2).
+#pragma once
+
+#include <Simbody.h>
+
+namespace shearer {
+
+/// The mesh law along the line of action.
+///
+///   xi            mesh cycle coordinate (teeth passed), -
+///   k(xi)         k_double for frac(xi) < eps - 1, else k_single (rectangular), N/m
+///   e(xi)         e_a sin(2 pi xi + e_phase), profile error, m
+///   delta         deflection along the line of action, m (positive = teeth pressed)
+///   F             k(xi) * d + c * d(delta)/dt, N, with d = delta, or with backlash b > 0 the
+///                 dead band d = delta -/+ b/2 outside |delta| <= b/2 and F = 0 inside.
+struct GearMeshLaw {
+  double k_single = 0;  ///< single-pair stiffness, N/m, > 0
+  double k_double = 0;  ///< double-pair stiffness, N/m, > 0
+  double eps = 1.5;     ///< contact ratio, -, >= 1
+  double c = 0;         ///< mesh damping, N s/m, >= 0
+  double e_a = 0;       ///< profile error amplitude, m, >= 0
+  double e_phase = 0;   ///< profile error phase, rad
+  double backlash = 0;  ///< total backlash, m, >= 0
+
+  /// Throws std::invalid_argument naming the parameter when out of range.
+  void validate() const;
+  /// Stiffness at mesh-cycle coordinate xi, N/m.
+  double stiffness(double xi) const;
+  /// Profile error e(xi), m.
+  double error(double xi) const;
+  /// de/dxi, m per cycle.
+  double errorSlope(double xi) const;
+  /// Elastic part of the deflection after the backlash dead band, m.
+  double effectiveDeflection(double delta) const;
+  /// Mesh force F for deflection delta (m), its rate (m/s) and position xi, N.
+  double force(double delta, double delta_dot, double xi) const;
+};
+
+/// How the mesh force enters Simbody: forces at the contact points of the two bodies, or
+/// the equivalent generalized forces -dV/dq. Both give the same motion (a test checks it).
+enum class MeshForceForm { Generalized, Spatial };
+
+/// Geometry of one mesh between gear 1 and gear 2, in the frame that carries both axes
+/// (the carrier for planetary meshes, the housing for parallel stages).
+///
+/// With rel_i = q_i - q_frame for a gear whose coordinate is absolute, and rel_i = q_i for
+/// a gear whose coordinate is already relative to the frame (a planet on the carrier):
+///   external: delta = r_b1 rel_1 + r_b2 rel_2 - e(xi),  xi =  z_1 rel_1 / (2 pi) + gamma
+///   internal: delta = r_b1 rel_1 - r_b2 rel_2 - e(xi),  xi = -z_1 rel_1 / (2 pi) + gamma
+/// Internal: gear 1 is the ring (internal teeth), gear 2 the pinion inside it.
+struct GearMeshGeometry {
+  bool internal = false;       ///< gear 1 has internal teeth
+  double r_b1 = 0;             ///< base radius of gear 1, m
+  double r_b2 = 0;             ///< base radius of gear 2, m
+  int z_1 = 0;                 ///< teeth of gear 1 (counts the mesh cycles)
+  double gamma = 0;            ///< mesh phase, cycles
+  double alpha = 0;            ///< pressure angle, rad
+  SimTK::Vec2 c_1{0, 0};       ///< centre of gear 1 in the frame, m
+  SimTK::Vec2 c_2{0, 0};       ///< centre of gear 2 in the frame, m
+  bool gear1_absolute = true;  ///< q of gear 1 is measured from the housing
+  bool gear2_absolute = true;  ///< q of gear 2 is measured from the housing
+};
+
+/// Simbody adapter of one mesh. Stored energy 0.5 k(xi) d^2 (J); dissipated power
+/// c (d delta/dt)^2 while in contact (W).
+class GearMesh : public SimTK::Force::Custom::Implementation {
+ public:
+  /// Adds the mesh; `frame` is Ground for fixed axes or the carrier. Returns the
+  /// implementation (owned by the force).
+  static const GearMesh& add(SimTK::GeneralForceSubsystem& forces,
+                             const SimTK::MobilizedBody& gear1, const SimTK::MobilizedBody& gear2,
+                             const SimTK::MobilizedBody& frame, const GearMeshLaw& law,
+                             const GearMeshGeometry& geometry, MeshForceForm form);
+
+  GearMesh(const SimTK::MobilizedBody& gear1, const SimTK::MobilizedBody& gear2,
+           const SimTK::MobilizedBody& frame, const GearMeshLaw& law,
+           const GearMeshGeometry& geometry, MeshForceForm form);
+
+  /// Mesh cycle coordinate xi (teeth passed), - (Position stage).
+  double calcMeshCycle(const SimTK::State& s) const;
+  /// Deflection along the line of action, m (Position stage).
+  double calcDeflection(const SimTK::State& s) const;
+  /// Deflection rate, m/s (Velocity stage).
+  double calcDeflectionRate(const SimTK::State& s) const;
+  /// Current stiffness, N/m.
+  double calcStiffness(const SimTK::State& s) const;
+  /// Mesh force, N (positive = teeth pressed).
+  double calcMeshForce(const SimTK::State& s) const;
+  /// Power dissipated by the mesh damping, W, >= 0.
+  double calcDissipatedPower(const SimTK::State& s) const;
+  const GearMeshLaw& getLaw() const { return law_; }
+  const GearMeshGeometry& getGeometry() const { return geom_; }
+
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                 SimTK::Vector_<SimTK::Vec3>& particleForces,
+                 SimTK::Vector& mobilityForces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
+
+ private:
+  double rel1(const SimTK::State& s) const;
+  double rel2(const SimTK::State& s) const;
+  double rel1Dot(const SimTK::State& s) const;
+  double rel2Dot(const SimTK::State& s) const;
+  double sign2() const { return geom_.internal ? -1.0 : 1.0; }
+  bool hasFrame() const { return !frame_.isGround(); }
+
+  SimTK::MobilizedBody gear1_, gear2_, frame_;
+  GearMeshLaw law_;
+  GearMeshGeometry geom_;
+  MeshForceForm form_;
+};
+
+}  // namespace shearer

@@ -1,0 +1,216 @@
+#include "forces/goktan_drum_load.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+namespace shearer {
+
+void GoktanParams::validate() const {
+  auto fail = [](const std::string& what, double v) {
+    throw std::invalid_argument("Goktan drum load: " + what + ", got " + std::to_string(v));
+  };
+  if (!(D > 0) || !std::isfinite(D)) fail("pick-tip diameter D must be > 0 m", D);
+  if (N_l < 1) fail("pick lines N_l must be >= 1", N_l);
+  if (m_l < 1) fail("picks per line m_l must be >= 1", m_l);
+  if (!(alpha_a > 0 && alpha_a < 0.5 * M_PI)) fail("attack angle must be in (0, 90) deg", alpha_a);
+  if (!(psi >= 0 && psi < 0.5 * M_PI)) fail("friction angle must be in [0, 90) deg", psi);
+  if (rear && !(H > 0.5 * D && H < 1.5 * D))
+    fail("rear drum needs D/2 < seam height H < 3D/2 (m)", H);
+}
+
+double goktanAngle(double alpha_a, double psi) {
+  return 0.5 * (0.5 * M_PI - alpha_a) + psi;
+}
+
+double goktanPickForce(double sigma_t, double h, double alpha_a, double psi) {
+  const double x = goktanAngle(alpha_a, psi);
+  const double sx = std::sin(x);
+  return 4.0 * M_PI * sigma_t * h * h * sx * sx / std::cos(x);
+}
+
+double engagementAngle(const GoktanParams& p) {
+  if (!p.rear) return M_PI;
+  return std::acos((1.5 * p.D - p.H) / (0.5 * p.D));
+}
+
+double meanChipDepth(double phi_u, double advance) {
+  return (1.0 - std::cos(phi_u)) / phi_u * advance;
+}
+
+double quasiStaticAdvance(double v_q, double w_d, int m_l) {
+  if (w_d <= 0) return 0.0;
+  return 2.0 * M_PI * v_q / (w_d * m_l);
+}
+
+double goktanDrumTorque(const GoktanParams& p, double sigma_t, double h) {
+  const double phi_u = engagementAngle(p);
+  const double N_c = 0.5 * (phi_u / M_PI) * p.m_l;
+  return p.N_l * goktanPickForce(sigma_t, h, p.alpha_a, p.psi) * p.D * N_c / 2.0;
+}
+
+BandLimitedNoise::BandLimitedNoise(std::uint64_t seed, double bandwidth_hz, int components) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int k = 0; k < components; ++k) {
+    w_.push_back(2.0 * M_PI * bandwidth_hz * (1.0 - unit(rng)));
+    phase_.push_back(2.0 * M_PI * unit(rng));
+  }
+  // Each cosine has variance 1/2; the sum of K has K/2.
+  scale_ = std::sqrt(2.0 / components);
+}
+
+double BandLimitedNoise::operator()(double t) const {
+  double s = 0;
+  for (std::size_t k = 0; k < w_.size(); ++k) s += std::cos(w_[k] * t + phase_[k]);
+  return scale_ * s;
+}
+
+double HaulRamp::speed(double t) const {
+  if (t <= t0) return v0;
+  if (t >= t1) return v1;
+  return v0 + (v1 - v0) * (t - t0) / (t1 - t0);
+}
+
+double HaulRamp::advance(double t) const {
+  if (t <= t0) return X0 + v0 * (t - t0);
+  const double tr = std::min(t, t1);
+  const double ramp_part = v0 * (tr - t0) + 0.5 * (speed(tr) - v0) * (tr - t0);
+  return X0 + ramp_part + (t > t1 ? v1 * (t - t1) : 0.0);
+}
+
+GoktanDrumLoad& GoktanDrumLoad::add(SimTK::MultibodySystem& system,
+                                    SimTK::GeneralForceSubsystem& forces,
+                                    const SimTK::MobilizedBody& drum, const GoktanParams& params,
+                                    const Options& options) {
+  auto* impl = new GoktanDrumLoad(forces, drum, params, options);
+  SimTK::Force::Custom(forces, impl);
+  if (options.form == ChipDepthForm::Delayed) {
+    class Sampler : public SimTK::PeriodicEventHandler {
+     public:
+      Sampler(const GoktanDrumLoad& load, double period)
+          : SimTK::PeriodicEventHandler(period), load_(load) {}
+      void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override { load_.sample(s); }
+
+     private:
+      const GoktanDrumLoad& load_;
+    };
+    system.addEventHandler(new Sampler(*impl, options.history_period));
+  }
+  return *impl;
+}
+
+GoktanDrumLoad::GoktanDrumLoad(const SimTK::GeneralForceSubsystem& forces,
+                               const SimTK::MobilizedBody& drum, const GoktanParams& params,
+                               const Options& options)
+    : forces_(&forces),
+      drum_(drum),
+      p_(params),
+      opt_(options),
+      noise_(options.seed, options.bandwidth) {
+  p_.validate();
+  if (!(opt_.sigma_t >= 0)) throw std::invalid_argument("Goktan drum load: sigma_t must be >= 0");
+  if (!(opt_.kappa >= 0)) throw std::invalid_argument("Goktan drum load: kappa must be >= 0");
+  if (!(opt_.history_period > 0))
+    throw std::invalid_argument("Goktan drum load: history period must be > 0 s");
+  phi_u_ = engagementAngle(p_);
+}
+
+void GoktanDrumLoad::realizeTopology(SimTK::State& s) const {
+  sigma_index_ = forces_->allocateDiscreteVariable(s, SimTK::Stage::Dynamics,
+                                                   new SimTK::Value<double>(opt_.sigma_t));
+  HaulRamp r;
+  r.v0 = r.v1 = opt_.v_q;
+  ramp_index_ =
+      forces_->allocateDiscreteVariable(s, SimTK::Stage::Dynamics, new SimTK::Value<HaulRamp>(r));
+}
+
+double GoktanDrumLoad::getTensileStrength(const SimTK::State& s) const {
+  return SimTK::Value<double>::downcast(forces_->getDiscreteVariable(s, sigma_index_)).get();
+}
+
+void GoktanDrumLoad::setTensileStrength(SimTK::State& s, double sigma_t) const {
+  SimTK::Value<double>::downcast(forces_->updDiscreteVariable(s, sigma_index_)).upd() = sigma_t;
+}
+
+const HaulRamp& GoktanDrumLoad::ramp(const SimTK::State& s) const {
+  return SimTK::Value<HaulRamp>::downcast(forces_->getDiscreteVariable(s, ramp_index_)).get();
+}
+
+double GoktanDrumLoad::getHaulSpeed(const SimTK::State& s) const {
+  return ramp(s).speed(s.getTime());
+}
+
+void GoktanDrumLoad::setHaulRamp(SimTK::State& s, double t0, double t1, double v1) const {
+  const HaulRamp old = ramp(s);
+  HaulRamp r;
+  r.t0 = t0;
+  r.t1 = std::max(t1, t0);
+  r.v0 = old.speed(t0);
+  r.v1 = v1;
+  r.X0 = old.advance(t0);
+  SimTK::Value<HaulRamp>::downcast(forces_->updDiscreteVariable(s, ramp_index_)).upd() = r;
+}
+
+void GoktanDrumLoad::sample(const SimTK::State& s) const {
+  const double t = s.getTime();
+  while (!history_.empty() && history_.back().t > t) history_.pop_back();
+  const double theta = drum_.getOneQ(s, 0);
+  history_.push_back({t, theta, ramp(s).advance(t)});
+  // Keep one sample older than one pick interval before the newest.
+  const double spacing = 2.0 * M_PI / p_.m_l;
+  while (history_.size() > 2 && history_[1].theta <= theta - 1.5 * spacing) history_.pop_front();
+}
+
+double GoktanDrumLoad::calcAdvance(const SimTK::State& s) const {
+  const double t = s.getTime();
+  const double theta = drum_.getOneQ(s, 0);
+  const HaulRamp& r = ramp(s);
+  if (opt_.form == ChipDepthForm::QuasiStatic)
+    return quasiStaticAdvance(r.speed(t), drum_.getOneU(s, 0), p_.m_l);
+  const double X = r.advance(t);
+  const double target = theta - 2.0 * M_PI / p_.m_l;
+  // Newest usable sample first; the current point closes the interpolation.
+  double t_hi = t, th_hi = theta, X_hi = X;
+  for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
+    if (it->t > t) continue;
+    if (it->theta <= target) {
+      const double span = th_hi - it->theta;
+      const double f = span > 0 ? (target - it->theta) / span : 0.0;
+      const double X_then = it->X + f * (X_hi - it->X);
+      return X - X_then;
+    }
+    t_hi = it->t;
+    th_hi = it->theta;
+    X_hi = it->X;
+  }
+  // History shorter than one pick interval: extend it back at the pre-history speed.
+  const double missing = th_hi - target;
+  double X_then = X_hi;
+  if (w_pre_ > 0) X_then -= r.speed(t_hi) * missing / w_pre_;
+  return X - X_then;
+}
+
+double GoktanDrumLoad::calcChipDepth(const SimTK::State& s) const {
+  return meanChipDepth(phi_u_, std::max(0.0, calcAdvance(s)));
+}
+
+double GoktanDrumLoad::calcCuttingTorque(const SimTK::State& s) const {
+  double M = goktanDrumTorque(p_, getTensileStrength(s), calcChipDepth(s));
+  if (opt_.fade_speed > 0) M *= std::clamp(drum_.getOneU(s, 0) / opt_.fade_speed, 0.0, 1.0);
+  if (opt_.kappa <= 0) return M;
+  return std::max(0.0, M * (1.0 + opt_.kappa * noise_(s.getTime())));
+}
+
+double GoktanDrumLoad::calcCuttingPower(const SimTK::State& s) const {
+  return calcCuttingTorque(s) * drum_.getOneU(s, 0);
+}
+
+void GoktanDrumLoad::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
+                               SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const {
+  drum_.applyOneMobilityForce(s, 0, -calcCuttingTorque(s), mobilityForces);
+}
+
+}  // namespace shearer

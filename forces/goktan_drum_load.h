@@ -1,0 +1,143 @@
+// Goktan cutting torque on the drum (MODEL.md 4, the paper's Eqs. 6-8), with the chip depth
+// taken from the drum's rotation over the last pick interval.
+#pragma once
+
+#include <Simbody.h>
+
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+namespace shearer {
+
+/// Drum and pick data of the Goktan law.
+struct GoktanParams {
+  double D = 0;        ///< pick-tip diameter, m, > 0
+  int N_l = 0;         ///< transversal pick lines, >= 1
+  int m_l = 0;         ///< picks per line (= N_pi), >= 1
+  double alpha_a = 0;  ///< attack angle, rad, in (0, pi/2)
+  double psi = 0;      ///< pick-coal friction angle, rad, in [0, pi/2)
+  bool rear = false;   ///< rear drum: partial engagement phi_u < pi
+  double H = 0;        ///< seam height, m (rear drum only; D/2 < H < 3D/2... see phi_u)
+
+  /// Throws std::invalid_argument naming the parameter when out of range.
+  void validate() const;
+};
+
+/// Angle term x = 0.5 (pi/2 - alpha_a) + psi, rad.
+double goktanAngle(double alpha_a, double psi);
+/// Mean cutting force of one pick Z = 4 pi sigma_t h^2 sin^2(x) / cos(x), N.
+/// sigma_t: Pa; h: cutting depth, m.
+double goktanPickForce(double sigma_t, double h, double alpha_a, double psi);
+/// Engagement angle phi_u: pi for the front drum, arccos((3D/2 - H) / (D/2)) for the rear, rad.
+double engagementAngle(const GoktanParams& p);
+/// Mean chip depth from the haul advance during one pick interval, m:
+/// h_m = (1 - cos phi_u) / phi_u * advance.
+double meanChipDepth(double phi_u, double advance);
+/// Quasi-static haul advance per pick interval 2 pi v_q / (w_d m_l), m (0 for w_d <= 0).
+double quasiStaticAdvance(double v_q, double w_d, int m_l);
+/// Drum torque M_d = N_l Z D N_c / 2 with N_c = 0.5 (phi_u / pi) m_l, N m (>= 0).
+double goktanDrumTorque(const GoktanParams& p, double sigma_t, double h);
+
+/// A zero-mean, unit-variance, band-limited random process from a seed: a sum of K cosines
+/// with uniform random frequencies in (0, bandwidth] and random phases. A pure function of
+/// time, so the same seed gives the same signal in every run.
+class BandLimitedNoise {
+ public:
+  BandLimitedNoise(std::uint64_t seed, double bandwidth_hz, int components = 32);
+  double operator()(double t) const;
+
+ private:
+  std::vector<double> w_, phase_;
+  double scale_ = 0;
+};
+
+/// Haul speed profile: v0 before t0, linear to v1 at t1, v1 after; X0 is the haul advance
+/// at t0. Units: s, m/s, m.
+struct HaulRamp {
+  double t0 = 0, t1 = 0, v0 = 0, v1 = 0, X0 = 0;
+  double speed(double t) const;
+  double advance(double t) const;  ///< X(t), m
+};
+
+/// Chip-depth form: delayed over the last pick interval (default) or instantaneous.
+enum class ChipDepthForm { Delayed, QuasiStatic };
+
+/// Simbody adapter: applies -M_d (1 + kappa eta(t)) to the drum's Pin coordinate.
+/// The delayed chip depth needs the drum angle's history: a periodic event samples
+/// (t, theta_d, X_q) every `history_period`; the force interpolates the time t' at which
+/// theta_d(t') = theta_d(t) - 2 pi / m_l and uses the haul advance X_q(t) - X_q(t').
+/// Before the history covers one pick interval, it is extended backwards at the speed
+/// given to setPreHistorySpeed (0: the drum starts from rest, the first chips grow).
+/// Discrete state: sigma_t (Pa) and the haul ramp, both set by scenario events.
+class GoktanDrumLoad : public SimTK::Force::Custom::Implementation {
+ public:
+  struct Options {
+    ChipDepthForm form = ChipDepthForm::Delayed;
+    double sigma_t = 0;            ///< initial tensile strength, Pa
+    double v_q = 0;                ///< initial haul speed, m/s
+    double kappa = 0;              ///< relative RMS fluctuation, -
+    double bandwidth = 50;         ///< fluctuation bandwidth, Hz
+    std::uint64_t seed = 1;        ///< fluctuation seed
+    double history_period = 1e-4;  ///< drum angle sampling period, s
+    /// Drum speed below which the cutting torque fades linearly to zero, rad/s (a pick that
+    /// does not move forward cuts nothing); 0 disables the fade.
+    double fade_speed = 0.01;
+  };
+
+  /// Adds the load and its history sampler to `system`; returns the implementation.
+  static GoktanDrumLoad& add(SimTK::MultibodySystem& system, SimTK::GeneralForceSubsystem& forces,
+                             const SimTK::MobilizedBody& drum, const GoktanParams& params,
+                             const Options& options);
+
+  GoktanDrumLoad(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& drum,
+                 const GoktanParams& params, const Options& options);
+
+  /// Coal tensile strength, Pa.
+  double getTensileStrength(const SimTK::State& s) const;
+  void setTensileStrength(SimTK::State& s, double sigma_t) const;
+  /// Haul speed at the state's time, m/s.
+  double getHaulSpeed(const SimTK::State& s) const;
+  /// Starts a linear haul-speed ramp from the current speed to v1 (m/s), from t0 to t1 (s).
+  void setHaulRamp(SimTK::State& s, double t0, double t1, double v1) const;
+  /// Speed the drum is taken to have turned at before the history starts, rad/s.
+  void setPreHistorySpeed(double w_d) { w_pre_ = w_d; }
+  /// Forgets the angle history (call after changing the state's time backwards).
+  void clearHistory() const { history_.clear(); }
+
+  /// Haul advance over the last pick interval, m (Position stage).
+  double calcAdvance(const SimTK::State& s) const;
+  /// Mean chip depth h_m, m.
+  double calcChipDepth(const SimTK::State& s) const;
+  /// Cutting torque M_d including the fluctuation, N m (>= 0, resists rotation).
+  double calcCuttingTorque(const SimTK::State& s) const;
+  /// Power taken out of the drum by cutting, W.
+  double calcCuttingPower(const SimTK::State& s) const;
+  /// Records one history sample (called by the periodic sampler).
+  void sample(const SimTK::State& s) const;
+  const GoktanParams& getParams() const { return p_; }
+
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                 SimTK::Vector_<SimTK::Vec3>& particleForces,
+                 SimTK::Vector& mobilityForces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+  void realizeTopology(SimTK::State& s) const override;
+
+ private:
+  struct Sample {
+    double t, theta, X;
+  };
+  const HaulRamp& ramp(const SimTK::State& s) const;
+
+  const SimTK::GeneralForceSubsystem* forces_;
+  SimTK::MobilizedBody drum_;
+  GoktanParams p_;
+  Options opt_;
+  double phi_u_;
+  double w_pre_ = 0;
+  BandLimitedNoise noise_;
+  mutable SimTK::DiscreteVariableIndex sigma_index_, ramp_index_;
+  mutable std::deque<Sample> history_;
+};
+
+}  // namespace shearer

@@ -1,0 +1,87 @@
+#include "forces/ideal_speed_drive.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace shearer {
+
+void IdealDriveLaw::validate() const {
+  if (!(Kp > 0) || !std::isfinite(Kp))
+    throw std::invalid_argument("ideal drive: Kp must be > 0 N m s/rad, got " + std::to_string(Kp));
+  if (!(Ki >= 0) || !std::isfinite(Ki))
+    throw std::invalid_argument("ideal drive: Ki must be >= 0 N m/rad, got " + std::to_string(Ki));
+  if (!(T_max >= 0) || !std::isfinite(T_max))
+    throw std::invalid_argument("ideal drive: T_max must be >= 0 N m, got " +
+                                std::to_string(T_max));
+}
+
+double IdealDriveLaw::torque(double e, double I) const {
+  const double T = Kp * e + Ki * I;
+  return T_max > 0 ? std::clamp(T, -T_max, T_max) : T;
+}
+
+double IdealDriveLaw::integralRate(double e, double I) const {
+  if (T_max <= 0) return e;
+  const double T = Kp * e + Ki * I;
+  if ((T >= T_max && e > 0) || (T <= -T_max && e < 0)) return 0.0;
+  return e;
+}
+
+IdealSpeedDrive& IdealSpeedDrive::add(SimTK::GeneralForceSubsystem& forces,
+                                      const SimTK::MobilizedBody& motor, const IdealDriveLaw& law,
+                                      double w_ref) {
+  auto* impl = new IdealSpeedDrive(forces, motor, law, w_ref);
+  SimTK::Force::Custom(forces, impl);
+  return *impl;
+}
+
+IdealSpeedDrive::IdealSpeedDrive(const SimTK::GeneralForceSubsystem& forces,
+                                 const SimTK::MobilizedBody& motor, const IdealDriveLaw& law,
+                                 double w_ref)
+    : forces_(&forces), motor_(motor), law_(law), w_ref0_(w_ref) {
+  law_.validate();
+}
+
+void IdealSpeedDrive::realizeTopology(SimTK::State& s) const {
+  z_index_ = forces_->allocateZ(s, SimTK::Vector(1, 0.0));
+  ref_index_ = forces_->allocateDiscreteVariable(s, SimTK::Stage::Dynamics,
+                                                 new SimTK::Value<double>(w_ref0_));
+}
+
+double IdealSpeedDrive::getSpeedReference(const SimTK::State& s) const {
+  return SimTK::Value<double>::downcast(forces_->getDiscreteVariable(s, ref_index_)).get();
+}
+
+void IdealSpeedDrive::setSpeedReference(SimTK::State& s, double w_ref) const {
+  SimTK::Value<double>::downcast(forces_->updDiscreteVariable(s, ref_index_)).upd() = w_ref;
+}
+
+double IdealSpeedDrive::getIntegral(const SimTK::State& s) const {
+  return forces_->getZ(s)[z_index_];
+}
+
+void IdealSpeedDrive::setIntegral(SimTK::State& s, double I) const {
+  forces_->updZ(s)[z_index_] = I;
+}
+
+double IdealSpeedDrive::calcTorque(const SimTK::State& s) const {
+  return law_.torque(getSpeedReference(s) - motor_.getOneU(s, 0), getIntegral(s));
+}
+
+double IdealSpeedDrive::calcPower(const SimTK::State& s) const {
+  return calcTorque(s) * motor_.getOneU(s, 0);
+}
+
+void IdealSpeedDrive::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
+                                SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const {
+  motor_.applyOneMobilityForce(s, 0, calcTorque(s), mobilityForces);
+}
+
+void IdealSpeedDrive::realizeDynamics(const SimTK::State& s) const {
+  const double e = getSpeedReference(s) - motor_.getOneU(s, 0);
+  forces_->updZDot(s)[z_index_] = law_.integralRate(e, getIntegral(s));
+}
+
+}  // namespace shearer

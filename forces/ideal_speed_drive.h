@@ -1,0 +1,63 @@
+// Ideal speed-controlled motor: a stiff PI on the motor speed, for mechanical-only studies
+// and for running the drive train before an electrical motor model is chosen.
+#pragma once
+
+#include <Simbody.h>
+
+namespace shearer {
+
+/// PI speed drive law on the motor's Pin coordinate:
+///   e = w_ref - w_m (rad/s),  dI/dt = e (rad, unless saturated in the direction of e)
+///   T_m = clamp(Kp e + Ki I, -T_max, T_max)   (N m, torque on the motor body)
+/// The integral I is a continuous state z; w_ref a discrete state set by events.
+struct IdealDriveLaw {
+  double Kp = 0;     ///< proportional gain, N m s/rad, > 0
+  double Ki = 0;     ///< integral gain, N m/rad, >= 0
+  double T_max = 0;  ///< torque limit, N m (0: unlimited)
+
+  /// Throws std::invalid_argument naming the parameter when out of range.
+  void validate() const;
+  /// Unclamped and clamped torque for speed error e and integral I, N m.
+  double torque(double e, double I) const;
+  /// Integral rate: e, or 0 when the output is saturated and e would deepen it.
+  double integralRate(double e, double I) const;
+};
+
+/// Simbody adapter of the ideal drive.
+class IdealSpeedDrive : public SimTK::Force::Custom::Implementation {
+ public:
+  static IdealSpeedDrive& add(SimTK::GeneralForceSubsystem& forces,
+                              const SimTK::MobilizedBody& motor, const IdealDriveLaw& law,
+                              double w_ref);
+  IdealSpeedDrive(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& motor,
+                  const IdealDriveLaw& law, double w_ref);
+
+  /// Speed reference, rad/s.
+  double getSpeedReference(const SimTK::State& s) const;
+  void setSpeedReference(SimTK::State& s, double w_ref) const;
+  /// Integral state I, rad; set it to start in equilibrium with a load torque Ki I.
+  double getIntegral(const SimTK::State& s) const;
+  void setIntegral(SimTK::State& s, double I) const;
+  /// Drive torque on the motor, N m (Velocity stage).
+  double calcTorque(const SimTK::State& s) const;
+  /// Mechanical power delivered to the motor body, W.
+  double calcPower(const SimTK::State& s) const;
+  const IdealDriveLaw& getLaw() const { return law_; }
+
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                 SimTK::Vector_<SimTK::Vec3>& particleForces,
+                 SimTK::Vector& mobilityForces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+  void realizeTopology(SimTK::State& s) const override;
+  void realizeDynamics(const SimTK::State& s) const override;
+
+ private:
+  const SimTK::GeneralForceSubsystem* forces_;
+  SimTK::MobilizedBody motor_;
+  IdealDriveLaw law_;
+  double w_ref0_;
+  mutable SimTK::ZIndex z_index_;
+  mutable SimTK::DiscreteVariableIndex ref_index_;
+};
+
+}  // namespace shearer

@@ -1,0 +1,67 @@
+// What every scenario executable shares: the common flags, model loading, the standard
+// output columns, the run with its CSV, and summary.json.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "model/model.h"
+#include "sim/recorder.h"
+#include "sim/simulation.h"
+#include "system/drive_train.h"
+
+namespace shearer {
+
+/// Flags every scenario takes.
+struct CommonOptions {
+  std::string model_path;                 ///< --model FILE
+  std::string out;                        ///< --out DIR
+  double duration = 1.0;                  ///< --duration, s
+  unsigned long long seed = 1;            ///< --seed
+  double output_rate = 20000;             ///< --output-rate, Hz
+  double step = 1e-5;                     ///< --step, s (fixed integrator step)
+  std::string integrator = "rk3";         ///< --integrator rk3|rkm|rk2
+  std::string start = "steady";           ///< --start steady|rest
+  std::string mesh_form = "generalized";  ///< --mesh-form generalized|spatial
+  bool progress = true;                   ///< --no-progress turns it off
+};
+
+/// Registers the common flags on `app`, with defaults for scenario `name`.
+void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
+                    double default_duration);
+
+/// A loaded model, its built drive train and an initialized state.
+struct ScenarioRun {
+  Model model;
+  std::unique_ptr<DriveTrain> train;
+  SimTK::State state;
+};
+
+/// Loads the model (printing its warnings), builds the train, and sets the start state.
+ScenarioRun prepareRun(const CommonOptions& o);
+
+/// The standard columns of timeseries.csv (names symbol_unit, documented in README.md).
+std::vector<Column> standardColumns(const DriveTrain& train);
+
+/// Runs to the duration, writing timeseries.csv in o.out and collecting statistics of
+/// every column over t >= stats_from (s).
+struct RecordedRun {
+  RunResult result;
+  std::vector<std::string> names;
+  std::vector<ColumnStats> stats;
+  std::string csv_path;
+};
+RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_from);
+
+/// summary.json skeleton: software version, model, scenario flags, how the run ended.
+nlohmann::json summaryBase(const std::string& scenario, const CommonOptions& o,
+                           const ScenarioRun& run, const RecordedRun& rec);
+/// Writes the resolved model next to the results (model_resolved.urdf).
+void writeResolvedModel(const ScenarioRun& run, const CommonOptions& o);
+/// Writes `j` to o.out/summary.json.
+void writeSummary(const nlohmann::json& j, const CommonOptions& o);
+
+}  // namespace shearer

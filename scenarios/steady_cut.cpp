@@ -1,0 +1,41 @@
+// steady_cut: the model at the operating point its file declares, cutting at constant
+// motor and haul speed for --duration.
+#include <cmath>
+#include <iostream>
+
+#include "scenario_common.h"
+
+int main(int argc, char** argv) {
+  using namespace shearer;
+  CLI::App app{"steady_cut: the drive train cutting at the model's operating point"};
+  CommonOptions o;
+  addCommonFlags(app, o, "steady_cut", 1.0);
+  double settle = 0.2;
+  app.add_option("--settle", settle, "statistics are taken after this time, s")
+      ->check(CLI::Range(0.0, 600.0))
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    ScenarioRun run = prepareRun(o);
+    writeResolvedModel(run, o);
+    RecordedRun rec = runAndRecord(run, o, std::min(settle, 0.5 * o.duration));
+    nlohmann::json j = summaryBase("steady_cut", o, run, rec);
+    j["operating_point"] = {{"n_m_rpm", run.model.op.w_m * 60 / (2 * M_PI)},
+                            {"v_q_m_min", run.model.op.v_q * 60},
+                            {"seam", run.model.op.hard ? "hard" : "soft"},
+                            {"M_d_goktan_Nm", run.train->operatingLoad()}};
+    writeSummary(j, o);
+    const auto& st = j["statistics"];
+    std::cout << "steady_cut on " << run.model.name << " (" << rec.result.ended_by << ", "
+              << rec.result.t_end << " s simulated in " << rec.result.wall_s << " s)\n";
+    for (const char* k : {"n_m_rpm", "n_d_rpm", "M_d_Nm", "T_cd_Nm", "T_sun_Nm", "F_sp1_N"})
+      if (st.contains(k))
+        std::cout << "  " << k << ": mean " << st[k]["mean"].get<double>() << ", rms fluct "
+                  << st[k]["rms_fluct"].get<double>() << "\n";
+    std::cout << "results in " << o.out << "/ (timeseries.csv, summary.json)\n";
+    return rec.result.completed ? 0 : 3;
+  } catch (const std::exception& e) {
+    std::cerr << "steady_cut: " << e.what() << "\n";
+    return 2;
+  }
+}

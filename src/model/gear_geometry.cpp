@@ -1,0 +1,85 @@
+#include "model/gear_geometry.h"
+
+#include <cmath>
+
+namespace shearer {
+
+double pitchRadius(double module, int z) {
+  return 0.5 * module * z;
+}
+
+double baseRadius(double module, int z, double alpha) {
+  return pitchRadius(module, z) * std::cos(alpha);
+}
+
+double contactRatioExternal(double module, int z1, int z2, double alpha, double addendum) {
+  const double r1 = pitchRadius(module, z1), r2 = pitchRadius(module, z2);
+  const double rb1 = r1 * std::cos(alpha), rb2 = r2 * std::cos(alpha);
+  const double ra1 = r1 + addendum * module, ra2 = r2 + addendum * module;
+  const double a = r1 + r2;
+  const double path =
+      std::sqrt(ra1 * ra1 - rb1 * rb1) + std::sqrt(ra2 * ra2 - rb2 * rb2) - a * std::sin(alpha);
+  return path / (M_PI * module * std::cos(alpha));
+}
+
+double contactRatioInternal(double module, int z_p, int z_r, double alpha, double addendum) {
+  const double rp = pitchRadius(module, z_p), rr = pitchRadius(module, z_r);
+  const double rbp = rp * std::cos(alpha), rbr = rr * std::cos(alpha);
+  const double rap = rp + addendum * module;
+  const double rar = rr - addendum * module;  // internal teeth point inwards
+  const double a = rr - rp;
+  const double under = rar * rar - rbr * rbr;
+  const double path =
+      std::sqrt(rap * rap - rbp * rbp) - std::sqrt(under > 0 ? under : 0.0) + a * std::sin(alpha);
+  return path / (M_PI * module * std::cos(alpha));
+}
+
+double frac(double x) {
+  const double f = x - std::floor(x);
+  return f >= 1.0 ? 0.0 : f;
+}
+
+PlanetaryGeometry planetaryGeometry(const PlanetaryParams& p) {
+  PlanetaryGeometry g;
+  g.r_s = pitchRadius(p.module, p.z_s);
+  g.r_p = pitchRadius(p.module, p.z_p);
+  g.r_r = pitchRadius(p.module, p.z_r);
+  g.r_bs = g.r_s * std::cos(p.alpha);
+  g.r_bp = g.r_p * std::cos(p.alpha);
+  g.r_br = g.r_r * std::cos(p.alpha);
+  g.r_c = g.r_s + g.r_p;
+  g.eps_sp = contactRatioExternal(p.module, p.z_s, p.z_p, p.alpha, p.addendum);
+  g.eps_rp = contactRatioInternal(p.module, p.z_p, p.z_r, p.alpha, p.addendum);
+  for (double phi : p.planet_angles) {
+    g.gamma_s.push_back(frac(p.z_s * phi / (2 * M_PI)));
+    g.gamma_r.push_back(frac(frac(-p.z_r * phi / (2 * M_PI)) + p.gamma_rs));
+  }
+  g.ratio = 1.0 + static_cast<double>(p.z_r) / p.z_s;
+  return g;
+}
+
+double meanMeshStiffness(const MeshParams& m, double eps) {
+  if (eps >= 2.0) return m.k_double;
+  const double duty = eps - 1.0;
+  return duty * m.k_double + (1.0 - duty) * m.k_single;
+}
+
+double meshStiffnessAt(const MeshParams& m, double eps, double xi) {
+  return frac(xi) < eps - 1.0 ? m.k_double : m.k_single;
+}
+
+double meshDamping(const MeshParams& m, double eps, double J1, double r_b1, double J2,
+                   double r_b2) {
+  const double m_e = J1 * J2 / (J1 * r_b2 * r_b2 + J2 * r_b1 * r_b1);
+  return 2.0 * m.zeta * std::sqrt(meanMeshStiffness(m, eps) * m_e);
+}
+
+double totalRatio(const Model& model) {
+  double r = model.input_shaft.ratio *
+             (1.0 + static_cast<double>(model.planetary.z_r) / model.planetary.z_s);
+  // Each external spur pair reverses the direction of rotation.
+  for (const auto& s : model.stages) r *= -static_cast<double>(s.z_2) / s.z_1;
+  return r;
+}
+
+}  // namespace shearer

@@ -1,0 +1,54 @@
+// Gear geometry derived from tooth numbers, module and pressure angle (MODEL.md 3.3), and
+// the quantities every user of a model needs: base radii, contact ratios, planet phasing,
+// mesh damping. Plain functions over the model structs; no Simbody.
+#pragma once
+
+#include "model/model.h"
+
+namespace shearer {
+
+/// Pitch radius r = m z / 2, m.
+double pitchRadius(double module, int z);
+/// Base radius r cos(alpha), m.
+double baseRadius(double module, int z, double alpha);
+
+/// Contact ratio of an external pair from the addendum circles, -.
+double contactRatioExternal(double module, int z1, int z2, double alpha, double addendum);
+/// Contact ratio of an internal pair (pinion z_p inside ring z_r), -.
+double contactRatioInternal(double module, int z_p, int z_r, double alpha, double addendum);
+
+/// Derived quantities of a planetary stage.
+struct PlanetaryGeometry {
+  double r_s = 0, r_p = 0, r_r = 0;     ///< pitch radii, m
+  double r_bs = 0, r_bp = 0, r_br = 0;  ///< base radii, m
+  double r_c = 0;                       ///< carrier radius r_s + r_p, m
+  double eps_sp = 0;                    ///< sun-planet contact ratio, -
+  double eps_rp = 0;                    ///< ring-planet contact ratio, -
+  std::vector<double> gamma_s;          ///< sun-planet phase of planet n, cycles [0,1)
+  std::vector<double> gamma_r;          ///< ring-planet phase of planet n incl. gamma_rs, cycles
+  double ratio = 0;  ///< sun/carrier speed ratio with the ring fixed, 1 + z_r/z_s
+};
+
+/// Computes the geometry and planet phasing (Parker & Lin 2004) of a planetary stage.
+PlanetaryGeometry planetaryGeometry(const PlanetaryParams& p);
+
+/// Fractional part in [0, 1).
+double frac(double x);
+
+/// Duty-cycle mean stiffness (eps - 1) k_double + (2 - eps) k_single, N/m (1 <= eps <= 2);
+/// for eps >= 2 the double-tooth value.
+double meanMeshStiffness(const MeshParams& m, double eps);
+
+/// Rectangular mesh stiffness at mesh-cycle coordinate xi (teeth passed), N/m:
+/// k_double for frac(xi) < eps - 1, k_single otherwise.
+double meshStiffnessAt(const MeshParams& m, double eps, double xi);
+
+/// Mesh damping c = 2 zeta sqrt(k_mean m_e), m_e = J1 J2 / (J1 r_b2^2 + J2 r_b1^2), N s/m.
+double meshDamping(const MeshParams& m, double eps, double J1, double r_b1, double J2, double r_b2);
+
+/// Motor speed / drum speed at steady state, -: i_mp (1 + z_r / z_s), times -z_2 / z_1 for
+/// each explicit external stage (each reverses the direction). Negative: the drum would turn
+/// backwards.
+double totalRatio(const Model& model);
+
+}  // namespace shearer

@@ -1,0 +1,190 @@
+// The model structs: every parameter of the cutting drive in SI units, loaded once from a
+// model file and never changed afterwards. Nothing here depends on Simbody, urdfdom or an
+// XML parser; the loader (model_io.h) fills these structs and the builder reads them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace shearer {
+
+/// Where a value was read from, for messages: file, 1-based line, element name.
+struct SourceRef {
+  std::string file;     ///< model file path as given by the user
+  int line = 0;         ///< 1-based line in the file, 0 when not from a file
+  std::string element;  ///< XML element name, e.g. "shearer:planetary"
+};
+
+/// One rigid body taken from a URDF link: mass and polar inertia about its own z axis.
+struct BodyParams {
+  std::string link;  ///< URDF link name
+  double mass = 0;   ///< kg
+  double J = 0;      ///< polar moment of inertia about the rotation axis, kg m^2
+  double x = 0;      ///< axis position in the housing frame, m (from the URDF joint origin)
+  double y = 0;      ///< axis position in the housing frame, m
+  SourceRef where;
+};
+
+/// Shape of the mesh-stiffness wave over one mesh cycle (MODEL.md 3.2).
+enum class StiffnessShape { Rectangular };
+
+/// Stiffness, damping, error and backlash of one gear mesh (MODEL.md 3.1-3.2).
+struct MeshParams {
+  double k_single = 0;  ///< single-tooth-pair stiffness, N/m, > 0
+  double k_double = 0;  ///< double-tooth-pair stiffness, N/m, >= k_single
+  double zeta = 0.07;   ///< mesh damping ratio, -, >= 0
+  double e_a = 3e-6;    ///< profile error amplitude, m, >= 0
+  double e_phase = 0;   ///< profile error phase, rad
+  double backlash = 0;  ///< total backlash b, m, >= 0 (0: no dead band)
+  StiffnessShape shape = StiffnessShape::Rectangular;
+  SourceRef where;
+};
+
+/// Torsional shaft coupling between two bodies with a ratio (MODEL.md 2):
+/// e = theta_from - ratio * theta_to, T = k e + c de/dt; torque on "from" -T, on "to" +ratio T.
+struct ShaftParams {
+  std::string from;  ///< driving body (link name)
+  std::string to;    ///< driven body (link name)
+  double ratio = 1;  ///< speed ratio from/to, -, > 0
+  double k = 0;      ///< torsional stiffness, N m/rad, > 0
+  double c = 0;      ///< torsional damping, N m s/rad, >= 0
+  SourceRef where;
+};
+
+/// The planetary stage: sun input, carrier output, ring held by a torsional support.
+struct PlanetaryParams {
+  int N = 0;                              ///< number of planets, >= 1
+  int z_s = 0;                            ///< sun teeth
+  int z_p = 0;                            ///< planet teeth
+  int z_r = 0;                            ///< ring teeth
+  double module = 0;                      ///< module, m
+  double alpha = 0;                       ///< pressure angle, rad
+  double face_width = 0;                  ///< face width, m
+  double addendum = 1.0;                  ///< addendum coefficient h_a*, - (tip radius r + h_a* m)
+  std::vector<double> planet_angles;      ///< phi_n, rad, one per planet (resolved)
+  double gamma_rs = 0;                    ///< sun/ring mesh phase offset, cycles in [0, 1)
+  MeshParams sun_planet;                  ///< external meshes
+  MeshParams ring_planet;                 ///< internal meshes
+  double k_r = 0;                         ///< ring support stiffness, N m/rad, > 0
+  double c_r = 0;                         ///< ring support damping, N m s/rad, >= 0
+  BodyParams sun, planet, carrier, ring;  ///< planet: one planet's inertia, used N times
+  SourceRef where;
+};
+
+/// One explicit parallel-axis external spur pair (MODEL.md 3.4).
+struct SpurStageParams {
+  std::string name;
+  std::string driver;     ///< link name of the driving gear's body
+  std::string driven;     ///< link name of the driven gear's body
+  int z_1 = 0;            ///< driver teeth
+  int z_2 = 0;            ///< driven teeth
+  double module = 0;      ///< m
+  double alpha = 0;       ///< rad
+  double face_width = 0;  ///< m
+  double addendum = 1.0;  ///< -
+  double phase = 0;       ///< mesh cycle phase, cycles in [0, 1)
+  MeshParams mesh;
+  SourceRef where;
+};
+
+/// Front drum cuts with the full half turn; the rear drum engages over phi_u < pi.
+enum class DrumPosition { Front, Rear };
+/// Chip depth from the rotation over the last pick interval (default) or the instant speed.
+enum class ChipDepthMode { Delayed, QuasiStatic };
+
+/// Cutting drum and its Goktan load law (MODEL.md 4).
+struct DrumParams {
+  BodyParams body;
+  double D = 0;        ///< pick-tip diameter, m
+  int N_l = 0;         ///< transversal pick lines, >= 1
+  int m_l = 0;         ///< picks in one transversal line (= N_pi), >= 1
+  double alpha_a = 0;  ///< pick attack angle, rad
+  double psi = 0;      ///< pick-coal friction angle, rad
+  DrumPosition position = DrumPosition::Front;
+  double H = 0;  ///< seam height, m (used for the rear drum)
+  ChipDepthMode chip_depth = ChipDepthMode::Delayed;
+  double kappa = 0;             ///< random load fluctuation, relative RMS, >= 0
+  double fluct_bandwidth = 50;  ///< bandwidth of the fluctuation process, Hz
+  SourceRef where;
+};
+
+/// Coal seam strengths.
+struct CoalParams {
+  double sigma_t_hard = 0;  ///< tensile strength of the hard seam, Pa
+  double sigma_t_soft = 0;  ///< tensile strength of the soft seam, Pa
+  SourceRef where;
+};
+
+/// Operating point the model declares.
+struct OperatingPoint {
+  double w_m = 0;    ///< motor speed, rad/s
+  double v_q = 0;    ///< haul speed, m/s
+  bool hard = true;  ///< seam: hard (true) or soft
+  SourceRef where;
+};
+
+/// Squirrel-cage induction machine (MODEL.md 5), rotor referred to the stator.
+struct MotorParams {
+  BodyParams body;      ///< rotor (and lumped parallel stages when no explicit stages)
+  double R_s = 0;       ///< stator resistance, ohm, > 0
+  double R_r = 0;       ///< rotor resistance, ohm, > 0
+  double L_ls = 0;      ///< stator leakage inductance, H, > 0
+  double L_lr = 0;      ///< rotor leakage inductance, H, > 0
+  double L_m = 0;       ///< magnetising inductance, H, > 0
+  int p = 0;            ///< pole pairs, >= 1
+  double P_rated = 0;   ///< rated power, W (informative)
+  double V_rated = 0;   ///< rated RMS line-line voltage, V
+  double f_rated = 50;  ///< rated frequency, Hz
+  double I_rated = 0;   ///< rated RMS current, A (the default allowable current)
+  SourceRef where;
+};
+
+/// Which supply drives the motor body.
+enum class DriveType { Ideal, Dtc, Dol };
+/// Winding connection of the direct-on-line supply.
+enum class Connection { Star, Delta };
+
+/// Drive parameters: ideal speed source, DTC inverter, or direct-on-line grid.
+struct DriveParams {
+  DriveType type = DriveType::Ideal;
+  // Ideal drive: T = Kp (w_ref - w) + Ki * integral(w_ref - w), clamped to +-T_max.
+  double ideal_Kp = 0;  ///< N m s/rad
+  double ideal_Ki = 0;  ///< N m/rad
+  // DTC (MODEL.md 6).
+  double V_dc = 0;          ///< DC link voltage, V
+  double T_s = 20e-6;       ///< DTC sampling period, s
+  double T_speed = 100e-6;  ///< speed loop period, s
+  double d_psi = 0;         ///< flux hysteresis half band, Wb
+  double d_T = 0;           ///< torque hysteresis half band, N m
+  double psi_ref = 0;       ///< stator flux reference, Wb
+  double w_base = 0;        ///< base speed for field weakening, rad/s (mechanical)
+  double Kp = 0;            ///< speed PI gain, N m s/rad
+  double Ki = 0;            ///< speed PI integral gain, N m/rad
+  double T_max = 0;         ///< torque limit, N m (also the ideal drive's limit)
+  double ramp_max = 0;      ///< speed reference rate limit, rad/s^2
+  bool true_flux = false;   ///< use the machine's true flux instead of the estimator
+  // Direct on line.
+  double V_line = 0;   ///< RMS line-line voltage, V
+  double f_grid = 50;  ///< Hz
+  Connection connection = Connection::Star;
+  double t_on = 0;  ///< switch-on time, s
+  SourceRef where;
+};
+
+/// A whole loaded model: the cutting drive from motor to drum.
+struct Model {
+  std::string name;         ///< URDF robot name
+  std::string source_file;  ///< file it was loaded from ("" when built in code)
+  MotorParams motor;
+  DriveParams drive;
+  std::vector<BodyParams> shafts;       ///< extra bodies of explicit parallel stages
+  std::vector<SpurStageParams> stages;  ///< explicit parallel stages, empty = lumped
+  ShaftParams input_shaft;              ///< motor (or last stage body) -> sun
+  PlanetaryParams planetary;
+  ShaftParams output_shaft;  ///< carrier -> drum, ratio 1
+  DrumParams drum;
+  CoalParams coal;
+  OperatingPoint op;
+};
+
+}  // namespace shearer

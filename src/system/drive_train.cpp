@@ -1,0 +1,376 @@
+#include "system/drive_train.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace shearer {
+namespace {
+
+/// Relative step of the finite-difference Jacobian in the static solve, rad.
+constexpr double kStaticFdStep = 1e-9;
+/// Newton iterations of the static solve; it converges in 2-4 (linear springs).
+constexpr int kStaticIterations = 8;
+/// Below this drum speed the cutting torque fades out (a pick that does not move forward
+/// cuts nothing), rad/s.
+constexpr double kCuttingFadeSpeed = 0.01;
+
+SimTK::Body::Rigid rigidBody(const BodyParams& b) {
+  // Only the polar inertia matters on a Pin about z; transverse values keep it valid.
+  return SimTK::Body::Rigid(
+      SimTK::MassProperties(b.mass, SimTK::Vec3(0), SimTK::Inertia(0.6 * b.J, 0.6 * b.J, b.J)));
+}
+
+MeshParams stripped(MeshParams m, const BuildOptions& o) {
+  if (!o.damping) m.zeta = 0;
+  if (!o.profile_error) m.e_a = 0;
+  return m;
+}
+
+GearMeshLaw meshLaw(const MeshParams& m, double eps, double c, bool switching) {
+  GearMeshLaw law;
+  law.k_single = m.k_single;
+  law.k_double = m.k_double;
+  if (!switching) law.k_single = law.k_double = meanMeshStiffness(m, eps);
+  law.eps = eps;
+  law.c = c;
+  law.e_a = m.e_a;
+  law.e_phase = m.e_phase;
+  law.backlash = m.backlash;
+  return law;
+}
+
+}  // namespace
+
+GoktanParams goktanParams(const DrumParams& d) {
+  GoktanParams g;
+  g.D = d.D;
+  g.N_l = d.N_l;
+  g.m_l = d.m_l;
+  g.alpha_a = d.alpha_a;
+  g.psi = d.psi;
+  g.rear = d.position == DrumPosition::Rear;
+  g.H = d.H;
+  return g;
+}
+
+DriveTrain::DriveTrain(const Model& model, const BuildOptions& options)
+    : model_(model), opt_(options), matter_(system_), forces_(system_) {
+  geom_ = planetaryGeometry(model_.planetary);
+  if (totalRatio(model_) <= 0)
+    throw std::invalid_argument("model '" + model_.name +
+                                "': the gear chain turns the drum backwards");
+  build();
+}
+
+SimTK::MobilizedBody DriveTrain::addPin(SimTK::MobilizedBody& parent, const BodyParams& b, double x,
+                                        double y) {
+  return SimTK::MobilizedBody::Pin(parent, SimTK::Transform(SimTK::Vec3(x, y, 0)), rigidBody(b),
+                                   SimTK::Transform());
+}
+
+const SimTK::MobilizedBody& DriveTrain::bodyByLink(const std::string& link) const {
+  if (link == model_.motor.body.link) return motor_;
+  if (link == model_.planetary.sun.link) return sun_;
+  if (link == model_.planetary.carrier.link) return carrier_;
+  if (link == model_.planetary.ring.link) return ring_;
+  if (link == model_.drum.body.link) return drum_;
+  for (std::size_t i = 0; i < stage_links_.size(); ++i)
+    if (stage_links_[i] == link) return stage_bodies_[i];
+  throw std::invalid_argument("model '" + model_.name + "': no body for link '" + link + "'");
+}
+
+void DriveTrain::build() {
+  SimTK::MobilizedBody& ground = matter_.updGround();
+  const PlanetaryParams& pl = model_.planetary;
+  const MotorParams& mo = model_.motor;
+  motor_ = addPin(ground, mo.body, mo.body.x, mo.body.y);
+  for (const BodyParams& b : model_.shafts) {
+    stage_bodies_.push_back(addPin(ground, b, b.x, b.y));
+    stage_links_.push_back(b.link);
+  }
+  const double cx = pl.carrier.x, cy = pl.carrier.y;
+  sun_ = addPin(ground, pl.sun, cx, cy);
+  carrier_ = addPin(ground, pl.carrier, cx, cy);
+  for (int n = 0; n < pl.N; ++n) {
+    const double phi = pl.planet_angles.at(n);
+    planets_.push_back(
+        addPin(carrier_, pl.planet, geom_.r_c * std::cos(phi), geom_.r_c * std::sin(phi)));
+  }
+  ring_ = addPin(ground, pl.ring, cx, cy);
+  drum_ = addPin(ground, model_.drum.body, model_.drum.body.x, model_.drum.body.y);
+
+  // Planetary meshes in the carrier frame.
+  const MeshParams sp = stripped(pl.sun_planet, opt_), rp = stripped(pl.ring_planet, opt_);
+  const double c_sp = meshDamping(sp, geom_.eps_sp, pl.sun.J, geom_.r_bs, pl.planet.J, geom_.r_bp);
+  const double c_rp = meshDamping(rp, geom_.eps_rp, pl.ring.J, geom_.r_br, pl.planet.J, geom_.r_bp);
+  for (int n = 0; n < pl.N; ++n) {
+    const double phi = pl.planet_angles[n];
+    const SimTK::Vec2 cp(geom_.r_c * std::cos(phi), geom_.r_c * std::sin(phi));
+    GearMeshGeometry ge;
+    ge.internal = false;
+    ge.r_b1 = geom_.r_bs;
+    ge.r_b2 = geom_.r_bp;
+    ge.z_1 = pl.z_s;
+    ge.gamma = geom_.gamma_s[n];
+    ge.alpha = pl.alpha;
+    ge.c_2 = cp;
+    ge.gear1_absolute = true;
+    ge.gear2_absolute = false;
+    sp_.push_back(&GearMesh::add(forces_, sun_, planets_[n], carrier_,
+                                 meshLaw(sp, geom_.eps_sp, c_sp, opt_.switching), ge,
+                                 opt_.mesh_form));
+    GearMeshGeometry gi = ge;
+    gi.internal = true;
+    gi.r_b1 = geom_.r_br;
+    gi.z_1 = pl.z_r;
+    gi.gamma = geom_.gamma_r[n];
+    rp_.push_back(&GearMesh::add(forces_, ring_, planets_[n], carrier_,
+                                 meshLaw(rp, geom_.eps_rp, c_rp, opt_.switching), gi,
+                                 opt_.mesh_form));
+  }
+  // Explicit parallel stages on fixed axes.
+  for (const SpurStageParams& st : model_.stages) {
+    const SimTK::MobilizedBody& b1 = bodyByLink(st.driver);
+    const SimTK::MobilizedBody& b2 = bodyByLink(st.driven);
+    const BodyParams* p1 = st.driver == mo.body.link ? &mo.body : nullptr;
+    const BodyParams* p2 = nullptr;
+    for (const BodyParams& b : model_.shafts) {
+      if (b.link == st.driver) p1 = &b;
+      if (b.link == st.driven) p2 = &b;
+    }
+    if (!p1 || !p2)
+      throw std::invalid_argument("parallel stage '" + st.name +
+                                  "': driver or driven body missing");
+    const double eps = contactRatioExternal(st.module, st.z_1, st.z_2, st.alpha, st.addendum);
+    const MeshParams m = stripped(st.mesh, opt_);
+    GearMeshGeometry g;
+    g.r_b1 = baseRadius(st.module, st.z_1, st.alpha);
+    g.r_b2 = baseRadius(st.module, st.z_2, st.alpha);
+    g.z_1 = st.z_1;
+    g.gamma = st.phase;
+    g.alpha = st.alpha;
+    g.c_1 = SimTK::Vec2(p1->x, p1->y);
+    g.c_2 = SimTK::Vec2(p2->x, p2->y);
+    const double c = meshDamping(m, eps, p1->J, g.r_b1, p2->J, g.r_b2);
+    stage_meshes_.push_back(&GearMesh::add(forces_, b1, b2, matter_.getGround(),
+                                           meshLaw(m, eps, c, opt_.switching), g, opt_.mesh_form));
+  }
+  // Shafts and ring support.
+  auto shaftLaw = [&](const ShaftParams& sh) {
+    ShaftCouplingLaw law;
+    law.k = sh.k;
+    law.c = opt_.damping ? sh.c : 0.0;
+    law.ratio = sh.ratio;
+    return law;
+  };
+  input_ = &ShaftCoupling::add(forces_, bodyByLink(model_.input_shaft.from),
+                               bodyByLink(model_.input_shaft.to), shaftLaw(model_.input_shaft));
+  output_ = &ShaftCoupling::add(forces_, bodyByLink(model_.output_shaft.from),
+                                bodyByLink(model_.output_shaft.to), shaftLaw(model_.output_shaft));
+  ring_support_ = &RingSupport::add(forces_, ring_, pl.k_r, opt_.damping ? pl.c_r : 0.0);
+
+  // Drum load.
+  if (opt_.load == LoadKind::Goktan) {
+    GoktanDrumLoad::Options lo;
+    lo.form = model_.drum.chip_depth == ChipDepthMode::Delayed ? ChipDepthForm::Delayed
+                                                               : ChipDepthForm::QuasiStatic;
+    lo.sigma_t = model_.op.hard ? model_.coal.sigma_t_hard : model_.coal.sigma_t_soft;
+    lo.v_q = model_.op.v_q;
+    lo.kappa = model_.drum.kappa;
+    lo.bandwidth = model_.drum.fluct_bandwidth;
+    lo.seed = opt_.seed;
+    lo.fade_speed = kCuttingFadeSpeed;
+    load_ = &GoktanDrumLoad::add(system_, forces_, drum_, goktanParams(model_.drum), lo);
+    load_->setPreHistorySpeed(model_.op.w_m / totalRatio(model_));
+  } else if (opt_.load == LoadKind::Constant) {
+    constant_load_ = SimTK::Force::MobilityConstantForce(forces_, drum_, 0, -opt_.M_const);
+  }
+
+  monitor_ = new RunMonitor();
+  system_.addEventHandler(monitor_);
+
+  // Drive.
+  if (opt_.use_model_drive && model_.drive.type != DriveType::Ideal)
+    throw std::invalid_argument("model '" + model_.name + "': this build has only the ideal drive");
+  if (!opt_.drive) return;
+  IdealDriveLaw law;
+  law.Kp = model_.drive.ideal_Kp;
+  law.Ki = model_.drive.ideal_Ki;
+  law.T_max = model_.drive.T_max;
+  ideal_ = &IdealSpeedDrive::add(forces_, motor_, law, model_.op.w_m);
+}
+
+SimTK::State DriveTrain::makeState() {
+  SimTK::State s = system_.realizeTopology();
+  system_.realizeModel(s);
+  if (load_) load_->clearHistory();
+  return s;
+}
+
+SimTK::Vector DriveTrain::rollingSpeeds(const SimTK::State& s, double w_m) const {
+  SimTK::Vector u(s.getNU(), 0.0);
+  std::vector<double> w_stage(stage_bodies_.size(), 0.0);
+  auto speedOf = [&](const std::string& link) {
+    if (link == model_.motor.body.link) return w_m;
+    for (std::size_t i = 0; i < stage_links_.size(); ++i)
+      if (stage_links_[i] == link) return w_stage[i];
+    throw std::invalid_argument("no speed for link " + link);
+  };
+  for (const SpurStageParams& st : model_.stages) {
+    const double w1 = speedOf(st.driver);
+    for (std::size_t i = 0; i < stage_links_.size(); ++i)
+      if (stage_links_[i] == st.driven) w_stage[i] = -w1 * st.z_1 / st.z_2;
+  }
+  const double w_s = speedOf(model_.input_shaft.from) / model_.input_shaft.ratio;
+  const double w_c = w_s / geom_.ratio;
+  const PlanetaryParams& pl = model_.planetary;
+  const double w_p = -static_cast<double>(pl.z_s) / pl.z_p * (w_s - w_c);
+  u[motor_.getFirstUIndex(s)] = w_m;
+  for (std::size_t i = 0; i < stage_bodies_.size(); ++i)
+    u[stage_bodies_[i].getFirstUIndex(s)] = w_stage[i];
+  u[sun_.getFirstUIndex(s)] = w_s;
+  u[carrier_.getFirstUIndex(s)] = w_c;
+  for (const auto& p : planets_) u[p.getFirstUIndex(s)] = w_p;
+  u[ring_.getFirstUIndex(s)] = 0.0;
+  u[drum_.getFirstUIndex(s)] = w_c / model_.output_shaft.ratio;
+  return u;
+}
+
+void DriveTrain::setSteadyRolling(SimTK::State& s, double w_m) const {
+  s.setTime(0);
+  s.updQ() = 0;
+  s.updU() = rollingSpeeds(s, w_m);
+  setSpeedReference(s, w_m);
+  if (load_) {
+    load_->clearHistory();
+    const_cast<GoktanDrumLoad*>(load_)->setPreHistorySpeed(w_m / totalRatio(model_));
+  }
+  // Unknowns: every q but the drum's (it fixes the rigid rotation) and the drive integral.
+  const int nq = s.getNQ();
+  const int drum_q = drum_.getFirstQIndex(s);
+  std::vector<int> qs;
+  for (int i = 0; i < nq; ++i)
+    if (i != drum_q) qs.push_back(i);
+  const int n = static_cast<int>(qs.size()) + (ideal_ ? 1 : 0);
+  auto residual = [&](SimTK::State& st) {
+    system_.realize(st, SimTK::Stage::Acceleration);
+    return SimTK::Vector(st.getUDot());
+  };
+  auto perturb = [&](SimTK::State& st, int j, double d) {
+    if (j < n - 1)
+      st.updQ()[qs[j]] += d;
+    else if (ideal_)
+      ideal_->setIntegral(st, ideal_->getIntegral(st) + d);
+  };
+  for (int it = 0; it < kStaticIterations; ++it) {
+    const SimTK::Vector r0 = residual(s);
+    if (r0.normInf() < 1e-9) break;
+    SimTK::Matrix J(s.getNU(), n);
+    for (int j = 0; j < n; ++j) {
+      SimTK::State sp = s;
+      const double d = j < n - 1 ? kStaticFdStep : 1e-6;
+      perturb(sp, j, d);
+      J(j) = (residual(sp) - r0) / d;
+    }
+    SimTK::FactorQTZ qtz(J);
+    SimTK::Vector dx;
+    const SimTK::Vector rhs = -r0;
+    qtz.solve(rhs, dx);
+    for (int j = 0; j < n; ++j) perturb(s, j, dx[j]);
+  }
+  system_.realize(s, SimTK::Stage::Acceleration);
+}
+
+void DriveTrain::setAtRest(SimTK::State& s) const {
+  s.setTime(0);
+  s.updQ() = 0;
+  s.updU() = 0;
+  if (ideal_) ideal_->setIntegral(s, 0);
+  setSpeedReference(s, model_.op.w_m);
+  if (load_) load_->clearHistory();
+}
+
+void DriveTrain::setSpeedReference(SimTK::State& s, double w_ref) const {
+  if (ideal_) ideal_->setSpeedReference(s, w_ref);
+}
+
+double DriveTrain::getSpeedReference(const SimTK::State& s) const {
+  return ideal_ ? ideal_->getSpeedReference(s) : 0.0;
+}
+
+void DriveTrain::setHaulRamp(SimTK::State& s, double t0, double t1, double v1) const {
+  if (load_) load_->setHaulRamp(s, t0, t1, v1);
+}
+
+double DriveTrain::getHaulSpeed(const SimTK::State& s) const {
+  return load_ ? load_->getHaulSpeed(s) : 0.0;
+}
+
+void DriveTrain::setTensileStrength(SimTK::State& s, double sigma_t) const {
+  if (load_) load_->setTensileStrength(s, sigma_t);
+}
+
+double DriveTrain::drumAcceleration(const SimTK::State& s) const {
+  return drum_.getOneUDot(s, 0);
+}
+
+double DriveTrain::motorTorque(const SimTK::State& s) const {
+  return ideal_ ? ideal_->calcTorque(s) : 0.0;
+}
+
+double DriveTrain::cuttingTorque(const SimTK::State& s) const {
+  if (load_) return load_->calcCuttingTorque(s);
+  if (opt_.load == LoadKind::Constant) return opt_.M_const;
+  return 0.0;
+}
+
+double DriveTrain::drumShaftTorque(const SimTK::State& s) const {
+  return output_->calcTorque(s);
+}
+
+double DriveTrain::inputShaftTorque(const SimTK::State& s) const {
+  return input_->calcTorque(s);
+}
+
+double DriveTrain::sunTorque(const SimTK::State& s) const {
+  return model_.input_shaft.ratio * input_->calcTorque(s);
+}
+
+double DriveTrain::chipDepth(const SimTK::State& s) const {
+  return load_ ? load_->calcChipDepth(s) : 0.0;
+}
+
+double DriveTrain::kineticEnergy(const SimTK::State& s) const {
+  return matter_.calcKineticEnergy(s);
+}
+
+double DriveTrain::potentialEnergy(const SimTK::State& s) const {
+  return system_.calcPotentialEnergy(s);
+}
+
+double DriveTrain::dissipatedPower(const SimTK::State& s) const {
+  double P = input_->calcDissipatedPower(s) + output_->calcDissipatedPower(s) +
+             ring_support_->calcDissipatedPower(s);
+  for (const auto* m : sp_) P += m->calcDissipatedPower(s);
+  for (const auto* m : rp_) P += m->calcDissipatedPower(s);
+  for (const auto* m : stage_meshes_) P += m->calcDissipatedPower(s);
+  return P;
+}
+
+double DriveTrain::drivePower(const SimTK::State& s) const {
+  return ideal_ ? ideal_->calcPower(s) : 0.0;
+}
+
+double DriveTrain::loadPower(const SimTK::State& s) const {
+  return cuttingTorque(s) * drumSpeed(s);
+}
+
+double DriveTrain::operatingLoad() const {
+  const GoktanParams g = goktanParams(model_.drum);
+  const double w_d = model_.op.w_m / totalRatio(model_);
+  const double h = meanChipDepth(engagementAngle(g), quasiStaticAdvance(model_.op.v_q, w_d, g.m_l));
+  return goktanDrumTorque(g, model_.op.hard ? model_.coal.sigma_t_hard : model_.coal.sigma_t_soft,
+                          h);
+}
+
+}  // namespace shearer

@@ -1,0 +1,143 @@
+// The system builder: a loaded Model becomes a Simbody MultibodySystem with Pin bodies
+// (MODEL.md 1), the couplings, meshes, ring support, drum load and the drive.
+#pragma once
+
+#include <Simbody.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "forces/gear_mesh.h"
+#include "forces/goktan_drum_load.h"
+#include "forces/ideal_speed_drive.h"
+#include "forces/ring_support.h"
+#include "forces/shaft_coupling.h"
+#include "model/gear_geometry.h"
+#include "model/model.h"
+#include "system/run_monitor.h"
+
+namespace shearer {
+
+/// What drives the drum load in the built system.
+enum class LoadKind { Goktan, Constant, None };
+
+/// Choices made when building, beyond the model file.
+struct BuildOptions {
+  MeshForceForm mesh_form = MeshForceForm::Generalized;
+  LoadKind load = LoadKind::Goktan;
+  double M_const = 0;            ///< drum torque for LoadKind::Constant, N m (resists rotation)
+  bool use_model_drive = false;  ///< false: ideal drive whatever the file says
+  std::uint64_t seed = 1;        ///< seed of the load fluctuation
+  bool damping = true;           ///< false: all mesh, shaft and support damping set to zero
+  bool profile_error = true;     ///< false: profile errors set to zero
+  bool switching = true;         ///< false: every mesh at its duty-cycle mean stiffness
+  bool drive = true;             ///< false: no drive torque on the motor (free system)
+};
+
+/// The assembled drive train and named access to its parts and signals (SI units).
+class DriveTrain {
+ public:
+  DriveTrain(const Model& model, const BuildOptions& options = {});
+  DriveTrain(const DriveTrain&) = delete;
+  DriveTrain& operator=(const DriveTrain&) = delete;
+
+  SimTK::MultibodySystem& system() { return system_; }
+  const SimTK::MultibodySystem& system() const { return system_; }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  const Model& model() const { return model_; }
+  const PlanetaryGeometry& geometry() const { return geom_; }
+  int planets() const { return model_.planetary.N; }
+
+  /// The topology-realized default state (all at rest, t = 0).
+  SimTK::State makeState();
+
+  /// Puts `s` in steady rolling at motor speed w_m (rad/s) with every spring deflected to
+  /// its static equilibrium under the present load (Newton solve on the accelerations),
+  /// the drive's integral set to hold it, and the load history that of steady cutting.
+  void setSteadyRolling(SimTK::State& s, double w_m) const;
+  /// At rest at t = 0, with the load history of steady cutting at the operating point.
+  void setAtRest(SimTK::State& s) const;
+
+  // Bodies.
+  const SimTK::MobilizedBody& motor() const { return motor_; }
+  const SimTK::MobilizedBody& sun() const { return sun_; }
+  const SimTK::MobilizedBody& carrier() const { return carrier_; }
+  const SimTK::MobilizedBody& planet(int n) const { return planets_.at(n); }
+  const SimTK::MobilizedBody& ring() const { return ring_; }
+  const SimTK::MobilizedBody& drum() const { return drum_; }
+  const std::vector<SimTK::MobilizedBody>& stageBodies() const { return stage_bodies_; }
+
+  // Force elements (owned by the system).
+  const GearMesh& sunPlanetMesh(int n) const { return *sp_.at(n); }
+  const GearMesh& ringPlanetMesh(int n) const { return *rp_.at(n); }
+  const std::vector<const GearMesh*>& stageMeshes() const { return stage_meshes_; }
+  const ShaftCoupling& inputShaft() const { return *input_; }
+  const ShaftCoupling& outputShaft() const { return *output_; }
+  const RingSupport& ringSupport() const { return *ring_support_; }
+  const GoktanDrumLoad* drumLoad() const { return load_; }
+  const IdealSpeedDrive* idealDrive() const { return ideal_; }
+  /// The periodic hook a run loop uses (added at build time, before any state exists).
+  RunMonitor& monitor() const { return *monitor_; }
+
+  // Controls, applied to a State (by scenario events).
+  void setSpeedReference(SimTK::State& s, double w_ref) const;
+  double getSpeedReference(const SimTK::State& s) const;
+  /// Linear haul ramp from the present speed to v1 (m/s) over [t0, t1] (s).
+  void setHaulRamp(SimTK::State& s, double t0, double t1, double v1) const;
+  double getHaulSpeed(const SimTK::State& s) const;
+  void setTensileStrength(SimTK::State& s, double sigma_t) const;
+
+  // Signals (state realized to at least Velocity; Acceleration for alpha_d).
+  double motorSpeed(const SimTK::State& s) const { return motor_.getOneU(s, 0); }  ///< rad/s
+  double drumSpeed(const SimTK::State& s) const { return drum_.getOneU(s, 0); }    ///< rad/s
+  double drumAcceleration(const SimTK::State& s) const;  ///< rad/s^2 (Acceleration stage)
+  double motorTorque(const SimTK::State& s) const;       ///< drive torque on the motor, N m
+  double cuttingTorque(const SimTK::State& s) const;     ///< M_d, N m
+  double drumShaftTorque(const SimTK::State& s) const;   ///< T_cd, N m
+  double inputShaftTorque(const SimTK::State& s) const;  ///< T_ms (motor side), N m
+  double sunTorque(const SimTK::State& s) const;         ///< ratio * T_ms on the sun, N m
+  double chipDepth(const SimTK::State& s) const;         ///< m (0 without Goktan load)
+
+  // Energy (J) and power (W).
+  double kineticEnergy(const SimTK::State& s) const;
+  double potentialEnergy(const SimTK::State& s) const;
+  double dissipatedPower(const SimTK::State& s) const;  ///< all dampers, >= 0
+  double drivePower(const SimTK::State& s) const;       ///< power the drive puts in
+  double loadPower(const SimTK::State& s) const;        ///< power the drum load takes out
+
+  /// Drum load at the operating point in steady cutting, N m (Goktan, hard or soft seam).
+  double operatingLoad() const;
+
+ private:
+  void build();
+  SimTK::MobilizedBody addPin(SimTK::MobilizedBody& parent, const BodyParams& b, double x,
+                              double y);
+  const SimTK::MobilizedBody& bodyByLink(const std::string& link) const;
+  /// Rolling speeds of every mobility for motor speed w_m, rad/s.
+  SimTK::Vector rollingSpeeds(const SimTK::State& s, double w_m) const;
+
+  Model model_;
+  BuildOptions opt_;
+  PlanetaryGeometry geom_;
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::GeneralForceSubsystem forces_;
+  SimTK::MobilizedBody motor_, sun_, carrier_, ring_, drum_;
+  std::vector<SimTK::MobilizedBody> planets_, stage_bodies_;
+  std::vector<std::string> stage_links_;
+  std::vector<const GearMesh*> sp_, rp_, stage_meshes_;
+  const ShaftCoupling* input_ = nullptr;
+  const ShaftCoupling* output_ = nullptr;
+  const RingSupport* ring_support_ = nullptr;
+  GoktanDrumLoad* load_ = nullptr;
+  const IdealSpeedDrive* ideal_ = nullptr;
+  RunMonitor* monitor_ = nullptr;
+  SimTK::Force::MobilityConstantForce constant_load_;
+};
+
+/// GoktanParams of a model's drum.
+GoktanParams goktanParams(const DrumParams& d);
+
+}  // namespace shearer

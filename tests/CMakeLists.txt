@@ -1,0 +1,31 @@
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+file(GLOB_RECURSE SHEARER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER SHEARER_TEST_SOURCES EXCLUDE REGEX "/consumer/|/fuzz/")
+add_executable(shearer_tests ${SHEARER_TEST_SOURCES})
+target_link_libraries(shearer_tests PRIVATE shearer Catch2::Catch2)
+target_include_directories(shearer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(shearer_tests PRIVATE ${SHEARER_WARNINGS})
+target_compile_definitions(shearer_tests PRIVATE
+  SHEARER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SHEARER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+# -w NoTests: a discovered name that matches nothing must fail, not pass (PITFALLS.md #8).
+catch_discover_tests(shearer_tests EXTRA_ARGS -w NoTests
+  PROPERTIES TIMEOUT 600)
+
+# A scenario runs as a short smoke test so none rots: shearer_add_scenario_test(name args...)
+function(shearer_add_scenario_test test_name exe)
+  add_test(NAME ${test_name} COMMAND $<TARGET_FILE:${exe}> ${ARGN})
+  set_tests_properties(${test_name} PROPERTIES TIMEOUT 600)
+endfunction()
+include(${CMAKE_CURRENT_SOURCE_DIR}/scenario_tests.cmake OPTIONAL)
+
+# The forces plugin installs and a tiny consumer program builds against the package.
+add_test(NAME forces_package_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DBINARY_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_check
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_check.cmake)
+set_tests_properties(forces_package_consumer PROPERTIES TIMEOUT 600)
