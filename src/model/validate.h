@@ -1,0 +1,90 @@
+// The schema of the shearer: extension elements (names, units, defaults, ranges: the single
+// source the loader, the writer and models/README.md follow) and the cross-field checks of a
+// loaded model (gear layouts, the stage chain, direction of rotation). Internal to src/model.
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "model/model.h"
+#include "model/units.h"
+
+namespace shearer {
+
+/// Namespace URI that xmlns:shearer must be bound to on <robot>.
+extern const char* const kShearerNamespace;
+
+/// How an attribute's text is read.
+enum class AttrKind {
+  Number,      ///< one number with an optional unit of its Quantity
+  Integer,     ///< a whole number, no unit
+  Text,        ///< a name (URDF link or stage name)
+  Choice,      ///< one of a fixed list of words
+  NumberList,  ///< numbers with one optional unit at the end
+};
+
+/// Allowed interval of a value in SI units, with the text used in messages and the reference.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;  ///< lo itself excluded
+  bool hi_open = false;  ///< hi itself excluded
+  std::string text;      ///< e.g. "> 0", "in [0, 1)"; "" = any finite value
+  bool contains(double v) const;
+};
+
+/// One attribute of an extension element.
+struct AttributeSpec {
+  std::string name;
+  AttrKind kind = AttrKind::Number;
+  Quantity quantity = Quantity::Dimensionless;
+  bool required = false;
+  std::string default_value;  ///< text used when absent (read like file text); "" if none
+  std::string default_doc;    ///< documented default when it is derived or conditional
+  Range range;
+  std::vector<std::string> choices;  ///< for Choice
+  std::string meaning;               ///< one line for the tag reference
+};
+
+/// One extension element.
+struct ElementSpec {
+  std::string name;     ///< e.g. "shearer:planetary"
+  std::string parent;   ///< where it may appear, e.g. "robot"
+  std::string count;    ///< how many, e.g. "exactly one"
+  std::string meaning;  ///< one paragraph for the tag reference
+  std::vector<AttributeSpec> attributes;
+  /// The attribute spec, or nullptr.
+  const AttributeSpec* find(const std::string& attribute) const;
+  /// Names of all attributes, in order.
+  std::vector<std::string> attributeNames() const;
+};
+
+/// Every extension element, in the order the tag reference lists them.
+const std::vector<ElementSpec>& modelSchema();
+
+/// The element spec for a name such as "shearer:drum", or nullptr.
+const ElementSpec* findElementSpec(const std::string& name);
+
+/// The candidate closest to name by edit distance (case-insensitive), "" if none.
+std::string nearestName(const std::string& name, const std::vector<std::string>& candidates);
+
+/// Planet angles 2 pi (n - 1) / N, rad, n = 1..N (the default layout).
+std::vector<double> equallySpacedAngles(int N);
+
+/// "FILE:LINE: <element> attribute: warning: message" in the format of ModelError::what().
+std::string formatWarning(const SourceRef& where, const std::string& attribute,
+                          const std::string& message);
+
+/// Gives the line of an attribute of the element at `where` (the element's line if unknown).
+using AttributeLocator = std::function<int(const SourceRef& where, const std::string& attribute)>;
+
+/// Cross-field checks of a model whose single values are already in range: planetary layout
+/// (tooth numbers, assembly, adjacency, contact ratios, duplicate angles), mesh stiffness
+/// order, the chain of explicit stages and shafts, the direction of the drum, drum geometry.
+/// Throws ModelError; appends warnings (unusual but legal values) to *warnings if given.
+void checkModel(const Model& model, const AttributeLocator& locate,
+                std::vector<std::string>* warnings);
+
+}  // namespace shearer
