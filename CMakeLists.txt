@@ -25,6 +25,8 @@ find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
 set(SHEARER_WARNINGS -Wall -Wextra)
 
@@ -46,7 +48,7 @@ file(GLOB_RECURSE SHEARER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.
 add_library(shearer ${SHEARER_SOURCES})
 target_include_directories(shearer PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shearer PUBLIC shearer_forces Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
+  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 PkgConfig::FFTW3)
 target_compile_options(shearer PRIVATE ${SHEARER_WARNINGS})
 target_compile_definitions(shearer PUBLIC
   SHEARER_VERSION="${PROJECT_VERSION}"

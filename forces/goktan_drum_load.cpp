@@ -68,19 +68,6 @@ double BandLimitedNoise::operator()(double t) const {
   return scale_ * s;
 }
 
-double HaulRamp::speed(double t) const {
-  if (t <= t0) return v0;
-  if (t >= t1) return v1;
-  return v0 + (v1 - v0) * (t - t0) / (t1 - t0);
-}
-
-double HaulRamp::advance(double t) const {
-  if (t <= t0) return X0 + v0 * (t - t0);
-  const double tr = std::min(t, t1);
-  const double ramp_part = v0 * (tr - t0) + 0.5 * (speed(tr) - v0) * (tr - t0);
-  return X0 + ramp_part + (t > t1 ? v1 * (t - t1) : 0.0);
-}
-
 GoktanDrumLoad& GoktanDrumLoad::add(SimTK::MultibodySystem& system,
                                     SimTK::GeneralForceSubsystem& forces,
                                     const SimTK::MobilizedBody& drum, const GoktanParams& params,
@@ -122,7 +109,7 @@ void GoktanDrumLoad::realizeTopology(SimTK::State& s) const {
   sigma_index_ = forces_->allocateDiscreteVariable(s, SimTK::Stage::Dynamics,
                                                    new SimTK::Value<double>(opt_.sigma_t));
   HaulRamp r;
-  r.v0 = r.v1 = opt_.v_q;
+  r.v.v0 = r.v.v1 = opt_.v_q;
   ramp_index_ =
       forces_->allocateDiscreteVariable(s, SimTK::Stage::Dynamics, new SimTK::Value<HaulRamp>(r));
 }
@@ -146,10 +133,7 @@ double GoktanDrumLoad::getHaulSpeed(const SimTK::State& s) const {
 void GoktanDrumLoad::setHaulRamp(SimTK::State& s, double t0, double t1, double v1) const {
   const HaulRamp old = ramp(s);
   HaulRamp r;
-  r.t0 = t0;
-  r.t1 = std::max(t1, t0);
-  r.v0 = old.speed(t0);
-  r.v1 = v1;
+  r.v = old.v.rampedTo(t0, t1, v1);
   r.X0 = old.advance(t0);
   SimTK::Value<HaulRamp>::downcast(forces_->updDiscreteVariable(s, ramp_index_)).upd() = r;
 }
@@ -172,24 +156,27 @@ double GoktanDrumLoad::calcAdvance(const SimTK::State& s) const {
     return quasiStaticAdvance(r.speed(t), drum_.getOneU(s, 0), p_.m_l);
   const double X = r.advance(t);
   const double target = theta - 2.0 * M_PI / p_.m_l;
-  // Newest usable sample first; the current point closes the interpolation.
-  double t_hi = t, th_hi = theta, X_hi = X;
-  for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
-    if (it->t > t) continue;
-    if (it->theta <= target) {
-      const double span = th_hi - it->theta;
-      const double f = span > 0 ? (target - it->theta) / span : 0.0;
-      const double X_then = it->X + f * (X_hi - it->X);
-      return X - X_then;
-    }
-    t_hi = it->t;
-    th_hi = it->theta;
-    X_hi = it->X;
+  // Samples up to the state's time; the current point closes the interpolation. The drum
+  // angle grows monotonically in cutting (its vibration is far smaller than the pick
+  // spacing), so binary searches find the sample pair around theta(t) - spacing.
+  const auto end = std::upper_bound(history_.begin(), history_.end(), t,
+                                    [](double tt, const Sample& x) { return tt < x.t; });
+  const auto after = std::upper_bound(history_.begin(), end, target,
+                                      [](double th, const Sample& x) { return th < x.theta; });
+  if (after != history_.begin()) {
+    const Sample& lo = *(after - 1);
+    const double th_hi = after == end ? theta : after->theta;
+    const double X_hi = after == end ? X : after->X;
+    const double span = th_hi - lo.theta;
+    const double f = span > 0 ? (target - lo.theta) / span : 0.0;
+    return X - (lo.X + f * (X_hi - lo.X));
   }
   // History shorter than one pick interval: extend it back at the pre-history speed.
-  const double missing = th_hi - target;
-  double X_then = X_hi;
-  if (w_pre_ > 0) X_then -= r.speed(t_hi) * missing / w_pre_;
+  const double th_first = end == history_.begin() ? theta : history_.front().theta;
+  const double X_first = end == history_.begin() ? X : history_.front().X;
+  const double t_first = end == history_.begin() ? t : history_.front().t;
+  double X_then = X_first;
+  if (w_pre_ > 0) X_then -= r.speed(t_first) * (th_first - target) / w_pre_;
   return X - X_then;
 }
 

@@ -8,6 +8,8 @@
 #include <deque>
 #include <vector>
 
+#include "forces/linear_ramp.h"
+
 namespace shearer {
 
 /// Drum and pick data of the Goktan law.
@@ -52,12 +54,12 @@ class BandLimitedNoise {
   double scale_ = 0;
 };
 
-/// Haul speed profile: v0 before t0, linear to v1 at t1, v1 after; X0 is the haul advance
-/// at t0. Units: s, m/s, m.
+/// Haul speed profile (m/s over s) and the haul advance X0 (m) at the ramp's start.
 struct HaulRamp {
-  double t0 = 0, t1 = 0, v0 = 0, v1 = 0, X0 = 0;
-  double speed(double t) const;
-  double advance(double t) const;  ///< X(t), m
+  LinearRamp v;
+  double X0 = 0;
+  double speed(double t) const { return v.value(t); }
+  double advance(double t) const { return X0 + v.integralFromStart(t); }  ///< X(t), m
 };
 
 /// Chip-depth form: delayed over the last pick interval (default) or instantaneous.

@@ -46,16 +46,24 @@ IdealSpeedDrive::IdealSpeedDrive(const SimTK::GeneralForceSubsystem& forces,
 
 void IdealSpeedDrive::realizeTopology(SimTK::State& s) const {
   z_index_ = forces_->allocateZ(s, SimTK::Vector(1, 0.0));
-  ref_index_ = forces_->allocateDiscreteVariable(s, SimTK::Stage::Dynamics,
-                                                 new SimTK::Value<double>(w_ref0_));
+  ref_index_ = forces_->allocateDiscreteVariable(
+      s, SimTK::Stage::Dynamics, new SimTK::Value<LinearRamp>(LinearRamp{0, 0, w_ref0_, w_ref0_}));
 }
 
 double IdealSpeedDrive::getSpeedReference(const SimTK::State& s) const {
-  return SimTK::Value<double>::downcast(forces_->getDiscreteVariable(s, ref_index_)).get();
+  return SimTK::Value<LinearRamp>::downcast(forces_->getDiscreteVariable(s, ref_index_))
+      .get()
+      .value(s.getTime());
 }
 
 void IdealSpeedDrive::setSpeedReference(SimTK::State& s, double w_ref) const {
-  SimTK::Value<double>::downcast(forces_->updDiscreteVariable(s, ref_index_)).upd() = w_ref;
+  SimTK::Value<LinearRamp>::downcast(forces_->updDiscreteVariable(s, ref_index_)).upd() =
+      LinearRamp{s.getTime(), s.getTime(), w_ref, w_ref};
+}
+
+void IdealSpeedDrive::setSpeedRamp(SimTK::State& s, double t0, double t1, double w1) const {
+  auto& r = SimTK::Value<LinearRamp>::downcast(forces_->updDiscreteVariable(s, ref_index_)).upd();
+  r = r.rampedTo(t0, t1, w1);
 }
 
 double IdealSpeedDrive::getIntegral(const SimTK::State& s) const {

@@ -4,12 +4,15 @@
 
 #include <Simbody.h>
 
+#include "forces/linear_ramp.h"
+
 namespace shearer {
 
 /// PI speed drive law on the motor's Pin coordinate:
 ///   e = w_ref - w_m (rad/s),  dI/dt = e (rad, unless saturated in the direction of e)
 ///   T_m = clamp(Kp e + Ki I, -T_max, T_max)   (N m, torque on the motor body)
-/// The integral I is a continuous state z; w_ref a discrete state set by events.
+/// The integral I is a continuous state z; w_ref(t) a linear ramp held as a discrete state
+/// and set by events.
 struct IdealDriveLaw {
   double Kp = 0;     ///< proportional gain, N m s/rad, > 0
   double Ki = 0;     ///< integral gain, N m/rad, >= 0
@@ -32,9 +35,12 @@ class IdealSpeedDrive : public SimTK::Force::Custom::Implementation {
   IdealSpeedDrive(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& motor,
                   const IdealDriveLaw& law, double w_ref);
 
-  /// Speed reference, rad/s.
+  /// Speed reference at the state's time, rad/s.
   double getSpeedReference(const SimTK::State& s) const;
+  /// A constant reference from now on, rad/s.
   void setSpeedReference(SimTK::State& s, double w_ref) const;
+  /// Ramps the reference from its value at t0 to w1 (rad/s) at t1 (s).
+  void setSpeedRamp(SimTK::State& s, double t0, double t1, double w1) const;
   /// Integral state I, rad; set it to start in equilibrium with a load torque Ki I.
   double getIntegral(const SimTK::State& s) const;
   void setIntegral(SimTK::State& s, double I) const;

@@ -40,6 +40,10 @@ void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
   app.add_option("--mesh-form", o.mesh_form, "mesh force as generalized or spatial forces")
       ->check(CLI::IsMember({"generalized", "spatial"}))
       ->capture_default_str();
+  app.add_option("--drive", o.drive,
+                 "model: the drive the file declares; ideal: ideal speed source")
+      ->check(CLI::IsMember({"model", "ideal"}))
+      ->capture_default_str();
   app.add_flag("!--no-progress", o.progress, "no progress lines");
 }
 
@@ -50,6 +54,8 @@ ScenarioRun prepareRun(const CommonOptions& o) {
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
   BuildOptions b;
   b.seed = o.seed;
+  b.use_model_drive = o.drive == "model";
+  if (o.drive == "ideal") b.use_model_drive = false;
   b.mesh_form = o.mesh_form == "spatial" ? MeshForceForm::Spatial : MeshForceForm::Generalized;
   run.train = std::make_unique<DriveTrain>(run.model, b);
   run.state = run.train->makeState();
@@ -87,6 +93,12 @@ std::vector<Column> standardColumns(const DriveTrain& t) {
     const GearMesh* m = t.stageMeshes()[j];
     c.push_back({"F_stage" + std::to_string(j + 1) + "_N",
                  [m](const SimTK::State& s) { return m->calcMeshForce(s); }});
+  }
+  if (t.inductionMotor()) {
+    c.push_back({"i_a_A", [&t](const SimTK::State& s) { return t.phaseCurrentA(s); }});
+    c.push_back({"i_s_peak_A", [&t](const SimTK::State& s) { return t.statorCurrentPeak(s); }});
+    c.push_back({"i_rms_A", [&t](const SimTK::State& s) { return t.rmsCurrent(s); }});
+    c.push_back({"psi_s_Wb", [&t](const SimTK::State& s) { return t.statorFlux(s); }});
   }
   c.push_back({"v_q_m_min", [&t](const SimTK::State& s) { return t.getHaulSpeed(s) * 60.0; }});
   c.push_back({"h_mm", [&t](const SimTK::State& s) { return t.chipDepth(s) * 1e3; }});

@@ -26,6 +26,7 @@ struct CommonOptions {
   std::string integrator = "rk3";         ///< --integrator rk3|rkm|rk2
   std::string start = "steady";           ///< --start steady|rest
   std::string mesh_form = "generalized";  ///< --mesh-form generalized|spatial
+  std::string drive = "model";            ///< --drive model|ideal
   bool progress = true;                   ///< --no-progress turns it off
 };
 

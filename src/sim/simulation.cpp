@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -88,7 +89,7 @@ RunResult simulate(SimTK::MultibodySystem& system, RunMonitor& monitor, SimTK::S
     last_output = s.getTime();
     hooks.output(s);
   };
-  monitor.setCallback([&](SimTK::State& s) {
+  monitor.setCallback([&](const SimTK::State& s) {
     if (hooks.output_period > 0) output(s);
     if (hooks.progress) progress.update(s.getTime());
     if (hooks.guard) {
@@ -111,11 +112,13 @@ RunResult simulate(SimTK::MultibodySystem& system, RunMonitor& monitor, SimTK::S
     system.realize(ts.getState(), SimTK::Stage::Acceleration);
     output(ts.getState());
   }
-  while (reason.empty() && !g_stop) {
-    const auto status = ts.stepTo(t_end);
-    if (status == SimTK::Integrator::EndOfSimulation ||
-        ts.getState().getTime() >= t_end - 0.5 * settings.step)
-      break;
+  // Advance in chunks so a stop request (guard, signal) ends the run within one chunk.
+  constexpr double kChunk = 0.01;  // s of simulated time
+  while (!monitor.stopRequested() && !g_stop) {
+    const double t = ts.getState().getTime();
+    if (t >= t_end - 0.5 * settings.step) break;
+    const auto status = ts.stepTo(std::min(t_end, t + kChunk));
+    if (status == SimTK::Integrator::EndOfSimulation) break;
   }
   monitor.setCallback({});
   state = ts.getState();

@@ -1,6 +1,7 @@
 #include "system/drive_train.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace shearer {
@@ -40,6 +41,49 @@ GearMeshLaw meshLaw(const MeshParams& m, double eps, double c, bool switching) {
 }
 
 }  // namespace
+
+/// The DTC controller takes a constant speed reference (and rate-limits it itself); a
+/// scenario's ramp is held here as a discrete state and fed to it every speed-loop period.
+class ReferenceRamp : public SimTK::Force::Custom::Implementation {
+ public:
+  ReferenceRamp(const SimTK::GeneralForceSubsystem& forces, const DtcInductionMotor& motor,
+                double period, double w0)
+      : forces_(&forces), motor_(motor), period_(period), w0_(w0) {}
+  void realizeTopology(SimTK::State& s) const override {
+    index_ = forces_->allocateDiscreteVariable(
+        s, SimTK::Stage::Dynamics, new SimTK::Value<LinearRamp>(LinearRamp{0, 0, w0_, w0_}));
+  }
+  LinearRamp& upd(SimTK::State& s) const {
+    return SimTK::Value<LinearRamp>::downcast(forces_->updDiscreteVariable(s, index_)).upd();
+  }
+  const LinearRamp& get(const SimTK::State& s) const {
+    return SimTK::Value<LinearRamp>::downcast(forces_->getDiscreteVariable(s, index_)).get();
+  }
+  void calcForce(const SimTK::State&, SimTK::Vector_<SimTK::SpatialVec>&,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {}
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+  class Updater : public SimTK::PeriodicEventHandler {
+   public:
+    explicit Updater(const ReferenceRamp& r) : SimTK::PeriodicEventHandler(r.period_), r_(r) {}
+    void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override {
+      const LinearRamp& ramp = r_.get(s);
+      // Only while a ramp runs (and once at its end), so a constant reference set
+      // elsewhere is not overwritten.
+      if (s.getTime() <= ramp.t1 + r_.period_)
+        r_.motor_.setSpeedReference(s, ramp.value(s.getTime()));
+    }
+
+   private:
+    const ReferenceRamp& r_;
+  };
+
+ private:
+  const SimTK::GeneralForceSubsystem* forces_;
+  const DtcInductionMotor& motor_;
+  double period_, w0_;
+  mutable SimTK::DiscreteVariableIndex index_;
+};
 
 GoktanParams goktanParams(const DrumParams& d) {
   GoktanParams g;
@@ -187,17 +231,56 @@ void DriveTrain::build() {
   }
 
   monitor_ = new RunMonitor();
-  system_.addEventHandler(monitor_);
+  system_.addEventReporter(monitor_);
 
   // Drive.
-  if (opt_.use_model_drive && model_.drive.type != DriveType::Ideal)
-    throw std::invalid_argument("model '" + model_.name + "': this build has only the ideal drive");
   if (!opt_.drive) return;
-  IdealDriveLaw law;
-  law.Kp = model_.drive.ideal_Kp;
-  law.Ki = model_.drive.ideal_Ki;
-  law.T_max = model_.drive.T_max;
-  ideal_ = &IdealSpeedDrive::add(forces_, motor_, law, model_.op.w_m);
+  static_torque_ = SimTK::Force::MobilityConstantForce(forces_, motor_, 0, 0.0);
+  static_torque_.setDisabledByDefault(true);
+  drive_type_ = opt_.use_model_drive ? model_.drive.type : DriveType::Ideal;
+  if (drive_type_ == DriveType::Ideal) {
+    IdealDriveLaw law;
+    law.Kp = model_.drive.ideal_Kp;
+    law.Ki = model_.drive.ideal_Ki;
+    law.T_max = model_.drive.T_max;
+    ideal_ = &IdealSpeedDrive::add(forces_, motor_, law, model_.op.w_m);
+    return;
+  }
+  InductionMachineParams mp;
+  mp.R_s = mo.R_s;
+  mp.R_r = mo.R_r;
+  mp.L_ls = mo.L_ls;
+  mp.L_lr = mo.L_lr;
+  mp.L_m = mo.L_m;
+  mp.p = mo.p;
+  const DriveParams& d = model_.drive;
+  if (drive_type_ == DriveType::Dtc) {
+    DtcParams dp;
+    dp.V_dc = d.V_dc;
+    dp.T_s = d.T_s;
+    dp.T_speed = d.T_speed;
+    dp.d_psi = d.d_psi;
+    dp.d_T = d.d_T;
+    dp.psi_ref = d.psi_ref;
+    dp.w_base = d.w_base;
+    dp.Kp = d.Kp;
+    dp.Ki = d.Ki;
+    dp.T_max = d.T_max;
+    dp.ramp_max = d.ramp_max;
+    dp.true_flux = d.true_flux;
+    machine_ = &DtcInductionMotor::add(forces_, motor_, mp, dp);
+    dtc_ramp_ = new ReferenceRamp(forces_, *machine_, d.T_speed, model_.op.w_m);
+    SimTK::Force::Custom(forces_, dtc_ramp_);
+    system_.addEventHandler(new ReferenceRamp::Updater(*dtc_ramp_));
+  } else {
+    GridSupply g;
+    g.V_line_rms = d.V_line;
+    g.f = d.f_grid;
+    g.connection =
+        d.connection == Connection::Star ? WindingConnection::Star : WindingConnection::Delta;
+    g.t_on = d.t_on;
+    machine_ = &DtcInductionMotor::add(forces_, motor_, mp, g);
+  }
 }
 
 SimTK::State DriveTrain::makeState() {
@@ -251,16 +334,26 @@ void DriveTrain::setSteadyRolling(SimTK::State& s, double w_m) const {
   std::vector<int> qs;
   for (int i = 0; i < nq; ++i)
     if (i != drum_q) qs.push_back(i);
-  const int n = static_cast<int>(qs.size()) + (ideal_ ? 1 : 0);
+  const int n = static_cast<int>(qs.size()) + (opt_.drive ? 1 : 0);
   auto residual = [&](SimTK::State& st) {
     system_.realize(st, SimTK::Stage::Acceleration);
     return SimTK::Vector(st.getUDot());
   };
+  // The motor torque is an unknown held by the static-torque element; the drive itself
+  // gives none during the solve (ideal: zero integral and error; machine: no flux) and is
+  // set to deliver it afterwards.
+  const bool driven = opt_.drive;
+  if (driven) {
+    static_torque_.enable(s);
+    static_torque_.setForce(s, 0.0);
+    if (ideal_) ideal_->setIntegral(s, 0.0);
+    if (machine_) machine_->setFluxes(s, MachineFluxes{});
+  }
   auto perturb = [&](SimTK::State& st, int j, double d) {
     if (j < n - 1)
       st.updQ()[qs[j]] += d;
-    else if (ideal_)
-      ideal_->setIntegral(st, ideal_->getIntegral(st) + d);
+    else
+      static_torque_.setForce(st, static_torque_.getForce(st) + d);
   };
   for (int it = 0; it < kStaticIterations; ++it) {
     const SimTK::Vector r0 = residual(s);
@@ -268,7 +361,7 @@ void DriveTrain::setSteadyRolling(SimTK::State& s, double w_m) const {
     SimTK::Matrix J(s.getNU(), n);
     for (int j = 0; j < n; ++j) {
       SimTK::State sp = s;
-      const double d = j < n - 1 ? kStaticFdStep : 1e-6;
+      const double d = j < n - 1 ? kStaticFdStep : 1e-3;
       perturb(sp, j, d);
       J(j) = (residual(sp) - r0) / d;
     }
@@ -277,6 +370,18 @@ void DriveTrain::setSteadyRolling(SimTK::State& s, double w_m) const {
     const SimTK::Vector rhs = -r0;
     qtz.solve(rhs, dx);
     for (int j = 0; j < n; ++j) perturb(s, j, dx[j]);
+  }
+  if (driven) {
+    const double T_m = static_torque_.getForce(s);
+    static_torque_.disable(s);
+    if (ideal_ && ideal_->getLaw().Ki > 0) ideal_->setIntegral(s, T_m / ideal_->getLaw().Ki);
+    if (machine_) {
+      system_.realize(s, SimTK::Stage::Model);
+      if (drive_type_ == DriveType::Dtc)
+        machine_->initializeAtOperatingPoint(s, w_m, T_m);
+      else
+        machine_->initializeGridSteadyState(s, w_m);
+    }
   }
   system_.realize(s, SimTK::Stage::Acceleration);
 }
@@ -292,10 +397,41 @@ void DriveTrain::setAtRest(SimTK::State& s) const {
 
 void DriveTrain::setSpeedReference(SimTK::State& s, double w_ref) const {
   if (ideal_) ideal_->setSpeedReference(s, w_ref);
+  if (dtc_ramp_) {
+    dtc_ramp_->upd(s) = LinearRamp{s.getTime(), s.getTime(), w_ref, w_ref};
+    machine_->setSpeedReference(s, w_ref);
+  }
+}
+
+void DriveTrain::setSpeedRamp(SimTK::State& s, double t0, double t1, double w1) const {
+  if (ideal_) ideal_->setSpeedRamp(s, t0, t1, w1);
+  if (dtc_ramp_) {
+    LinearRamp& r = dtc_ramp_->upd(s);
+    r = r.rampedTo(t0, t1, w1);
+  }
 }
 
 double DriveTrain::getSpeedReference(const SimTK::State& s) const {
-  return ideal_ ? ideal_->getSpeedReference(s) : 0.0;
+  if (ideal_) return ideal_->getSpeedReference(s);
+  if (machine_ && drive_type_ == DriveType::Dtc) return machine_->getRampedSpeedReference(s);
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+double DriveTrain::rmsCurrent(const SimTK::State& s) const {
+  return machine_ ? machine_->getFilteredRmsCurrent(s) : std::numeric_limits<double>::quiet_NaN();
+}
+
+double DriveTrain::phaseCurrentA(const SimTK::State& s) const {
+  return machine_ ? machine_->calcPhaseCurrents(s).a : std::numeric_limits<double>::quiet_NaN();
+}
+
+double DriveTrain::statorCurrentPeak(const SimTK::State& s) const {
+  return machine_ ? machine_->calcStatorCurrentMagnitude(s)
+                  : std::numeric_limits<double>::quiet_NaN();
+}
+
+double DriveTrain::statorFlux(const SimTK::State& s) const {
+  return machine_ ? machine_->calcTrueFluxMagnitude(s) : std::numeric_limits<double>::quiet_NaN();
 }
 
 void DriveTrain::setHaulRamp(SimTK::State& s, double t0, double t1, double v1) const {
@@ -315,6 +451,7 @@ double DriveTrain::drumAcceleration(const SimTK::State& s) const {
 }
 
 double DriveTrain::motorTorque(const SimTK::State& s) const {
+  if (machine_) return machine_->calcTorque(s);
   return ideal_ ? ideal_->calcTorque(s) : 0.0;
 }
 
@@ -358,7 +495,7 @@ double DriveTrain::dissipatedPower(const SimTK::State& s) const {
 }
 
 double DriveTrain::drivePower(const SimTK::State& s) const {
-  return ideal_ ? ideal_->calcPower(s) : 0.0;
+  return motorTorque(s) * motorSpeed(s);
 }
 
 double DriveTrain::loadPower(const SimTK::State& s) const {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "forces/dtc_induction_motor.h"
 #include "forces/gear_mesh.h"
 #include "forces/goktan_drum_load.h"
 #include "forces/ideal_speed_drive.h"
@@ -27,13 +28,15 @@ enum class LoadKind { Goktan, Constant, None };
 struct BuildOptions {
   MeshForceForm mesh_form = MeshForceForm::Generalized;
   LoadKind load = LoadKind::Goktan;
-  double M_const = 0;            ///< drum torque for LoadKind::Constant, N m (resists rotation)
-  bool use_model_drive = false;  ///< false: ideal drive whatever the file says
-  std::uint64_t seed = 1;        ///< seed of the load fluctuation
-  bool damping = true;           ///< false: all mesh, shaft and support damping set to zero
-  bool profile_error = true;     ///< false: profile errors set to zero
-  bool switching = true;         ///< false: every mesh at its duty-cycle mean stiffness
-  bool drive = true;             ///< false: no drive torque on the motor (free system)
+  double M_const = 0;  ///< drum torque for LoadKind::Constant, N m (resists rotation)
+  /// false: the ideal speed drive whatever the file says (mechanical studies, most tests);
+  /// true: the drive the model file declares (DTC inverter, direct on line or ideal).
+  bool use_model_drive = false;
+  std::uint64_t seed = 1;     ///< seed of the load fluctuation
+  bool damping = true;        ///< false: all mesh, shaft and support damping set to zero
+  bool profile_error = true;  ///< false: profile errors set to zero
+  bool switching = true;      ///< false: every mesh at its duty-cycle mean stiffness
+  bool drive = true;          ///< false: no drive torque on the motor (free system)
 };
 
 /// The assembled drive train and named access to its parts and signals (SI units).
@@ -78,11 +81,19 @@ class DriveTrain {
   const RingSupport& ringSupport() const { return *ring_support_; }
   const GoktanDrumLoad* drumLoad() const { return load_; }
   const IdealSpeedDrive* idealDrive() const { return ideal_; }
+  /// The induction motor (DTC or direct on line), or nullptr with the ideal drive.
+  const DtcInductionMotor* inductionMotor() const { return machine_; }
+  /// The drive actually built.
+  DriveType driveType() const { return drive_type_; }
   /// The periodic hook a run loop uses (added at build time, before any state exists).
   RunMonitor& monitor() const { return *monitor_; }
 
   // Controls, applied to a State (by scenario events).
+  /// A constant motor speed reference from now on, rad/s.
   void setSpeedReference(SimTK::State& s, double w_ref) const;
+  /// Ramps the motor speed reference from its value at t0 to w1 (rad/s) at t1 (s).
+  void setSpeedRamp(SimTK::State& s, double t0, double t1, double w1) const;
+  /// Motor speed reference at the state's time, rad/s.
   double getSpeedReference(const SimTK::State& s) const;
   /// Linear haul ramp from the present speed to v1 (m/s) over [t0, t1] (s).
   void setHaulRamp(SimTK::State& s, double t0, double t1, double v1) const;
@@ -99,12 +110,20 @@ class DriveTrain {
   double inputShaftTorque(const SimTK::State& s) const;  ///< T_ms (motor side), N m
   double sunTorque(const SimTK::State& s) const;         ///< ratio * T_ms on the sun, N m
   double chipDepth(const SimTK::State& s) const;         ///< m (0 without Goktan load)
+  /// Filtered RMS phase-a current the controller sees, A (NaN with the ideal drive).
+  double rmsCurrent(const SimTK::State& s) const;
+  /// Phase-a stator current, A (NaN with the ideal drive).
+  double phaseCurrentA(const SimTK::State& s) const;
+  /// Stator current space-vector magnitude (phase peak), A (NaN with the ideal drive).
+  double statorCurrentPeak(const SimTK::State& s) const;
+  /// Stator flux magnitude of the machine, Wb (NaN with the ideal drive).
+  double statorFlux(const SimTK::State& s) const;
 
   // Energy (J) and power (W).
   double kineticEnergy(const SimTK::State& s) const;
   double potentialEnergy(const SimTK::State& s) const;
   double dissipatedPower(const SimTK::State& s) const;  ///< all dampers, >= 0
-  double drivePower(const SimTK::State& s) const;       ///< power the drive puts in
+  double drivePower(const SimTK::State& s) const;       ///< mechanical power into the motor body
   double loadPower(const SimTK::State& s) const;        ///< power the drum load takes out
 
   /// Drum load at the operating point in steady cutting, N m (Goktan, hard or soft seam).
@@ -133,6 +152,12 @@ class DriveTrain {
   const RingSupport* ring_support_ = nullptr;
   GoktanDrumLoad* load_ = nullptr;
   const IdealSpeedDrive* ideal_ = nullptr;
+  DtcInductionMotor* machine_ = nullptr;
+  DriveType drive_type_ = DriveType::Ideal;
+  /// Holds the motor torque during the static solve (disabled otherwise).
+  SimTK::Force::MobilityConstantForce static_torque_;
+  /// Holds the DTC speed-reference ramp and feeds it to the controller.
+  class ReferenceRamp* dtc_ramp_ = nullptr;
   RunMonitor* monitor_ = nullptr;
   SimTK::Force::MobilityConstantForce constant_load_;
 };

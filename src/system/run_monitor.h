@@ -9,23 +9,32 @@
 
 namespace shearer {
 
-class RunMonitor : public SimTK::PeriodicEventHandler {
+/// A reporter, not a handler: it cannot change the state, so the integrator does not
+/// restart at its events (PITFALLS.md #4). A stop request is a flag the run loop polls.
+class RunMonitor : public SimTK::PeriodicEventReporter {
  public:
-  /// Return true from the callback to stop the run.
-  using Callback = std::function<bool(SimTK::State&)>;
+  /// Return true from the callback to ask the run loop to stop.
+  using Callback = std::function<bool(const SimTK::State&)>;
 
-  RunMonitor() : SimTK::PeriodicEventHandler(1e-3) {}
+  RunMonitor() : SimTK::PeriodicEventReporter(1e-3) {}
   /// Period of the callback, s (> 0).
   void setPeriod(double period) { setEventInterval(period); }
   /// The callback; empty: nothing happens at the events.
-  void setCallback(Callback cb) { callback_ = std::move(cb); }
+  void setCallback(Callback cb) {
+    callback_ = std::move(cb);
+    stop_ = false;
+  }
 
-  void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
-    if (callback_ && callback_(s)) terminate = true;
+  /// True once the callback asked to stop; cleared by setCallback.
+  bool stopRequested() const { return stop_; }
+
+  void handleEvent(const SimTK::State& s) const override {
+    if (callback_ && callback_(s)) stop_ = true;
   }
 
  private:
   Callback callback_;
+  mutable bool stop_ = false;
 };
 
 }  // namespace shearer
