@@ -158,13 +158,16 @@ int main(int argc, char** argv) {
     // Mode shapes of the two uniform conditions.
     for (const char* name : {"single", "double"}) {
       const std::size_t c = conditionIndex(r, name);
-      std::cout << "Mode shapes, " << name << "-tooth contact (largest component +1):\n";
+      std::cout << "Mode shapes, " << name
+                << "-tooth contact: dominant coordinates, kinetic share (shape, largest "
+                   "component +1):\n";
       for (std::size_t j = 0; j < r.modes[c].size(); ++j) {
         const ModeInfo& mi = r.modes[c][j];
         std::printf("  %2zu %8.1f Hz  %-12s", j, mi.f_hz, mi.kind.c_str());
         for (const std::string& d : mi.dominant) {
           const auto at = std::find(r.coordinates.begin(), r.coordinates.end(), d);
-          std::printf(" %s %+.2f", d.c_str(), mi.shape[at - r.coordinates.begin()]);
+          const auto i = at - r.coordinates.begin();
+          std::printf("  %s %.0f %% (%+.2f)", d.c_str(), 100 * mi.kinetic_share[i], mi.shape[i]);
         }
         std::printf("\n");
       }
@@ -199,7 +202,7 @@ int main(int argc, char** argv) {
       std::string ms = std::to_string(b.modes.front());
       if (b.modes.size() > 1) ms += "-" + std::to_string(b.modes.back());
       char band[64];
-      std::snprintf(band, sizeof band, "%.0f-%.0f Hz", b.f_single, b.f_double);
+      std::snprintf(band, sizeof band, "%.4g-%.4g Hz", b.f_single, b.f_double);
       std::printf("  %-8s %-12s %-19s %-21s %s\n", ms.c_str(), b.kind.c_str(), band,
                   orderRange(b.k_lo, b.k_hi).c_str(), orderRange(b.k_op_lo, b.k_op_hi).c_str());
     }
@@ -230,6 +233,7 @@ int main(int argc, char** argv) {
                       {"f_hz", mi.f_hz},
                       {"kind", mi.kind},
                       {"shape", mi.shape},
+                      {"kinetic_share", mi.kinetic_share},
                       {"dominant", mi.dominant}});
       }
       j["frequencies_hz"][r.conditions[c].name] = f;

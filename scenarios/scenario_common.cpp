@@ -45,9 +45,10 @@ void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
       ->check(CLI::IsMember({"model", "ideal"}))
       ->capture_default_str();
   app.add_flag("!--no-progress", o.progress, "no progress lines");
+  app.add_flag("!--no-figures", o.figures, "do not draw the PNG figures");
 }
 
-ScenarioRun prepareRun(const CommonOptions& o) {
+ScenarioRun prepareRun(const CommonOptions& o, const std::function<void(DriveTrain&)>& attach) {
   ScenarioRun run;
   std::vector<std::string> warnings;
   run.model = loadModel(o.model_path, &warnings);
@@ -58,6 +59,7 @@ ScenarioRun prepareRun(const CommonOptions& o) {
   if (o.drive == "ideal") b.use_model_drive = false;
   b.mesh_form = o.mesh_form == "spatial" ? MeshForceForm::Spatial : MeshForceForm::Generalized;
   run.train = std::make_unique<DriveTrain>(run.model, b);
+  if (attach) attach(*run.train);
   run.state = run.train->makeState();
   if (o.start == "steady")
     run.train->setSteadyRolling(run.state, run.model.op.w_m);
@@ -106,12 +108,27 @@ std::vector<Column> standardColumns(const DriveTrain& t) {
   return c;
 }
 
-RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_from) {
+const ColumnStats& RecordedRun::at(const std::string& window, const std::string& name) const {
+  for (std::size_t w = 0; w < windows.size(); ++w) {
+    if (windows[w].name != window) continue;
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return window_stats[w][i];
+  }
+  throw std::out_of_range("no statistics for " + name + " in window " + window);
+}
+
+RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_from,
+                         const std::vector<StatsWindow>& windows) {
   std::filesystem::create_directories(o.out);
   RecordedRun rec;
+  rec.windows = windows;
   rec.csv_path = o.out + "/timeseries.csv";
   CsvRecorder csv(rec.csv_path, standardColumns(*run.train));
   std::vector<RunningStats> acc(csv.columns().size());
+  std::vector<std::vector<RunningStats>> wacc(windows.size(),
+                                              std::vector<RunningStats>(csv.columns().size()));
+  const int c_alpha = csv.find("alpha_d_rad_s2"), c_irms = csv.find("i_rms_A");
+  const int c_nref = csv.find("n_ref_rpm"), c_nm = csv.find("n_m_rpm");
   SimTK::MultibodySystem& sys = run.train->system();
   RunHooks hooks;
   hooks.output_period = 1.0 / o.output_rate;
@@ -119,8 +136,18 @@ RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_
   hooks.output = [&](const SimTK::State& s) {
     sys.realize(s, SimTK::Stage::Acceleration);
     csv.write(s);
-    if (s.getTime() >= stats_from)
-      for (std::size_t i = 0; i < acc.size(); ++i) acc[i].add(s.getTime(), csv.lastRow()[i]);
+    const double t = s.getTime();
+    const std::vector<double>& row = csv.lastRow();
+    if (t >= stats_from)
+      for (std::size_t i = 0; i < acc.size(); ++i) acc[i].add(t, row[i]);
+    for (std::size_t w = 0; w < windows.size(); ++w)
+      if (t >= windows[w].t0 && t <= windows[w].t1)
+        for (std::size_t i = 0; i < row.size(); ++i) wacc[w][i].add(t, row[i]);
+    rec.t.push_back(t);
+    rec.alpha_d.push_back(row[c_alpha]);
+    rec.i_rms.push_back(c_irms >= 0 ? row[c_irms] : std::nan(""));
+    rec.n_ref.push_back(row[c_nref]);
+    rec.n_m.push_back(row[c_nm]);
   };
   hooks.guard = [](const SimTK::State& s) -> std::string {
     for (int i = 0; i < s.getNY(); ++i)
@@ -135,6 +162,10 @@ RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_
   for (std::size_t i = 0; i < acc.size(); ++i) {
     rec.names.push_back(csv.columns()[i].name);
     rec.stats.push_back(acc[i].get());
+  }
+  for (const auto& w : wacc) {
+    rec.window_stats.emplace_back();
+    for (const auto& a : w) rec.window_stats.back().push_back(a.get());
   }
   return rec;
 }

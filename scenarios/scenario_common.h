@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -28,6 +29,7 @@ struct CommonOptions {
   std::string mesh_form = "generalized";  ///< --mesh-form generalized|spatial
   std::string drive = "model";            ///< --drive model|ideal
   bool progress = true;                   ///< --no-progress turns it off
+  bool figures = true;                    ///< --no-figures turns them off
 };
 
 /// Registers the common flags on `app`, with defaults for scenario `name`.
@@ -41,21 +43,38 @@ struct ScenarioRun {
   SimTK::State state;
 };
 
-/// Loads the model (printing its warnings), builds the train, and sets the start state.
-ScenarioRun prepareRun(const CommonOptions& o);
+/// Loads the model (printing its warnings), builds the train, calls `attach` (to add a
+/// scenario's event handlers before any state exists), and sets the start state.
+ScenarioRun prepareRun(const CommonOptions& o, const std::function<void(DriveTrain&)>& attach = {});
 
 /// The standard columns of timeseries.csv (names symbol_unit, documented in README.md).
 std::vector<Column> standardColumns(const DriveTrain& train);
 
-/// Runs to the duration, writing timeseries.csv in o.out and collecting statistics of
-/// every column over t >= stats_from (s).
+/// A named time window over which every column's statistics are collected.
+struct StatsWindow {
+  std::string name;
+  double t0 = 0, t1 = 0;  ///< s
+};
+
+/// What a run recorded besides the CSV: statistics of every column over t >= stats_from
+/// and over each window, and in-memory copies of a few signals for the analyses.
 struct RecordedRun {
   RunResult result;
   std::vector<std::string> names;
-  std::vector<ColumnStats> stats;
+  std::vector<ColumnStats> stats;                      ///< over t >= stats_from
+  std::vector<std::vector<ColumnStats>> window_stats;  ///< [window][column]
+  std::vector<StatsWindow> windows;
   std::string csv_path;
+  std::vector<double> t;        ///< every output row's time, s
+  std::vector<double> alpha_d;  ///< drum angular acceleration at every row, rad/s^2
+  std::vector<double> i_rms;    ///< filtered RMS current at every row, A (NaN: ideal drive)
+  std::vector<double> n_ref;    ///< motor speed reference at every row, r/min
+  std::vector<double> n_m;      ///< motor speed at every row, r/min
+  /// Statistics of column `name` over window `window` (throws if either is unknown).
+  const ColumnStats& at(const std::string& window, const std::string& name) const;
 };
-RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_from);
+RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_from,
+                         const std::vector<StatsWindow>& windows = {});
 
 /// summary.json skeleton: software version, model, scenario flags, how the run ended.
 nlohmann::json summaryBase(const std::string& scenario, const CommonOptions& o,

@@ -511,3 +511,19 @@ double DriveTrain::operatingLoad() const {
 }
 
 }  // namespace shearer
+
+namespace shearer {
+
+double DriveTrain::equivalentInertia() const {
+  SimTK::State s = system_.getDefaultState();
+  s.updU() = rollingSpeeds(s, 1.0);
+  system_.realize(s, SimTK::Stage::Velocity);
+  return 2.0 * matter_.calcKineticEnergy(s);
+}
+
+double DriveTrain::noLoadCurrent() const {
+  const double L_s = model_.motor.L_ls + model_.motor.L_m;
+  return L_s > 0 ? model_.drive.psi_ref / L_s / std::sqrt(2.0) : 0.0;
+}
+
+}  // namespace shearer

@@ -128,6 +128,12 @@ class DriveTrain {
 
   /// Drum load at the operating point in steady cutting, N m (Goktan, hard or soft seam).
   double operatingLoad() const;
+  /// Inertia of the whole train referred to the motor axis (2 x kinetic energy at a rolling
+  /// motor speed of 1 rad/s), kg m^2.
+  double equivalentInertia() const;
+  /// RMS magnetizing (no-load) current at the flux reference, psi_ref / (L_ls + L_m) / sqrt 2,
+  /// A (0 without the flux reference).
+  double noLoadCurrent() const;
 
  private:
   void build();

@@ -1,0 +1,30 @@
+// scheme1: the paper's scheme 1 on any model: settle, then raise the motor (drum) speed by
+// --rise % over --ramp-time at constant haul speed.
+#include <iostream>
+
+#include "scheme_common.h"
+
+int main(int argc, char** argv) {
+  using namespace shearer;
+  CLI::App app{"scheme1: raise the drum speed at constant haul speed (Liu, Qin & Liao 2017)"};
+  CommonOptions o;
+  SchemeFlags f;
+  addCommonFlags(app, o, "scheme1", 6.0);
+  addSchemeFlags(app, f);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    SchemeMetrics m;
+    runScheme(
+        o, f,
+        [&](const DriveTrain& t, double) {
+          return makeScheme1(t.model(), f.rise_pct / 100, f.t_change, f.ramp_s, o.duration);
+        },
+        &m);
+    printMetrics("scheme 1", m);
+    std::cout << "results in " << o.out << "/\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "scheme1: " << e.what() << "\n";
+    return 2;
+  }
+}

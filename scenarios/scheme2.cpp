@@ -1,0 +1,32 @@
+// scheme2: the paper's scheme 2 on any model: settle, lower the haul speed to --haul-low,
+// raise the motor (drum) speed by --rise %, restore the haul speed, each over --ramp-time.
+#include <iostream>
+
+#include "scheme_common.h"
+
+int main(int argc, char** argv) {
+  using namespace shearer;
+  CLI::App app{"scheme2: haul down, drum speed up, haul back (Liu, Qin & Liao 2017)"};
+  CommonOptions o;
+  SchemeFlags f;
+  addCommonFlags(app, o, "scheme2", 6.0);
+  addSchemeFlags(app, f);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    SchemeMetrics m;
+    runScheme(
+        o, f,
+        [&](const DriveTrain& t, double) {
+          return makeScheme2(t.model(), f.rise_pct / 100,
+                             f.haul_low > 0 ? f.haul_low / 60 / t.model().op.v_q : 2.0 / 3.0,
+                             f.t_change, f.ramp_s, o.duration);
+        },
+        &m);
+    printMetrics("scheme 2", m);
+    std::cout << "results in " << o.out << "/\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "scheme2: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,209 @@
+#include "scheme_common.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include "analysis/stft.h"
+
+namespace shearer {
+namespace {
+
+constexpr double kRpm = 2.0 * M_PI / 60.0;
+/// i_rms within this fraction of its final value counts as settled (its DTC ripple is about
+/// 0.1 %).
+constexpr double kSettleBand = 0.01;
+/// A rise of i_rms above its pre-change value larger than this fraction is a rise a
+/// current-watching loop would act on (the steady ripple is about 0.1 %).
+constexpr double kRiseBand = 0.005;
+
+}  // namespace
+
+void addSchemeFlags(CLI::App& app, SchemeFlags& f) {
+  app.add_option("--rise", f.rise_pct, "motor (drum) speed rise, % of the operating speed")
+      ->check(CLI::Range(0.0, 50.0))
+      ->capture_default_str();
+  app.add_option("--t-change", f.t_change, "start of the scheme, s")
+      ->check(CLI::Range(0.0, 600.0))
+      ->capture_default_str();
+  app.add_option("--ramp-time", f.ramp_s, "duration of each ramp, s")
+      ->check(CLI::Range(0.01, 60.0))
+      ->capture_default_str();
+  app.add_option("--haul-low", f.haul_low,
+                 "reduced haul speed of scheme 2, m/min (0: 2/3 of the operating haul speed)")
+      ->check(CLI::Range(0.0, 30.0))
+      ->capture_default_str();
+  app.add_option("--allowable-current", f.I_allow,
+                 "allowable filtered RMS current, A (0: the motor's rated current)")
+      ->check(CLI::Range(0.0, 1e5))
+      ->capture_default_str();
+  app.add_option("--stft-window", f.stft_window, "window of the 0-8000 Hz map, s")
+      ->check(CLI::Range(1e-3, 1.0))
+      ->capture_default_str();
+}
+
+int runFigureScript(const std::string& script, const std::string& args) {
+  const std::string py = "/usr/bin/python3";
+  if (std::system((py + " -c 'import matplotlib' 2>/dev/null").c_str()) != 0) {
+    std::cerr << "figures skipped: " << py
+              << " has no matplotlib (apt-get install python3-matplotlib)\n";
+    return 1;
+  }
+  const std::string cmd =
+      py + " " + std::string(SHEARER_SOURCE_DIR) + "/viz/" + script + " " + args;
+  return std::system(cmd.c_str());
+}
+
+nlohmann::json toJson(const SchemeMetrics& m) {
+  return {{"adjusting_time_s", m.t_adjust},
+          {"i_rms_before_A", m.i_before},
+          {"i_rms_after_A", m.i_after},
+          {"i_rms_peak_A", m.i_peak},
+          {"i_rms_peak_time_s", m.t_i_peak},
+          {"i_rms_peak_over_allowable", m.I_allow > 0 ? m.i_peak / m.I_allow : 0.0},
+          {"allowable_current_A", m.I_allow},
+          {"time_above_allowable_s", m.time_above_allow},
+          {"M_d_before_Nm", m.M_before},
+          {"M_d_after_Nm", m.M_after},
+          {"T_cd_before_Nm", m.Tcd_before},
+          {"T_cd_after_Nm", m.Tcd_after},
+          {"T_cd_rms_fluct_before_Nm", m.Tcd_rms_before},
+          {"T_cd_rms_fluct_after_Nm", m.Tcd_rms_after},
+          {"F_sp1_before_N", m.F_before},
+          {"F_sp1_after_N", m.F_after},
+          {"F_sp1_rms_fluct_before_N", m.F_rms_before},
+          {"F_sp1_rms_fluct_after_N", m.F_rms_after},
+          {"load_ratio", m.M_before > 0 ? m.M_after / m.M_before : 0.0},
+          {"load_ratio_goktan", m.load_ratio_predicted},
+          {"stable_under_current_feedback", m.stable},
+          {"verdict", m.verdict}};
+}
+
+void printMetrics(const std::string& title, const SchemeMetrics& m) {
+  std::printf("%s\n", title.c_str());
+  std::printf("  adjusting time            %8.3f s\n", m.t_adjust);
+  std::printf("  i_rms before / after      %8.1f / %.1f A\n", m.i_before, m.i_after);
+  std::printf("  i_rms peak (from change)  %8.1f A at %.3f s (%.1f %% of allowable %.0f A)\n",
+              m.i_peak, m.t_i_peak, m.I_allow > 0 ? 100 * m.i_peak / m.I_allow : 0.0, m.I_allow);
+  std::printf("  drum load M_d before/after %7.1f / %.1f kN m (ratio %.3f, Goktan %.3f)\n",
+              m.M_before / 1e3, m.M_after / 1e3, m.M_after / m.M_before, m.load_ratio_predicted);
+  std::printf("  mesh force F_sp1 mean     %8.1f / %.1f kN, RMS fluct %.2f / %.2f kN\n",
+              m.F_before / 1e3, m.F_after / 1e3, m.F_rms_before / 1e3, m.F_rms_after / 1e3);
+  std::printf("  verdict: %s\n", m.verdict.c_str());
+}
+
+nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
+                         const ScenarioFactory& factory, SchemeMetrics* metrics_out) {
+  Scenario sc;
+  const SupervisorLog* log = nullptr;
+  double I_allow = f.I_allow;
+  ScenarioRun run = prepareRun(o, [&](DriveTrain& t) {
+    if (I_allow <= 0) I_allow = t.model().motor.I_rated;
+    sc = factory(t, I_allow);
+    sc.duration = o.duration;
+    log = &attachScenario(t, sc);
+  });
+  writeResolvedModel(run, o);
+  const double t_after0 = std::max(sc.t_change_end + 0.5, o.duration - 1.0);
+  std::vector<StatsWindow> windows = {{"before", sc.t_settle, sc.t_change},
+                                      {"after", t_after0, o.duration}};
+  std::cout << sc.name << ": " << sc.description << " (model " << run.model.name << ", "
+            << o.duration << " s)\n";
+  RecordedRun rec = runAndRecord(run, o, sc.t_settle, windows);
+
+  SchemeMetrics m;
+  m.I_allow = I_allow;
+  const bool have_i = run.train->inductionMotor() != nullptr;
+  m.i_before = have_i ? rec.at("before", "i_rms_A").mean : 0;
+  m.i_after = have_i ? rec.at("after", "i_rms_A").mean : 0;
+  m.M_before = rec.at("before", "M_d_Nm").mean;
+  m.M_after = rec.at("after", "M_d_Nm").mean;
+  m.Tcd_before = rec.at("before", "T_cd_Nm").mean;
+  m.Tcd_after = rec.at("after", "T_cd_Nm").mean;
+  m.Tcd_rms_before = rec.at("before", "T_cd_Nm").rms_fluct;
+  m.Tcd_rms_after = rec.at("after", "T_cd_Nm").rms_fluct;
+  m.F_before = rec.at("before", "F_sp1_N").mean;
+  m.F_after = rec.at("after", "F_sp1_N").mean;
+  m.F_rms_before = rec.at("before", "F_sp1_N").rms_fluct;
+  m.F_rms_after = rec.at("after", "F_sp1_N").rms_fluct;
+  const double n0 = rec.at("before", "n_m_rpm").mean, n1 = rec.at("after", "n_m_rpm").mean;
+  const double v0 = rec.at("before", "v_q_m_min").mean, v1 = rec.at("after", "v_q_m_min").mean;
+  m.load_ratio_predicted = std::pow(n0 * v1 / (n1 * v0), 2);
+  // Peak, time above allowable and settling from the recorded current (or motor speed).
+  const std::vector<double>& sig = have_i ? rec.i_rms : rec.n_m;
+  const double final_v = have_i ? m.i_after : n1;
+  double t_last_out = sc.t_change;
+  for (std::size_t k = 0; k < rec.t.size(); ++k) {
+    const double t = rec.t[k];
+    if (t < sc.t_change) continue;
+    if (have_i && sig[k] > m.i_peak) {
+      m.i_peak = sig[k];
+      m.t_i_peak = t;
+    }
+    if (have_i && sig[k] > I_allow && k > 0) m.time_above_allow += t - rec.t[k - 1];
+    if (std::abs(sig[k] - final_v) > kSettleBand * std::abs(final_v)) t_last_out = t;
+  }
+  m.t_adjust = std::max(t_last_out, sc.t_change_end) - sc.t_change;
+  if (log && log->t_trigger >= 0)
+    m.t_adjust = std::max(t_last_out, sc.t_change_end) - log->t_trigger;
+  const double rise = m.i_peak - m.i_before;
+  m.stable = have_i && rise <= kRiseBand * m.i_before;
+  char buf[400];
+  if (!have_i)
+    std::snprintf(buf, sizeof buf, "no stator current with the ideal drive: no verdict");
+  else if (m.stable)
+    std::snprintf(buf, sizeof buf,
+                  "stable under current feedback: i_rms never rose above its %.1f A start "
+                  "(peak %.1f A); it ends at %.1f A (%s the allowable %.0f A)",
+                  m.i_before, m.i_peak, m.i_after, m.i_after <= I_allow ? "below" : "above",
+                  I_allow);
+  else
+    std::snprintf(buf, sizeof buf,
+                  "unstable under current feedback: i_rms rose %.1f A above its %.1f A start "
+                  "at %.2f s; a loop that reads the current as load would raise the speed "
+                  "again",
+                  rise, m.i_before, m.t_i_peak);
+  m.verdict = buf;
+
+  nlohmann::json j = summaryBase(sc.name, o, run, rec);
+  j["scenario"]["definition"] = toJson(sc);
+  j["phases"] = nlohmann::json::array();
+  for (const Phase& p : sc.phases)
+    j["phases"].push_back({{"name", p.name}, {"t0_s", p.t0}, {"t1_s", std::min(p.t1, o.duration)}});
+  j["allowable_current_A"] = I_allow;
+  j["metrics"] = toJson(m);
+  if (log) {
+    j["supervisor"] = {
+        {"t_trigger_s", log->t_trigger},          {"t_limit_s", log->t_limit},
+        {"n_ref_max_rpm", log->w_ref_max / kRpm}, {"n_target_rpm", log->w_target / kRpm},
+        {"T_load_estimate_Nm", log->T_load_est},  {"T_allow_Nm", log->T_allow},
+        {"scheme2_cycles", log->cycles}};
+  }
+
+  // Time-frequency maps of the drum angular acceleration (the paper's Figs. 21-22).
+  if (rec.t.size() > 16) {
+    const double fs = 1.0 / (rec.t[2] - rec.t[1]);
+    StftOptions s8;
+    s8.window_s = f.stft_window;
+    s8.f_max = std::min(8000.0, 0.5 * fs);
+    s8.remove_mean = true;
+    Stft map8 = computeStft(rec.alpha_d, fs, rec.t.front(), s8);
+    map8.signal = "alpha_d_rad_s2";
+    writeStftBinary(map8, o.out + "/stft_alpha_d_8k");
+    StftOptions s6 = s8;
+    s6.window_s = 0.2;
+    s6.f_max = std::min(600.0, 0.5 * fs);
+    Stft map6 = computeStft(rec.alpha_d, fs, rec.t.front(), s6);
+    map6.signal = "alpha_d_rad_s2";
+    writeStftBinary(map6, o.out + "/stft_alpha_d_600");
+    for (const Ridge& r : strongestRidges(map8, 8, 100.0))
+      j["stft_ridges"].push_back({{"t_s", r.t}, {"f_Hz", r.f}, {"amplitude_rad_s2", r.amp}});
+  }
+  writeSummary(j, o);
+  if (o.figures) runFigureScript("figures.py", o.out);
+  if (metrics_out) *metrics_out = m;
+  return j;
+}
+
+}  // namespace shearer

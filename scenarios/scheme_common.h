@@ -1,0 +1,65 @@
+// Running a speed-change scheme (scheme1, scheme2, coordinated, closed_loop) and reporting
+// it: the metrics of the paper's comparison, the verdict, time-frequency maps and figures.
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "scenario/scenario.h"
+#include "scenario_common.h"
+
+namespace shearer {
+
+/// Flags shared by the scheme executables.
+struct SchemeFlags {
+  double rise_pct = 10;   ///< --rise: motor speed rise, % of the operating speed
+  double t_change = 1.0;  ///< --t-change: start of the scheme, s
+  double ramp_s = 1.0;    ///< --ramp-time: duration of each ramp, s
+  double haul_low = 0;    ///< --haul-low: scheme 2 haul speed, m/min (0: 2/3 of the operating one)
+  double I_allow = 0;     ///< --allowable-current: A (0: the motor's rated current)
+  double stft_window = 0.02;  ///< --stft-window: s, 0-8000 Hz map
+};
+
+/// Registers the scheme flags.
+void addSchemeFlags(CLI::App& app, SchemeFlags& f);
+
+/// The figures of the paper's comparison, from one scheme run.
+struct SchemeMetrics {
+  double t_adjust = 0;               ///< adjusting time from the scheme's start, s
+  double i_before = 0;               ///< steady filtered RMS current before the change, A
+  double i_after = 0;                ///< steady filtered RMS current after the change, A
+  double i_peak = 0;                 ///< highest filtered RMS current from the change on, A
+  double t_i_peak = 0;               ///< its time, s
+  double I_allow = 0;                ///< allowable current, A
+  double time_above_allow = 0;       ///< time with i_rms above I_allow after the scheme's start, s
+  double M_before = 0, M_after = 0;  ///< cutting torque M_d, N m
+  double Tcd_before = 0, Tcd_after = 0;          ///< drum shaft torque mean, N m
+  double Tcd_rms_before = 0, Tcd_rms_after = 0;  ///< its fluctuation (RMS about the mean), N m
+  double F_before = 0, F_after = 0;              ///< sun-planet 1 mesh force mean, N
+  double F_rms_before = 0, F_rms_after = 0;      ///< its fluctuation, N
+  double load_ratio_predicted = 0;               ///< Goktan: (w0 v1 / (w1 v0))^2
+  bool stable = false;                           ///< the current never rose above its start value
+  std::string verdict;                           ///< one sentence
+};
+
+/// Builds the scenario from the loaded model.
+using ScenarioFactory = std::function<Scenario(const DriveTrain&, double I_allow)>;
+
+/// Runs one scheme: prepares the model, attaches the scenario, runs with progress, writes
+/// timeseries.csv, the STFT maps, summary.json and (unless --no-figures) the figures.
+/// Returns the summary (also written) and fills *metrics.
+nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
+                         const ScenarioFactory& factory, SchemeMetrics* metrics = nullptr);
+
+/// Prints a metrics block for one scheme.
+void printMetrics(const std::string& title, const SchemeMetrics& m);
+
+/// The metrics as JSON with units in the keys.
+nlohmann::json toJson(const SchemeMetrics& m);
+
+/// Runs /usr/bin/python3 viz/<script> with `args`; returns its exit code (prints a note
+/// when matplotlib is missing).
+int runFigureScript(const std::string& script, const std::string& args);
+
+}  // namespace shearer
