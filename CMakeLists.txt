@@ -7,7 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SHEARER_BUILD_TESTS "Build the Catch2 test suite" ON)
-option(SHEARER_BUILD_VIZ "Build the OSMesa renderer and video export" OFF)
+option(SHEARER_BUILD_VIZ "Build the OSMesa renderer and video export" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Optimized CACHE STRING "Build type" FORCE)
@@ -90,4 +90,9 @@ install(FILES ${PROJECT_BINARY_DIR}/ShearerForcesConfig.cmake
 if(SHEARER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# ---- viz/: headless rendering (OSMesa) and video export; nothing else depends on it --------
+if(SHEARER_BUILD_VIZ)
+  add_subdirectory(viz)
 endif()

@@ -118,7 +118,6 @@ int main(int argc, char** argv) {
   CommonOptions o;
   addCommonFlags(app, o, "modal", 0.1);
   std::string stiffness = "analytic", orders = "auto", speed_range = "0.5:1.5";
-  bool figures = true;
   app.add_option("--stiffness", stiffness,
                  "K from the force elements (analytic) or by finite differences (fd)")
       ->check(CLI::IsMember({"analytic", "fd"}))
@@ -131,7 +130,6 @@ int main(int argc, char** argv) {
                  "drum speed range of the Campbell diagram, LOW:HIGH as fractions of the "
                  "operating drum speed")
       ->capture_default_str();
-  app.add_flag("!--no-figures", figures, "do not draw campbell.png");
   CLI11_PARSE(app, argc, argv);
   try {
     const auto t0 = std::chrono::steady_clock::now();
@@ -263,11 +261,11 @@ int main(int argc, char** argv) {
                      {"orders", {k1, k2}},
                      {"bands", jb},
                      {"crossings", jc},
-                     {"figure", figures ? "campbell.png" : ""}};
+                     {"figure", o.figures ? "campbell.png" : ""}};
     std::ofstream(o.out + "/modes.json") << j.dump(1) << "\n";
     std::ofstream(o.out + "/table.txt") << table;
 
-    if (figures) {
+    if (o.figures) {
       const std::string cmd = "/usr/bin/python3 \"" + std::string(SHEARER_SOURCE_DIR) +
                               "/viz/campbell.py\" \"" + o.out + "/modes.json\" \"" + o.out +
                               "/campbell.png\"";
@@ -277,7 +275,7 @@ int main(int argc, char** argv) {
       }
     }
     std::cout << "results in " << o.out << "/ (modes.json, table.txt"
-              << (figures ? ", campbell.png" : "") << ")\n";
+              << (o.figures ? ", campbell.png" : "") << ")\n";
     return 0;
   } catch (const CLI::Error& e) {
     return app.exit(e);

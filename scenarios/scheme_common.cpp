@@ -190,18 +190,18 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
     s8.remove_mean = true;
     Stft map8 = computeStft(rec.alpha_d, fs, rec.t.front(), s8);
     map8.signal = "alpha_d_rad_s2";
-    writeStftBinary(map8, o.out + "/stft_alpha_d_8k");
+    writeStftBinary(map8, o.out + "/stft_alpha_d_8k.stft");
     StftOptions s6 = s8;
     s6.window_s = 0.2;
     s6.f_max = std::min(600.0, 0.5 * fs);
     Stft map6 = computeStft(rec.alpha_d, fs, rec.t.front(), s6);
     map6.signal = "alpha_d_rad_s2";
-    writeStftBinary(map6, o.out + "/stft_alpha_d_600");
+    writeStftBinary(map6, o.out + "/stft_alpha_d_600.stft");
     for (const Ridge& r : strongestRidges(map8, 8, 100.0))
       j["stft_ridges"].push_back({{"t_s", r.t}, {"f_Hz", r.f}, {"amplitude_rad_s2", r.amp}});
   }
   writeSummary(j, o);
-  if (o.figures) runFigureScript("figures.py", o.out);
+  if (o.figures) runFigureScript("figures.py", o.out + " --stft-scale db");
   if (metrics_out) *metrics_out = m;
   return j;
 }

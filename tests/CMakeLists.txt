@@ -4,7 +4,7 @@ include(Catch)
 file(GLOB_RECURSE SHEARER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER SHEARER_TEST_SOURCES EXCLUDE REGEX "/consumer/|/fuzz/")
 add_executable(shearer_tests ${SHEARER_TEST_SOURCES})
-target_link_libraries(shearer_tests PRIVATE shearer Catch2::Catch2)
+target_link_libraries(shearer_tests PRIVATE shearer shearer_scenario_common Catch2::Catch2)
 target_include_directories(shearer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(shearer_tests PRIVATE ${SHEARER_WARNINGS})
 target_compile_definitions(shearer_tests PRIVATE

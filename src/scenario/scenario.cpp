@@ -10,6 +10,11 @@ namespace shearer {
 namespace {
 
 constexpr double kRpm = 2.0 * M_PI / 60.0;
+/// Coordinated scheme: the haul dip aims the steady load at this fraction of the room left
+/// for acceleration, so the delayed load reaches the room in about half a pick interval.
+constexpr double kDipDepth = 0.8;
+/// Coordinated scheme: haul-speed changes take this long, s (the haul drive's own ramp).
+constexpr double kHaulRampS = 0.1;
 
 /// A handler that runs `action` once at time t.
 class OneShot : public SimTK::ScheduledEventHandler {
@@ -166,30 +171,43 @@ class SupervisorHandler : public SimTK::PeriodicEventHandler {
     const double T_load = mem_.T_f - p_.J_total * mem_.alpha_f;
     if (!mem_.triggered) return;
     SupervisorLog& log = mem_.log;
+    const double T_acc = p_.J_total * p_.raise_rate;
     if (mem_.stage == 0) {
       // Activation: the torque the allowable current carries, and the speed at which the
       // load at full haul falls to it (M ~ (v / w)^2).
       mem_.w0 = mem_.w_cmd;
       mem_.v0 = train_.getHaulSpeed(s);
-      const double I_nl = train_.noLoadCurrent();
-      log.T_allow = torqueAtCurrent(p_.I_allow, i, T_load, I_nl);
+      log.T_allow = torqueAtCurrent(p_.I_allow, i, T_load, train_.noLoadCurrent());
       log.T_load_est = T_load;
       log.w_target = std::min(p_.w_max, mem_.w0 * std::sqrt(T_load / (p_.margin * log.T_allow)));
-      mem_.t_ramp0 = t;
+      // 1. Dip the haul speed so the load makes room for the acceleration torque; the chip
+      //    depth follows the haul over one pick interval, so the dip leads the speed ramp.
+      //    Aim the dip below the room needed so the room opens well within that interval.
+      const double room = std::max(0.0, p_.margin * log.T_allow - T_acc);
+      const double v_dip = mem_.v0 * std::sqrt(kDipDepth * room / T_load);
+      train_.setHaulRamp(s, t, t + kHaulRampS, std::clamp(v_dip, 0.2 * mem_.v0, mem_.v0));
       mem_.stage = 1;
+      mem_.stage_end = t;
     }
     const double T_cap = p_.margin * log.T_allow;
-    const double ramp_T = (log.w_target - mem_.w0) / p_.raise_rate;
-    if (mem_.stage == 1) {
+    if (mem_.stage == 1 && T_load <= T_cap - T_acc) {
+      // 2. Room made: ramp the speed; the haul follows the speed so the steady load at the
+      //    present speed stays at the room left by the acceleration torque.
+      mem_.t_ramp0 = t;
+      mem_.stage = 2;
+    }
+    if (mem_.stage == 2) {
       const double w_ref = std::min(log.w_target, mem_.w0 + p_.raise_rate * (t - mem_.t_ramp0));
       setSpeed(s, w_ref);
-      if (t >= mem_.t_ramp0 + ramp_T) mem_.stage = 2;
+      const double v =
+          mem_.v0 * (w_ref / mem_.w0) * std::sqrt(std::max(0.0, T_cap - T_acc) / log.T_load_est);
+      train_.setHaulRamp(s, t, t + p_.period, std::clamp(v, 0.2 * mem_.v0, mem_.v0));
+      if (w_ref >= log.w_target) {
+        // 3. At the target speed the full haul speed gives at most the allowable load.
+        train_.setHaulRamp(s, t, t + kHaulRampS, mem_.v0);
+        mem_.stage = 3;
+      }
     }
-    const double accel = mem_.stage == 1 ? p_.raise_rate : 0.0;
-    const double ratio = std::max(0.0, T_cap - p_.J_total * accel) / log.T_load_est;
-    const double v =
-        std::clamp(mem_.v0 * (mem_.w_cmd / mem_.w0) * std::sqrt(ratio), 0.3 * mem_.v0, mem_.v0);
-    train_.setHaulRamp(s, t, t + p_.period, v);
   }
 
   const DriveTrain& train_;
@@ -248,6 +266,58 @@ Scenario makeScheme2(const Model& m, double rise, double haul_low_rel, double t0
               {"speed up", t0 + ramp_s, t0 + 2 * ramp_s},
               {"haul up", t0 + 2 * ramp_s, t0 + 3 * ramp_s},
               {"steady after", t0 + 3 * ramp_s, duration}};
+  return s;
+}
+
+Scenario makeClosedLoop(const Model& m, Supervisor kind, double I_allow, double raise_rate,
+                        double J_total, double t_harden, double rise, double duration) {
+  Scenario s;
+  s.name = "closed_loop";
+  static const char* names[] = {"none", "naive feedback with scheme 1",
+                                "naive feedback with scheme 2", "coordinated"};
+  s.description = std::string("Seam hardens at ") + std::to_string(t_harden) +
+                  " s; current feedback (Fig. 8 of the paper): " + names[static_cast<int>(kind)];
+  s.duration = duration;
+  s.t_change = t_harden;
+  s.t_change_end = t_harden;
+  s.seam.push_back({0.0, m.coal.sigma_t_soft});
+  s.seam.push_back({t_harden, m.coal.sigma_t_hard});
+  s.phases = {{"settle", 0, s.t_settle},
+              {"soft seam", s.t_settle, t_harden},
+              {"hard seam, controller acting", t_harden, duration}};
+  SupervisorParams& p = s.supervisor;
+  p.kind = kind;
+  p.t_arm = t_harden;
+  p.I_allow = I_allow;
+  p.w_max = m.op.w_m * (1.0 + rise);
+  p.raise_rate = raise_rate;
+  p.step_rel = rise / 2;
+  p.v_low = m.op.v_q * 2.0 / 3.0;
+  p.J_total = J_total;
+  return s;
+}
+
+Scenario makeCoordinated(const Model& m, double I_allow, double raise_rate, double J_total,
+                         double t0, double rise, double duration) {
+  Scenario s;
+  s.name = "coordinated";
+  s.description =
+      "Coordinated: drum speed up with the haul speed dipped just enough, from a load "
+      "estimate without the acceleration torque";
+  s.duration = duration;
+  s.t_change = t0;
+  s.t_change_end = t0 + rise * m.op.w_m / raise_rate;
+  s.phases = {{"settle", 0, s.t_settle},
+              {"steady before", s.t_settle, t0},
+              {"coordinated change", t0, s.t_change_end},
+              {"steady after", s.t_change_end, duration}};
+  SupervisorParams& p = s.supervisor;
+  p.kind = Supervisor::Coordinated;
+  p.t_arm = t0;
+  p.I_allow = I_allow;
+  p.w_max = m.op.w_m * (1.0 + rise);
+  p.raise_rate = raise_rate;
+  p.J_total = J_total;
   return s;
 }
 

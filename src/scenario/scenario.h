@@ -74,6 +74,21 @@ Scenario makeScheme1(const Model& m, double rise = 0.10, double t0 = 1.0, double
 Scenario makeScheme2(const Model& m, double rise = 0.10, double haul_low_rel = 2.0 / 3.0,
                      double t0 = 1.0, double ramp_s = 1.0, double duration = 6.0);
 
+/// The paper's Fig. 8 logic as a controller: the model cuts the soft seam until t_harden,
+/// then the hard one; from then on the supervisor `kind` (NaiveScheme1 or NaiveScheme2,
+/// or Coordinated) watches i_rms against I_allow (A). raise_rate in rad/s^2; the speed
+/// limit is (1 + rise) times the operating speed.
+Scenario makeClosedLoop(const Model& m, Supervisor kind, double I_allow, double raise_rate,
+                        double J_total, double t_harden = 1.0, double rise = 0.10,
+                        double duration = 6.0);
+/// Coordinated drum and haul speed change from the operating point at t0 (beyond the
+/// paper): the supervisor's load estimate removes J_total dw/dt (kg m^2) from the motor
+/// torque, sets the target speed, and dips the haul speed just enough during the
+/// acceleration. raise_rate: rad/s^2; the speed limit is (1 + rise) times the operating
+/// speed.
+Scenario makeCoordinated(const Model& m, double I_allow, double raise_rate, double J_total,
+                         double t0 = 1.0, double rise = 0.10, double duration = 6.0);
+
 /// The scenario as JSON (SI units, keys with units), for summary.json.
 nlohmann::json toJson(const Scenario& s);
 

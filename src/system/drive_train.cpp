@@ -515,7 +515,7 @@ double DriveTrain::operatingLoad() const {
 namespace shearer {
 
 double DriveTrain::equivalentInertia() const {
-  SimTK::State s = system_.getDefaultState();
+  SimTK::State s = system_.realizeTopology();
   s.updU() = rollingSpeeds(s, 1.0);
   system_.realize(s, SimTK::Stage::Velocity);
   return 2.0 * matter_.calcKineticEnergy(s);

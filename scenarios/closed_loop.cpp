@@ -1,0 +1,99 @@
+// closed_loop: the paper's Fig. 8 as a controller. The seam hardens at --t-harden; the
+// supervisor watches the filtered RMS current against the allowable value and applies the
+// chosen scheme. With scheme 1 and naive feedback it raises the speed reference while
+// i_rms is above the allowable value.
+//
+// Why scheme 1 runs away (default model, rates in r/min/s): the hard-seam load alone needs
+// about 1400-1410 r/min for i_rms to fall to 176 A (M_d ~ n^-2). While the speed rises at
+// rate R the motor also supplies J_total dw/dt = 8.6 kg m^2 * R * 2 pi / 60, about 180 N m
+// at R = 200, which the current shows as load; and the chip depth follows the speed only
+// after one pick interval (0.67 s at 30 r/min), so the load falls late. The loop keeps
+// raising for that interval: the overshoot is about R * 0.67 s + J R / (dT/dn), which at
+// R = 200 r/min/s carries the speed past 1485 r/min, the limit. At R = 50 it settles near
+// the required speed.
+#include <cmath>
+#include <iostream>
+
+#include "scheme_common.h"
+
+int main(int argc, char** argv) {
+  using namespace shearer;
+  CLI::App app{"closed_loop: the seam hardens and a current-feedback controller reacts"};
+  CommonOptions o;
+  SchemeFlags f;
+  addCommonFlags(app, o, "closed_loop", 6.0);
+  addSchemeFlags(app, f);
+  std::string scheme = "1";
+  double rate_rpm_s = 200;
+  double t_harden = 1.0;
+  app.add_option("--scheme", scheme, "1: naive scheme 1, 2: scheme 2, c: coordinated")
+      ->check(CLI::IsMember({"1", "2", "c"}))
+      ->capture_default_str();
+  app.add_option("--rate", rate_rpm_s,
+                 "scheme 1: speed-reference rate while i_rms is high, r/min/s")
+      ->check(CLI::Range(1.0, 5000.0))
+      ->capture_default_str();
+  app.add_option("--t-harden", t_harden, "time the seam hardens, s")
+      ->check(CLI::Range(0.0, 600.0))
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    SchemeMetrics m;
+    double w_op = 0, w_required = 0;
+    nlohmann::json j = runScheme(
+        o, f,
+        [&](const DriveTrain& t, double I_allow) {
+          const Model& md = t.model();
+          const Supervisor kind = scheme == "1"   ? Supervisor::NaiveScheme1
+                                  : scheme == "2" ? Supervisor::NaiveScheme2
+                                                  : Supervisor::Coordinated;
+          w_op = md.op.w_m;
+          // Speed at which the hard-seam load alone draws the allowable current: the load at
+          // the operating point, referred to the motor, scaled as M ~ w^-2 to the torque the
+          // allowable current carries.
+          const double T_hard =
+              t.operatingLoad() *
+              (md.coal.sigma_t_hard / (md.op.hard ? md.coal.sigma_t_hard : md.coal.sigma_t_soft)) /
+              totalRatio(md);
+          const double T_allow =
+              md.motor.I_rated > 0
+                  ? torqueAtCurrent(
+                        I_allow, md.motor.I_rated,
+                        md.motor.P_rated / (md.drive.w_base > 0 ? md.drive.w_base : w_op),
+                        t.noLoadCurrent())
+                  : T_hard;
+          w_required = w_op * std::sqrt(T_hard / T_allow);
+          Scenario sc =
+              makeClosedLoop(md, kind, I_allow, rate_rpm_s * 2 * M_PI / 60, t.equivalentInertia(),
+                             t_harden, f.rise_pct / 100, o.duration);
+          return sc;
+        },
+        &m);
+    const double rpm = 60 / (2 * M_PI);
+    const double n_final = j["statistics"]["n_m_rpm"]["max"].get<double>();
+    const double n_limit = j["scenario"]["definition"]["supervisor"]["n_max_rpm"].get<double>();
+    const bool runaway =
+        j["supervisor"]["t_limit_s"].get<double>() >= 0 && w_required * rpm < n_limit - 1;
+    j["closed_loop"] = {{"scheme", scheme},
+                        {"rate_rpm_s", rate_rpm_s},
+                        {"n_required_rpm", w_required * rpm},
+                        {"n_max_reached_rpm", n_final},
+                        {"n_limit_rpm", n_limit},
+                        {"overshoot_rpm", n_final - w_required * rpm},
+                        {"runaway", runaway},
+                        {"i_rms_final_A", m.i_after},
+                        {"i_rms_final_below_allowable", m.i_after <= m.I_allow}};
+    writeSummary(j, o);
+    printMetrics("closed loop, scheme " + scheme, m);
+    std::printf(
+        "  speed the load requires   %8.1f r/min; highest reached %.1f r/min (limit %.0f)\n",
+        w_required * rpm, n_final, n_limit);
+    std::printf("  %s\n", runaway ? "RUNAWAY: the loop drove the speed to its limit"
+                                  : "no runaway: the loop stopped short of the limit");
+    std::cout << "results in " << o.out << "/\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "closed_loop: " << e.what() << "\n";
+    return 2;
+  }
+}

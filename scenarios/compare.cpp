@@ -1,0 +1,163 @@
+// compare: the README's main job. Runs scheme 1, scheme 2 and (unless --schemes says
+// otherwise) the coordinated scheme on one model, prints and writes the side-by-side table:
+// adjusting time, steady i_rms before and after, peak i_rms against the allowable current,
+// drum load and mesh force before and after, and the stability verdict.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "scheme_common.h"
+
+namespace {
+
+struct SchemeColumn {
+  std::string title;
+  shearer::SchemeMetrics m;
+  std::string dir;
+};
+
+std::string table(const std::vector<SchemeColumn>& cols) {
+  std::ostringstream os;
+  auto row = [&](const std::string& name,
+                 const std::function<std::string(const shearer::SchemeMetrics&)>& f) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "| %-46s", name.c_str());
+    os << buf;
+    for (const auto& c : cols) {
+      std::snprintf(buf, sizeof buf, "| %-22s", f(c.m).c_str());
+      os << buf;
+    }
+    os << "|\n";
+  };
+  auto num = [](double v, const char* fmt) {
+    char b[48];
+    std::snprintf(b, sizeof b, fmt, v);
+    return std::string(b);
+  };
+  {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "| %-46s", "quantity");
+    os << buf;
+    for (const auto& c : cols) {
+      std::snprintf(buf, sizeof buf, "| %-22s", c.title.c_str());
+      os << buf;
+    }
+    os << "|\n|" << std::string(47, '-');
+    for (std::size_t i = 0; i < cols.size(); ++i) os << "|" << std::string(23, '-');
+    os << "|\n";
+  }
+  row("adjusting time (s)", [&](const auto& m) { return num(m.t_adjust, "%.2f"); });
+  row("i_rms before (A)", [&](const auto& m) { return num(m.i_before, "%.1f"); });
+  row("i_rms after (A)", [&](const auto& m) { return num(m.i_after, "%.1f"); });
+  row("i_rms peak during the change (A)", [&](const auto& m) { return num(m.i_peak, "%.1f"); });
+  row("i_rms peak / allowable (%)",
+      [&](const auto& m) { return num(100 * m.i_peak / m.I_allow, "%.1f"); });
+  row("i_rms peak - i_rms before (A)",
+      [&](const auto& m) { return num(m.i_peak - m.i_before, "%+.1f"); });
+  row("time above allowable after start (s)",
+      [&](const auto& m) { return num(m.time_above_allow, "%.2f"); });
+  row("drum load M_d before (kN m)", [&](const auto& m) { return num(m.M_before / 1e3, "%.1f"); });
+  row("drum load M_d after (kN m)", [&](const auto& m) { return num(m.M_after / 1e3, "%.1f"); });
+  row("drum load ratio (Goktan prediction)", [&](const auto& m) {
+    return num(m.M_after / m.M_before, "%.3f") + " (" + num(m.load_ratio_predicted, "%.3f") + ")";
+  });
+  row("drum shaft T_cd RMS fluct before/after (kN m)", [&](const auto& m) {
+    return num(m.Tcd_rms_before / 1e3, "%.3f") + " / " + num(m.Tcd_rms_after / 1e3, "%.3f");
+  });
+  row("mesh force F_sp1 mean before/after (kN)", [&](const auto& m) {
+    return num(m.F_before / 1e3, "%.1f") + " / " + num(m.F_after / 1e3, "%.1f");
+  });
+  row("mesh force F_sp1 RMS fluct before/after (kN)", [&](const auto& m) {
+    return num(m.F_rms_before / 1e3, "%.2f") + " / " + num(m.F_rms_after / 1e3, "%.2f");
+  });
+  row("stable under current feedback",
+      [&](const auto& m) { return std::string(m.stable ? "yes" : "NO"); });
+  return os.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace shearer;
+  CLI::App app{"compare: the paper's two schemes (and the coordinated one) side by side"};
+  CommonOptions o;
+  SchemeFlags f;
+  addCommonFlags(app, o, "compare", 6.0);
+  addSchemeFlags(app, f);
+  std::string schemes = "1,2,c";
+  app.add_option("--schemes", schemes, "which schemes: a comma list of 1, 2, c")
+      ->check([](const std::string& v) {
+        std::stringstream ss(v);
+        std::string item;
+        while (std::getline(ss, item, ','))
+          if (item != "1" && item != "2" && item != "c")
+            return "unknown scheme '" + item + "' (1, 2, c)";
+        return std::string();
+      })
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    std::vector<SchemeColumn> cols;
+    std::stringstream ss(schemes);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      CommonOptions oi = o;
+      SchemeColumn c;
+      if (item == "1") {
+        c.title = "scheme 1";
+        oi.out = o.out + "/scheme1";
+        runScheme(
+            oi, f,
+            [&](const DriveTrain& t, double) {
+              return makeScheme1(t.model(), f.rise_pct / 100, f.t_change, f.ramp_s, o.duration);
+            },
+            &c.m);
+      } else if (item == "2") {
+        c.title = "scheme 2";
+        oi.out = o.out + "/scheme2";
+        runScheme(
+            oi, f,
+            [&](const DriveTrain& t, double) {
+              const double low = f.haul_low > 0 ? f.haul_low / 60 / t.model().op.v_q : 2.0 / 3.0;
+              return makeScheme2(t.model(), f.rise_pct / 100, low, f.t_change, f.ramp_s,
+                                 o.duration);
+            },
+            &c.m);
+      } else {
+        c.title = "coordinated";
+        oi.out = o.out + "/coordinated";
+        runScheme(
+            oi, f,
+            [&](const DriveTrain& t, double I_allow) {
+              const double rate = f.rise_pct / 100 * t.model().op.w_m / f.ramp_s;
+              return makeCoordinated(t.model(), I_allow, rate, t.equivalentInertia(), f.t_change,
+                                     f.rise_pct / 100, o.duration);
+            },
+            &c.m);
+      }
+      c.dir = oi.out;
+      cols.push_back(c);
+    }
+    const std::string tab = table(cols);
+    std::cout << "\n" << tab << "\n";
+    for (const auto& c : cols) std::cout << c.title << ": " << c.m.verdict << "\n";
+    std::ofstream(o.out + "/compare.md") << "# Scheme comparison\n\n" << tab;
+    nlohmann::json j;
+    j["software"] = {{"name", "shearer-sim"}, {"version", SHEARER_VERSION}};
+    j["model"] = o.model_path;
+    for (const auto& c : cols)
+      j["schemes"][c.title] = {{"results", c.dir}, {"metrics", toJson(c.m)}};
+    std::ofstream(o.out + "/compare.json") << j.dump(2) << "\n";
+    if (o.figures && cols.size() >= 2) {
+      runFigureScript("compare_figures.py", cols[0].dir + " " + cols[1].dir + " " + o.out);
+    }
+    std::cout << "\ntable: " << o.out << "/compare.md, " << o.out << "/compare.json\n";
+    for (const auto& c : cols) std::cout << c.title << " figures: " << c.dir << "/fig_*.png\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "compare: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,42 @@
+// coordinated: beyond the paper. Drum speed and haul speed adjusted together: the
+// supervisor's load estimate removes the acceleration torque J_total dw/dt from the motor
+// torque, picks the speed at which the load falls to the allowable value, and dips the haul
+// speed during the acceleration just enough that load plus acceleration torque stay under
+// the allowable torque.
+#include <cmath>
+#include <iostream>
+
+#include "scheme_common.h"
+
+int main(int argc, char** argv) {
+  using namespace shearer;
+  CLI::App app{"coordinated: drum and haul speed adjusted together (beyond the paper)"};
+  CommonOptions o;
+  SchemeFlags f;
+  addCommonFlags(app, o, "coordinated", 6.0);
+  addSchemeFlags(app, f);
+  double rate_rpm_s = 0;
+  app.add_option("--rate", rate_rpm_s, "speed-reference rate, r/min/s (0: scheme 1's)")
+      ->check(CLI::Range(0.0, 5000.0))
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    SchemeMetrics m;
+    runScheme(
+        o, f,
+        [&](const DriveTrain& t, double I_allow) {
+          const double w0 = t.model().op.w_m;
+          const double rate =
+              rate_rpm_s > 0 ? rate_rpm_s * 2 * M_PI / 60 : f.rise_pct / 100 * w0 / f.ramp_s;
+          return makeCoordinated(t.model(), I_allow, rate, t.equivalentInertia(), f.t_change,
+                                 f.rise_pct / 100, o.duration);
+        },
+        &m);
+    printMetrics("coordinated", m);
+    std::cout << "results in " << o.out << "/\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "coordinated: " << e.what() << "\n";
+    return 2;
+  }
+}

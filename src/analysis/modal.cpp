@@ -1,0 +1,541 @@
+#include "analysis/modal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "model/gear_geometry.h"
+
+namespace shearer {
+namespace {
+
+/// Interval boundaries closer than this (cycles) are one boundary.
+constexpr double kBoundaryMerge = 1e-12;
+
+/// One linear spring of the torsional model: stored energy 0.5 k (g . q)^2.
+struct Spring {
+  double k = 0;       ///< N/m or N m/rad
+  Eigen::VectorXd g;  ///< deflection gradient over the mobilities, m/rad or rad/rad
+};
+
+enum class Contact { Single, Double, Mean };
+
+int qIndex(const SimTK::MobilizedBody& b, const SimTK::State& s) {
+  return static_cast<int>(b.getFirstQIndex(s));
+}
+
+const SimTK::MobilizedBody& bodyOf(const DriveTrain& t, const std::string& link) {
+  const Model& m = t.model();
+  if (link == m.motor.body.link) return t.motor();
+  if (link == m.planetary.sun.link) return t.sun();
+  if (link == m.planetary.carrier.link) return t.carrier();
+  if (link == m.planetary.ring.link) return t.ring();
+  if (link == m.drum.body.link) return t.drum();
+  for (std::size_t i = 0; i < m.shafts.size(); ++i)
+    if (m.shafts[i].link == link) return t.stageBodies().at(i);
+  throw std::invalid_argument("modal analysis: no body for link '" + link + "'");
+}
+
+double contactStiffness(const GearMeshLaw& law, Contact c) {
+  if (c == Contact::Single) return law.k_single;
+  if (c == Contact::Double) return law.k_double;
+  MeshParams mp;
+  mp.k_single = law.k_single;
+  mp.k_double = law.k_double;
+  return meanMeshStiffness(mp, law.eps);
+}
+
+bool isMean(const MeshCondition& c) {
+  return c.sp_double.empty() && c.rp_double.empty();
+}
+
+bool allEqual(const MeshCondition& c, bool v) {
+  if (isMean(c)) return false;
+  for (bool b : c.sp_double)
+    if (b != v) return false;
+  for (bool b : c.rp_double)
+    if (b != v) return false;
+  return true;
+}
+
+/// Contact of the explicit stage meshes in a condition: they follow a uniform condition and
+/// sit at the mean otherwise (their mesh cycle is not the planetary one).
+Contact stageContact(const MeshCondition& c) {
+  if (allEqual(c, false)) return Contact::Single;
+  if (allEqual(c, true)) return Contact::Double;
+  return Contact::Mean;
+}
+
+Contact planetaryContact(const MeshCondition& c, const std::vector<bool>& states, int n) {
+  if (isMean(c)) return Contact::Mean;
+  if (static_cast<int>(states.size()) <= n)
+    throw std::invalid_argument("meshing condition '" + c.name + "': no state for planet " +
+                                std::to_string(n + 1));
+  return states[n] ? Contact::Double : Contact::Single;
+}
+
+void addMeshGradient(Eigen::VectorXd& g, const GearMeshGeometry& ge, int q1, int q2, int q_frame) {
+  const double s2 = ge.internal ? -1.0 : 1.0;
+  g[q1] += ge.r_b1;
+  if (q_frame >= 0 && ge.gear1_absolute) g[q_frame] -= ge.r_b1;
+  g[q2] += s2 * ge.r_b2;
+  if (q_frame >= 0 && ge.gear2_absolute) g[q_frame] -= s2 * ge.r_b2;
+}
+
+std::vector<Spring> springs(const DriveTrain& t, const SimTK::State& s, const MeshCondition& c) {
+  const Model& m = t.model();
+  const int n_q = s.getNQ();
+  std::vector<Spring> out;
+  auto shaft = [&](const ShaftCoupling& sc, const ShaftParams& p) {
+    Spring sp;
+    sp.k = sc.getLaw().k;
+    sp.g = Eigen::VectorXd::Zero(n_q);
+    sp.g[qIndex(bodyOf(t, p.from), s)] += 1.0;
+    sp.g[qIndex(bodyOf(t, p.to), s)] -= sc.getLaw().ratio;
+    out.push_back(sp);
+  };
+  shaft(t.inputShaft(), m.input_shaft);
+  shaft(t.outputShaft(), m.output_shaft);
+  Spring ring;
+  ring.k = m.planetary.k_r;
+  ring.g = Eigen::VectorXd::Zero(n_q);
+  ring.g[qIndex(t.ring(), s)] = 1.0;
+  out.push_back(ring);
+  const int qc = qIndex(t.carrier(), s);
+  for (int n = 0; n < t.planets(); ++n) {
+    const int qp = qIndex(t.planet(n), s);
+    for (const bool internal : {false, true}) {
+      const GearMesh& mesh = internal ? t.ringPlanetMesh(n) : t.sunPlanetMesh(n);
+      const SimTK::MobilizedBody& gear1 = internal ? t.ring() : t.sun();
+      Spring sp;
+      sp.k = contactStiffness(mesh.getLaw(),
+                              planetaryContact(c, internal ? c.rp_double : c.sp_double, n));
+      sp.g = Eigen::VectorXd::Zero(n_q);
+      addMeshGradient(sp.g, mesh.getGeometry(), qIndex(gear1, s), qp, qc);
+      out.push_back(sp);
+    }
+  }
+  for (std::size_t j = 0; j < t.stageMeshes().size(); ++j) {
+    const GearMesh& mesh = *t.stageMeshes()[j];
+    const SpurStageParams& st = m.stages.at(j);
+    Spring sp;
+    sp.k = contactStiffness(mesh.getLaw(), stageContact(c));
+    sp.g = Eigen::VectorXd::Zero(n_q);
+    addMeshGradient(sp.g, mesh.getGeometry(), qIndex(bodyOf(t, st.driver), s),
+                    qIndex(bodyOf(t, st.driven), s), -1);
+    out.push_back(sp);
+  }
+  return out;
+}
+
+Eigen::MatrixXd stiffnessOf(const std::vector<Spring>& sp, int n) {
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
+  for (const Spring& s : sp) K += s.k * s.g * s.g.transpose();
+  return K;
+}
+
+/// Names of the coordinates, which of them are planets and which sit on the motor-sun shaft,
+/// in mobility order.
+void coordinateNames(const DriveTrain& t, const SimTK::State& s, std::vector<std::string>& names,
+                     std::vector<bool>& planet, std::vector<bool>& drive_shaft) {
+  const int n_q = s.getNQ();
+  names.assign(n_q, "");
+  planet.assign(n_q, false);
+  drive_shaft.assign(n_q, false);
+  names[qIndex(t.motor(), s)] = "theta_m";
+  drive_shaft[qIndex(t.motor(), s)] = true;
+  for (std::size_t i = 0; i < t.stageBodies().size(); ++i) {
+    names[qIndex(t.stageBodies()[i], s)] = "theta_" + t.model().shafts.at(i).link;
+    drive_shaft[qIndex(t.stageBodies()[i], s)] = true;
+  }
+  names[qIndex(t.sun(), s)] = "theta_s";
+  drive_shaft[qIndex(t.sun(), s)] = true;
+  names[qIndex(t.carrier(), s)] = "theta_c";
+  for (int n = 0; n < t.planets(); ++n) {
+    names[qIndex(t.planet(n), s)] = "theta_p" + std::to_string(n + 1);
+    planet[qIndex(t.planet(n), s)] = true;
+  }
+  names[qIndex(t.ring(), s)] = "theta_r";
+  names[qIndex(t.drum(), s)] = "theta_d";
+  for (const std::string& nm : names)
+    if (nm.empty()) throw std::logic_error("modal analysis: a mobility has no name");
+}
+
+std::vector<ModeInfo> describeModes(const EigenModes& e, const Eigen::MatrixXd& M,
+                                    const std::vector<std::string>& names,
+                                    const std::vector<bool>& planet,
+                                    const std::vector<bool>& drive_shaft, double rigid_hz) {
+  std::vector<ModeInfo> out;
+  const int n = static_cast<int>(names.size());
+  for (int j = 0; j < e.f_hz.size(); ++j) {
+    ModeInfo mi;
+    mi.f_hz = e.f_hz[j];
+    Eigen::VectorXd phi = e.shapes.col(j);
+    Eigen::Index i_max = 0;
+    phi.cwiseAbs().maxCoeff(&i_max);
+    phi /= phi[i_max];
+    mi.shape.assign(phi.data(), phi.data() + n);
+    Eigen::VectorXd share = M.diagonal().cwiseProduct(phi.cwiseAbs2());
+    share /= share.sum();
+    mi.kinetic_share.assign(share.data(), share.data() + n);
+    std::vector<int> order(n);
+    for (int i = 0; i < n; ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return share[a] > share[b]; });
+    for (int i : order)
+      if (share[i] >= kDominantShare) mi.dominant.push_back(names[i]);
+    double s_planet = 0, s_drive = 0;
+    for (int i = 0; i < n; ++i) {
+      if (planet[i]) s_planet += share[i];
+      if (drive_shaft[i]) s_drive += share[i];
+    }
+    if (mi.f_hz < rigid_hz)
+      mi.kind = "rigid";
+    else if (s_planet >= kPlanetModeShare)
+      mi.kind = "planet";
+    else if (s_drive > kDriveShaftShare)
+      mi.kind = "drive-shaft";
+    else
+      mi.kind = "rotational";
+    out.push_back(mi);
+  }
+  return out;
+}
+
+/// K by finite differences on a system built for the condition.
+Eigen::MatrixXd fdStiffness(const Model& model, const ModalOptions& o, const MeshCondition& c) {
+  if (isMean(c)) {
+    DriveTrain t(model, modalBuildOptions(o.mesh_form, false));
+    SimTK::State s = t.makeState();
+    return calcStiffnessFD(t.system(), s, o.fd_step);
+  }
+  Model m = model;
+  auto freeze = [](MeshParams& mp, double eps, Contact contact) {
+    GearMeshLaw law;
+    law.k_single = mp.k_single;
+    law.k_double = mp.k_double;
+    law.eps = eps;
+    mp.k_single = mp.k_double = contactStiffness(law, contact);
+  };
+  const Contact stage = stageContact(c);
+  for (SpurStageParams& st : m.stages)
+    freeze(st.mesh, contactRatioExternal(st.module, st.z_1, st.z_2, st.alpha, st.addendum), stage);
+  if (stage != Contact::Mean) {
+    // Uniform condition: every planetary mesh frozen at that contact, position irrelevant.
+    const PlanetaryGeometry g = planetaryGeometry(m.planetary);
+    freeze(m.planetary.sun_planet, g.eps_sp, stage);
+    freeze(m.planetary.ring_planet, g.eps_rp, stage);
+    DriveTrain t(m, modalBuildOptions(o.mesh_form, true));
+    SimTK::State s = t.makeState();
+    return calcStiffnessFD(t.system(), s, o.fd_step);
+  }
+  if (c.tau < 0)
+    throw std::invalid_argument("meshing condition '" + c.name +
+                                "': the finite-difference stiffness needs a mesh-cycle position");
+  DriveTrain t(m, modalBuildOptions(o.mesh_form, true));
+  SimTK::State s = t.makeState();
+  setMeshCyclePosition(t, s, c.tau);
+  t.system().realize(s, SimTK::Stage::Position);
+  for (int n = 0; n < t.planets(); ++n) {
+    const GearMeshLaw& ls = t.sunPlanetMesh(n).getLaw();
+    const GearMeshLaw& lr = t.ringPlanetMesh(n).getLaw();
+    if (t.sunPlanetMesh(n).calcStiffness(s) != (c.sp_double.at(n) ? ls.k_double : ls.k_single) ||
+        t.ringPlanetMesh(n).calcStiffness(s) != (c.rp_double.at(n) ? lr.k_double : lr.k_single))
+      throw std::logic_error("meshing condition '" + c.name + "': the meshes at tau = " +
+                             std::to_string(c.tau) + " are not in this contact state");
+  }
+  return calcStiffnessFD(t.system(), s, o.fd_step);
+}
+
+std::string contactString(const std::vector<bool>& v) {
+  std::string s;
+  for (bool b : v) s += b ? 'D' : 'S';
+  return s;
+}
+
+}  // namespace
+
+BuildOptions modalBuildOptions(MeshForceForm form, bool switching) {
+  BuildOptions b;
+  b.mesh_form = form;
+  b.load = LoadKind::None;
+  b.damping = false;
+  b.profile_error = false;
+  b.switching = switching;
+  b.drive = false;
+  return b;
+}
+
+std::vector<MeshCondition> meshConditions(const Model& model, bool combinations) {
+  const PlanetaryParams& p = model.planetary;
+  const PlanetaryGeometry g = planetaryGeometry(p);
+  const int N = p.N;
+  // Mesh n is double-tooth on [frac(-gamma), frac(-gamma) + eps - 1) (mod 1) of tau.
+  auto isDouble = [](double tau, double gamma, double eps) {
+    return frac(tau + gamma) < eps - 1.0;
+  };
+  std::vector<double> cuts{0.0};
+  auto addCuts = [&](double gamma, double eps) {
+    cuts.push_back(frac(-gamma));
+    if (eps > 1.0 && eps < 2.0) cuts.push_back(frac(eps - 1.0 - gamma));
+  };
+  for (int n = 0; n < N; ++n) {
+    addCuts(g.gamma_s[n], g.eps_sp);
+    addCuts(g.gamma_r[n], g.eps_rp);
+  }
+  std::sort(cuts.begin(), cuts.end());
+  cuts.push_back(1.0);
+
+  MeshCondition single, dbl, mean;
+  single.name = "single";
+  single.sp_double.assign(N, false);
+  single.rp_double.assign(N, false);
+  dbl.name = "double";
+  dbl.sp_double.assign(N, true);
+  dbl.rp_double.assign(N, true);
+  mean.name = "mean";
+  std::vector<MeshCondition> mixes;
+  std::vector<double> longest_single{0}, longest_double{0};
+  std::vector<double> longest_mix;
+  auto record = [](MeshCondition& c, double& longest, double a, double b) {
+    c.cycle_fraction += b - a;
+    if (b - a > longest) {
+      longest = b - a;
+      c.tau = 0.5 * (a + b);
+    }
+  };
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double a = cuts[i], b = cuts[i + 1];
+    if (b - a < kBoundaryMerge) continue;
+    const double mid = 0.5 * (a + b);
+    std::vector<bool> sp(N), rp(N);
+    for (int n = 0; n < N; ++n) {
+      sp[n] = isDouble(mid, g.gamma_s[n], g.eps_sp);
+      rp[n] = isDouble(mid, g.gamma_r[n], g.eps_rp);
+    }
+    if (sp == single.sp_double && rp == single.rp_double) {
+      record(single, longest_single[0], a, b);
+      continue;
+    }
+    if (sp == dbl.sp_double && rp == dbl.rp_double) {
+      record(dbl, longest_double[0], a, b);
+      continue;
+    }
+    std::size_t k = 0;
+    while (k < mixes.size() && !(mixes[k].sp_double == sp && mixes[k].rp_double == rp)) ++k;
+    if (k == mixes.size()) {
+      MeshCondition c;
+      c.name = "mix" + std::to_string(k + 1);
+      c.sp_double = sp;
+      c.rp_double = rp;
+      mixes.push_back(c);
+      longest_mix.push_back(0);
+    }
+    record(mixes[k], longest_mix[k], a, b);
+  }
+  std::vector<MeshCondition> out{single, dbl, mean};
+  if (combinations) out.insert(out.end(), mixes.begin(), mixes.end());
+  return out;
+}
+
+void setMeshCyclePosition(const DriveTrain& train, SimTK::State& s, double tau) {
+  const Model& m = train.model();
+  const PlanetaryParams& p = m.planetary;
+  s.updQ() = 0;
+  s.updU() = 0;
+  const double th_c = 2.0 * M_PI * tau / p.z_r;
+  const double th_s = th_c + 2.0 * M_PI * tau / p.z_s;
+  train.carrier().setOneQ(s, 0, th_c);
+  train.sun().setOneQ(s, 0, th_s);
+  for (int n = 0; n < train.planets(); ++n)
+    train.planet(n).setOneQ(s, 0, -2.0 * M_PI * tau / p.z_p);
+  if (m.input_shaft.from == m.motor.body.link && m.input_shaft.to == p.sun.link)
+    train.motor().setOneQ(s, 0, m.input_shaft.ratio * th_s);
+  if (m.output_shaft.from == p.carrier.link && m.output_shaft.to == m.drum.body.link)
+    train.drum().setOneQ(s, 0, th_c / m.output_shaft.ratio);
+}
+
+Eigen::MatrixXd calcMassMatrix(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) {
+  SimTK::Matrix Ms;
+  matter.calcM(s, Ms);
+  Eigen::MatrixXd M(Ms.nrow(), Ms.ncol());
+  for (int i = 0; i < Ms.nrow(); ++i)
+    for (int j = 0; j < Ms.ncol(); ++j) M(i, j) = Ms(i, j);
+  return M;
+}
+
+Eigen::VectorXd calcGeneralizedForces(const SimTK::MultibodySystem& system, const SimTK::State& s) {
+  SimTK::State st = s;
+  system.realize(st, SimTK::Stage::Dynamics);
+  SimTK::Vector f;
+  system.getMatterSubsystem().multiplyBySystemJacobianTranspose(
+      st, system.getRigidBodyForces(st, SimTK::Stage::Dynamics), f);
+  f += system.getMobilityForces(st, SimTK::Stage::Dynamics);
+  Eigen::VectorXd out(f.size());
+  for (int i = 0; i < f.size(); ++i) out[i] = f[i];
+  return out;
+}
+
+Eigen::MatrixXd calcStiffnessFD(const SimTK::MultibodySystem& system, const SimTK::State& s,
+                                double h) {
+  if (!(h > 0)) throw std::invalid_argument("finite-difference step h must be > 0 rad");
+  const int n = s.getNQ();
+  if (s.getNU() != n)
+    throw std::invalid_argument("finite-difference stiffness needs one q per mobility");
+  Eigen::MatrixXd K(n, n);
+  for (int j = 0; j < n; ++j) {
+    SimTK::State sp = s, sm = s;
+    sp.updQ()[j] += h;
+    sm.updQ()[j] -= h;
+    K.col(j) = -(calcGeneralizedForces(system, sp) - calcGeneralizedForces(system, sm)) / (2 * h);
+  }
+  return 0.5 * (K + K.transpose());
+}
+
+Eigen::MatrixXd calcAnalyticStiffness(const DriveTrain& train, const SimTK::State& s,
+                                      const MeshCondition& condition) {
+  return stiffnessOf(springs(train, s, condition), s.getNQ());
+}
+
+EigenModes solveModes(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M) {
+  const Eigen::MatrixXd Ks = 0.5 * (K + K.transpose());
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Ks, M);
+  if (es.info() != Eigen::Success)
+    throw std::runtime_error("modal analysis: the generalized eigensolver failed");
+  EigenModes e;
+  e.f_hz.resize(es.eigenvalues().size());
+  for (int j = 0; j < e.f_hz.size(); ++j)
+    e.f_hz[j] = std::sqrt(std::max(0.0, es.eigenvalues()[j])) / (2.0 * M_PI);
+  e.shapes = es.eigenvectors();
+  return e;
+}
+
+ModalResult analyzeModes(const Model& model, const ModalOptions& o) {
+  ModalResult r;
+  r.conditions = meshConditions(model, o.combinations);
+  DriveTrain base(model, modalBuildOptions(o.mesh_form, true));
+  SimTK::State s = base.makeState();
+  base.system().realize(s, SimTK::Stage::Position);
+  const Eigen::MatrixXd M = calcMassMatrix(base.matter(), s);
+  std::vector<bool> planet, drive_shaft;
+  coordinateNames(base, s, r.coordinates, planet, drive_shaft);
+  for (const MeshCondition& c : r.conditions) {
+    const Eigen::MatrixXd K = o.stiffness == StiffnessMethod::Analytic
+                                  ? calcAnalyticStiffness(base, s, c)
+                                  : fdStiffness(model, o, c);
+    r.modes.push_back(describeModes(solveModes(K, M), M, r.coordinates, planet, drive_shaft,
+                                    o.rigid_threshold_hz));
+  }
+  return r;
+}
+
+std::string formatFrequencyTable(const ModalResult& r) {
+  std::ostringstream os;
+  std::vector<int> width;
+  for (const MeshCondition& c : r.conditions)
+    width.push_back(std::max<int>(9, static_cast<int>(c.name.size()) + 2));
+  // Kind column: the distinct kinds of the mode number over the conditions.
+  const std::size_t n_modes = r.modes.empty() ? 0 : r.modes[0].size();
+  std::vector<std::string> kinds(n_modes);
+  std::size_t kind_width = 4;
+  for (std::size_t j = 0; j < n_modes; ++j) {
+    std::vector<std::string> seen;
+    for (const auto& modes : r.modes)
+      if (std::find(seen.begin(), seen.end(), modes.at(j).kind) == seen.end())
+        seen.push_back(modes[j].kind);
+    for (const std::string& k : seen) kinds[j] += (kinds[j].empty() ? "" : "/") + k;
+    kind_width = std::max(kind_width, kinds[j].size());
+  }
+  os << "Natural frequencies, Hz, per meshing condition\n";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%-5s %-*s", "mode", static_cast<int>(kind_width), "kind");
+  os << buf;
+  for (std::size_t c = 0; c < r.conditions.size(); ++c) {
+    std::snprintf(buf, sizeof buf, "%*s", width[c], r.conditions[c].name.c_str());
+    os << buf;
+  }
+  os << "\n";
+  for (std::size_t j = 0; j < n_modes; ++j) {
+    std::snprintf(buf, sizeof buf, "%-5zu %-*s", j, static_cast<int>(kind_width), kinds[j].c_str());
+    os << buf;
+    for (std::size_t c = 0; c < r.conditions.size(); ++c) {
+      std::snprintf(buf, sizeof buf, "%*.1f", width[c], r.modes[c].at(j).f_hz);
+      os << buf;
+    }
+    os << "\n";
+  }
+  os << "Conditions (S single-, D double-tooth contact, planets 1..N; share of one mesh "
+        "cycle):\n";
+  for (const MeshCondition& c : r.conditions) {
+    if (isMean(c)) {
+      os << "  " << c.name << ": every mesh at its duty-cycle mean stiffness\n";
+      continue;
+    }
+    std::snprintf(buf, sizeof buf, "%.1f %%", 100.0 * c.cycle_fraction);
+    os << "  " << c.name << ": sun-planet " << contactString(c.sp_double) << ", ring-planet "
+       << contactString(c.rp_double) << ", " << buf << "\n";
+  }
+  return os.str();
+}
+
+double meshFrequencyHz(const Model& model, double w_d) {
+  return model.planetary.z_r * std::abs(model.output_shaft.ratio * w_d) / (2.0 * M_PI);
+}
+
+std::vector<CampbellCrossing> campbellCrossings(const ModalResult& r, const Model& model,
+                                                const std::vector<std::string>& conditions,
+                                                double w_lo, double w_hi, int k1, int k2) {
+  if (k1 < 1 || k2 < k1) throw std::invalid_argument("Campbell orders k1..k2 need 1 <= k1 <= k2");
+  const double per_w = meshFrequencyHz(model, 1.0);
+  std::vector<CampbellCrossing> out;
+  for (const std::string& name : conditions) {
+    std::size_t c = 0;
+    while (c < r.conditions.size() && r.conditions[c].name != name) ++c;
+    if (c == r.conditions.size())
+      throw std::invalid_argument("Campbell diagram: no meshing condition '" + name + "'");
+    for (std::size_t j = 0; j < r.modes[c].size(); ++j) {
+      const ModeInfo& mi = r.modes[c][j];
+      if (mi.kind == "rigid") continue;
+      for (int k = k1; k <= k2; ++k) {
+        const double w = mi.f_hz / (k * per_w);
+        if (w >= w_lo && w <= w_hi) out.push_back({static_cast<int>(j), name, k, mi.f_hz, w});
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<RidgeMatch> matchRidges(const ModalResult& r, const std::vector<double>& ridge_freqs_hz,
+                                    double f_mesh_hz, double tolerance_rel) {
+  std::vector<RidgeMatch> out;
+  for (double fr : ridge_freqs_hz) {
+    RidgeMatch m;
+    m.f_ridge = fr;
+    m.mesh_order = f_mesh_hz > 0 ? static_cast<int>(std::lround(fr / f_mesh_hz)) : 0;
+    double best = INFINITY;
+    std::string best_c;
+    int best_j = -1;
+    for (std::size_t c = 0; c < r.conditions.size(); ++c)
+      for (std::size_t j = 0; j < r.modes[c].size(); ++j) {
+        const ModeInfo& mi = r.modes[c][j];
+        if (mi.kind == "rigid" || !(mi.f_hz > 0)) continue;
+        const double err = std::abs(fr - mi.f_hz) / mi.f_hz;
+        if (err < best) {
+          best = err;
+          best_c = r.conditions[c].name;
+          best_j = static_cast<int>(j);
+          m.f_mode = mi.f_hz;
+        }
+      }
+    m.relative_error = best_j >= 0 ? best : 0.0;
+    if (best_j >= 0 && best <= tolerance_rel) {
+      m.condition = best_c;
+      m.mode_index = best_j;
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace shearer

@@ -1,0 +1,13 @@
+# Every scenario executable runs as a short smoke test so none rots.
+set(_out ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+shearer_add_scenario_test(smoke_steady_cut steady_cut --duration 0.05 --output-rate 2000 --no-progress --out ${_out}/steady_cut)
+shearer_add_scenario_test(smoke_steady_cut_rig steady_cut --model ${PROJECT_SOURCE_DIR}/models/test_rig.urdf --duration 0.05 --output-rate 2000 --no-progress --out ${_out}/steady_cut_rig)
+shearer_add_scenario_test(smoke_scheme1 scheme1 --duration 1.2 --t-change 1.0 --ramp-time 0.1 --output-rate 2000 --no-progress --no-figures --out ${_out}/scheme1)
+shearer_add_scenario_test(smoke_scheme2_rig scheme2 --model ${PROJECT_SOURCE_DIR}/models/test_rig.urdf --duration 1.4 --t-change 1.0 --ramp-time 0.1 --output-rate 2000 --no-progress --no-figures --out ${_out}/scheme2_rig)
+shearer_add_scenario_test(smoke_compare compare --duration 1.2 --t-change 1.0 --ramp-time 0.05 --output-rate 2000 --no-progress --out ${_out}/compare)
+shearer_add_scenario_test(smoke_closed_loop closed_loop --duration 1.2 --output-rate 2000 --no-progress --no-figures --out ${_out}/closed_loop)
+shearer_add_scenario_test(smoke_coordinated coordinated --duration 1.2 --output-rate 2000 --no-progress --no-figures --out ${_out}/coordinated)
+include(${CMAKE_CURRENT_SOURCE_DIR}/motor_bench_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/modal_tests.cmake OPTIONAL)
+shearer_add_scenario_test(smoke_modal modal --no-figures --out ${_out}/modal)
+shearer_add_scenario_test(smoke_modal_rig modal --model ${PROJECT_SOURCE_DIR}/models/test_rig.urdf --out ${_out}/modal_rig)
