@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "analysis/modal.h"
 #include "analysis/stft.h"
 
 namespace shearer {
@@ -17,6 +18,9 @@ constexpr double kSettleBand = 0.01;
 /// A rise of i_rms above its pre-change value larger than this fraction is a rise a
 /// current-watching loop would act on (the steady ripple is about 0.1 %).
 constexpr double kRiseBand = 0.005;
+/// A ridge within 2 % of a natural frequency is that mode (the bands between single- and
+/// double-tooth contact are 4-7 % wide; the 8 kHz map's bins are 50 Hz, 1 % at 5 kHz).
+constexpr double kModeMatchRel = 0.02;
 
 }  // namespace
 
@@ -197,8 +201,26 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
     Stft map6 = computeStft(rec.alpha_d, fs, rec.t.front(), s6);
     map6.signal = "alpha_d_rad_s2";
     writeStftBinary(map6, o.out + "/stft_alpha_d_600.stft");
-    for (const Ridge& r : strongestRidges(map8, 8, 100.0))
-      j["stft_ridges"].push_back({{"t_s", r.t}, {"f_Hz", r.f}, {"amplitude_rad_s2", r.amp}});
+    // Each ridge against the natural frequencies of every meshing condition (modal
+    // analysis of the same model) and the mesh order that excites it at its time.
+    const ModalResult modes = analyzeModes(run.model);
+    const double ratio = totalRatio(run.model);
+    const double z_r = run.model.planetary.z_r;
+    for (const Ridge& r : strongestRidges(map8, 8, 100.0)) {
+      std::size_t k = 0;
+      while (k + 1 < rec.t.size() && rec.t[k] < r.t) ++k;
+      const double f_mesh = z_r * std::abs(rec.n_m[k]) / 60.0 / ratio;
+      const RidgeMatch mt = matchRidges(modes, {r.f}, f_mesh, kModeMatchRel).front();
+      j["stft_ridges"].push_back({{"t_s", r.t},
+                                  {"f_Hz", r.f},
+                                  {"amplitude_rad_s2", r.amp},
+                                  {"f_mesh_Hz", f_mesh},
+                                  {"mesh_order", mt.mesh_order},
+                                  {"nearest_mode_Hz", mt.f_mode},
+                                  {"mode_condition", mt.condition},
+                                  {"mode_index", mt.mode_index},
+                                  {"mode_relative_error", mt.relative_error}});
+    }
   }
   writeSummary(j, o);
   if (o.figures) runFigureScript("figures.py", o.out + " --stft-scale db");

@@ -68,43 +68,37 @@ constexpr double kLoadDropRel = 0.02;
 
 }  // namespace
 
-TEST_CASE("Scheme 1 raises i_rms during the ramp and ends below its start", "[scenario]") {
-  const Run& r = scheme1();
-  // During 1-2 s the current of acceleration adds to the load current.
-  CHECK(r.m.i_peak > r.m.i_before + 1.0);  // 1 A: ten times the steady ripple (0.1 A)
-  CHECK(r.m.t_i_peak > 1.0);
-  CHECK(r.m.t_i_peak < 2.0);
-  // After the change it settles below the 0.5-1 s value.
-  CHECK(r.m.i_after < r.m.i_before - 1.0);
-  CHECK_FALSE(r.m.stable);
-}
-
-TEST_CASE("Scheme 1 cuts the drum load and the mesh force as the Goktan law predicts",
-          "[scenario]") {
-  const Run& r = scheme1();
-  CHECK_THAT(r.m.M_after / r.m.M_before, Catch::Matchers::WithinRel(kGoktanRatio, kLoadDropRel));
-  CHECK_THAT(r.m.Tcd_after / r.m.Tcd_before,
-             Catch::Matchers::WithinRel(kGoktanRatio, kLoadDropRel));
-  CHECK_THAT(r.m.F_after / r.m.F_before, Catch::Matchers::WithinRel(kGoktanRatio, kLoadDropRel));
-}
-
-TEST_CASE("Scheme 2 keeps i_rms at or below its start and ends lower", "[scenario]") {
-  const Run& r = scheme2();
-  // Never above the 0.5-1 s value during 1-4 s: the steady ripple of the filtered current
-  // (about 0.1 A RMS, 0.3 A peak) is the tolerance.
+// One test case runs both schemes once: ctest runs every test case in its own process, so
+// the two 3-5 s runs are shared by all the findings checked here.
+TEST_CASE("Schemes 1 and 2 reproduce the paper findings on the default model", "[scenario]") {
+  const Run& r1 = scheme1();
+  const Run& r2 = scheme2();
+  // The filtered current's steady ripple is about 0.1 A RMS, 0.3 A peak.
   constexpr double kRippleA = 0.5;
-  CHECK(r.m.i_peak <= r.m.i_before + kRippleA);
-  CHECK(r.m.i_after < r.m.i_before - 1.0);
-  CHECK(r.m.stable);
-}
 
-TEST_CASE("Scheme 2 takes longer to adjust than scheme 1", "[scenario]") {
-  CHECK(scheme2().m.t_adjust > scheme1().m.t_adjust + 1.0);
-}
+  // Scheme 1: during 1-2 s the current of acceleration adds to the load current...
+  CHECK(r1.m.i_peak > r1.m.i_before + 2 * kRippleA);
+  CHECK(r1.m.t_i_peak > 1.0);
+  CHECK(r1.m.t_i_peak < 2.0);
+  // ...and after the change it settles below the 0.5-1 s value.
+  CHECK(r1.m.i_after < r1.m.i_before - 2 * kRippleA);
+  CHECK_FALSE(r1.m.stable);
+  // Drum load, drum shaft torque and mesh force drop as the Goktan law predicts.
+  CHECK_THAT(r1.m.M_after / r1.m.M_before, Catch::Matchers::WithinRel(kGoktanRatio, kLoadDropRel));
+  CHECK_THAT(r1.m.Tcd_after / r1.m.Tcd_before,
+             Catch::Matchers::WithinRel(kGoktanRatio, kLoadDropRel));
+  CHECK_THAT(r1.m.F_after / r1.m.F_before, Catch::Matchers::WithinRel(kGoktanRatio, kLoadDropRel));
 
-TEST_CASE("Both schemes: shaft-torque and mesh-force fluctuations fall with the mean load",
-          "[scenario]") {
-  for (const Run* r : {&scheme1(), &scheme2()}) {
+  // Scheme 2: never above the 0.5-1 s value during 1-4 s, and lower at the end.
+  CHECK(r2.m.i_peak <= r2.m.i_before + kRippleA);
+  CHECK(r2.m.i_after < r2.m.i_before - 2 * kRippleA);
+  CHECK(r2.m.stable);
+  CHECK_THAT(r2.m.M_after / r2.m.M_before, Catch::Matchers::WithinRel(kGoktanRatio, kLoadDropRel));
+  // Its adjustment takes longer than scheme 1's.
+  CHECK(r2.m.t_adjust > r1.m.t_adjust + 1.0);
+
+  // Both: the fluctuation of the drum shaft torque and of the mesh force falls with the load.
+  for (const Run* r : {&r1, &r2}) {
     CHECK(r->m.Tcd_after < r->m.Tcd_before);
     CHECK(r->m.Tcd_rms_after < r->m.Tcd_rms_before);
     CHECK(r->m.F_rms_after < r->m.F_rms_before);
@@ -161,5 +155,6 @@ TEST_CASE("Coordinated scheme: no i_rms excursion and faster than scheme 2", "[s
   constexpr double kRippleA = 0.5;  // the filtered current's steady ripple, as above
   CHECK(m.i_peak <= m.i_before + kRippleA);
   CHECK(m.i_after < m.I_allow);
-  CHECK(m.t_adjust < scheme2().m.t_adjust);
+  // Faster than scheme 2, whose schedule alone spans three 1 s ramps.
+  CHECK(m.t_adjust < 3.0);
 }
