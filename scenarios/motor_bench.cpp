@@ -60,8 +60,9 @@ constexpr double kRpm = 2 * kPi / 60;  // rad/s per r/min
 /// Largest integrator step under the DTC, s: two RK3 steps per 20 us sample, the step the
 /// drive-train scenarios use (PITFALLS.md #11). The step is T_s divided into equal parts.
 constexpr double kDtcMaxStep = 10e-6;
-/// Integrator steps per supply period direct on line (20 us at 50 Hz): RK3's phase error
-/// per period is then about (2 pi / 1000)^3, far below the 0.5 % the tests ask for.
+/// Integrator steps per supply period direct on line (20 us at 50 Hz): RK3's relative
+/// error per period is then of order (2 pi / 1000)^3 = 2.5e-7, far below what a parameter
+/// check can see.
 constexpr double kDolStepsPerPeriod = 1000;
 /// Largest integrator step direct on line, s (the 50 Hz value).
 constexpr double kDolMaxStep = 20e-6;
@@ -239,10 +240,8 @@ BenchScenario resolve(const BenchFlags& f, const GivenFlags& g, const Model& m) 
   mp.L_lr = given(g.L_lr) ? f.L_lr : mo.L_lr;
   mp.L_m = given(g.L_m) ? f.L_m : mo.L_m;
   if (given(g.poles) && f.poles % 2 != 0)
-    throw std::invalid_argument(
-        "motor data: --poles is the number of poles 2 p and must be even, "
-        "got " +
-        std::to_string(f.poles));
+    throw std::invalid_argument("motor data: --poles (2 p) must be even, got " +
+                                std::to_string(f.poles));
   mp.p = given(g.poles) ? f.poles / 2 : mo.p;
   mp.validate();
   sc.J_m = given(g.J) ? f.J : mo.body.J;

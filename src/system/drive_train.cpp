@@ -14,6 +14,9 @@ constexpr int kStaticIterations = 8;
 /// Below this drum speed the cutting torque fades out (a pick that does not move forward
 /// cuts nothing), rad/s.
 constexpr double kCuttingFadeSpeed = 0.01;
+/// From rest: the haul starts this long after the drive's run-up, s, and ramps this long, s.
+constexpr double kHaulStartDelay = 0.2;
+constexpr double kHaulStartRamp = 0.5;
 
 SimTK::Body::Rigid rigidBody(const BodyParams& b) {
   // Only the polar inertia matters on a Pin about z; transverse values keep it valid.
@@ -392,7 +395,19 @@ void DriveTrain::setAtRest(SimTK::State& s) const {
   s.updU() = 0;
   if (ideal_) ideal_->setIntegral(s, 0);
   setSpeedReference(s, model_.op.w_m);
-  if (load_) load_->clearHistory();
+  if (load_) {
+    load_->clearHistory();
+    // A shearer runs its drum up before it cuts: with the haul on, a slow drum takes ever
+    // deeper chips and the load stalls the motor. The haul stays off until the drive has
+    // reached the operating speed (at its rate limit, or 0.5 s for the ideal drive), then
+    // ramps to the operating haul speed over 0.5 s.
+    const double ramp = drive_type_ == DriveType::Dtc && model_.drive.ramp_max > 0
+                            ? model_.op.w_m / model_.drive.ramp_max
+                            : 0.5;
+    load_->setHaulRamp(s, 0, 0, 0);
+    load_->setHaulRamp(s, ramp + kHaulStartDelay, ramp + kHaulStartDelay + kHaulStartRamp,
+                       model_.op.v_q);
+  }
 }
 
 void DriveTrain::setSpeedReference(SimTK::State& s, double w_ref) const {

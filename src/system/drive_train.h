@@ -60,7 +60,9 @@ class DriveTrain {
   /// its static equilibrium under the present load (Newton solve on the accelerations),
   /// the drive's integral set to hold it, and the load history that of steady cutting.
   void setSteadyRolling(SimTK::State& s, double w_m) const;
-  /// At rest at t = 0, with the load history of steady cutting at the operating point.
+  /// At rest at t = 0. The haul is stopped until the drive has run up to the operating
+  /// speed (w_op / ramp_max for the DTC, 0.5 s for the ideal drive), waits 0.2 s, then ramps
+  /// to the operating haul speed over 0.5 s.
   void setAtRest(SimTK::State& s) const;
 
   // Bodies.
