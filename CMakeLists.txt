@@ -7,7 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SHEARER_BUILD_TESTS "Build the Catch2 test suite" ON)
-option(SHEARER_BUILD_VIZ "Build the OSMesa renderer and video export" ON)
+option(SHEARER_BUILD_VIZ "Build the OSMesa renderer and video export (work in progress)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Optimized CACHE STRING "Build type" FORCE)
@@ -96,3 +96,4 @@ endif()
 if(SHEARER_BUILD_VIZ)
   add_subdirectory(viz)
 endif()
+add_subdirectory(bench)
