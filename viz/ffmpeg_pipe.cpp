@@ -17,6 +17,12 @@
 extern char** environ;
 
 namespace shearer::viz {
+namespace {
+
+/// Pipe buffer asked for, bytes (the default maximum for an unprivileged process).
+constexpr int kPipeBytes = 1 << 20;
+
+}  // namespace
 
 FfmpegPipe::FfmpegPipe(const std::string& file, int width, int height, double fps)
     : frame_bytes_(static_cast<std::size_t>(width) * height * 3), file_(file) {
@@ -27,11 +33,18 @@ FfmpegPipe::FfmpegPipe(const std::string& file, int width, int height, double fp
   char rate[32], size[32];
   std::snprintf(rate, sizeof rate, "%.6g", fps);
   std::snprintf(size, sizeof size, "%dx%d", width, height);
-  std::vector<std::string> args = {exe,        "-hide_banner", "-loglevel", "error",   "-y",
-                                   "-f",       "rawvideo",     "-pixel_format", "rgb24",
-                                   "-video_size", size,        "-framerate", rate,      "-i",
-                                   "-",        "-c:v",         "libx264",   "-preset", "veryfast",
-                                   "-crf",     "20",           "-pix_fmt",  "yuv420p", "-movflags",
+  std::vector<std::string> args = {exe,          "-hide_banner",
+                                   "-loglevel",  "error",
+                                   "-y",         "-f",
+                                   "rawvideo",   "-pixel_format",
+                                   "rgb24",      "-video_size",
+                                   size,         "-framerate",
+                                   rate,         "-i",
+                                   "-",          "-c:v",
+                                   "libx264",    "-preset",
+                                   "veryfast",   "-crf",
+                                   "20",         "-pix_fmt",
+                                   "yuv420p",    "-movflags",
                                    "+faststart", file};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -39,7 +52,8 @@ FfmpegPipe::FfmpegPipe(const std::string& file, int width, int height, double fp
 
   // Close-on-exec, so that no other child (a second video) holds the write end open.
   int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("video: pipe: ") + std::strerror(errno));
+  if (pipe2(fds, O_CLOEXEC) != 0)
+    throw std::runtime_error(std::string("video: pipe: ") + std::strerror(errno));
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
@@ -60,6 +74,9 @@ FfmpegPipe::FfmpegPipe(const std::string& file, int width, int height, double fp
                              "); install the Debian package ffmpeg");
   }
   fd_ = fds[1];
+  // A larger pipe (default 64 KiB) takes a frame in fewer writes and context switches; the
+  // kernel may refuse or cap it, which only costs speed.
+  fcntl(fd_, F_SETPIPE_SZ, kPipeBytes);
 }
 
 FfmpegPipe::~FfmpegPipe() {
@@ -94,8 +111,9 @@ void FfmpegPipe::write(const unsigned char* rgb) {
     sigtimedwait(&pipe_set, nullptr, &zero);
   }
   pthread_sigmask(SIG_SETMASK, &old, nullptr);
-  if (err) throw std::runtime_error("video: ffmpeg stopped taking frames for " + file_ + " (" +
-                                    std::strerror(err) + ")");
+  if (err)
+    throw std::runtime_error("video: ffmpeg stopped taking frames for " + file_ + " (" +
+                             std::strerror(err) + ")");
 }
 
 void FfmpegPipe::finish() {

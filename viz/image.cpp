@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 
@@ -31,6 +32,17 @@ void Image::fillRect(int x0, int y0, int x1, int y1, const Rgba& c) {
   y0 = std::max(0, y0);
   x1 = std::min(w_, x1);
   y1 = std::min(h_, y1);
+  if (x1 <= x0 || y1 <= y0) return;
+  if (c.a >= 1.0f) {
+    // Opaque: write the first row, then copy it.
+    const std::uint8_t px[3] = {static_cast<std::uint8_t>(std::lround(255 * c.r)),
+                                static_cast<std::uint8_t>(std::lround(255 * c.g)),
+                                static_cast<std::uint8_t>(std::lround(255 * c.b))};
+    std::uint8_t* first = row(y0) + 3 * x0;
+    for (int x = 0; x < x1 - x0; ++x) std::memcpy(first + 3 * x, px, 3);
+    for (int y = y0 + 1; y < y1; ++y) std::memcpy(row(y) + 3 * x0, first, 3 * (x1 - x0));
+    return;
+  }
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) blend(x, y, c);
 }
@@ -81,8 +93,7 @@ void Image::polyline(const std::vector<float>& xs, const std::vector<float>& ys,
 }
 
 void Image::dashedHLine(float x0, float x1, float y, float width, float dash, const Rgba& c) {
-  for (float x = x0; x < x1; x += 2 * dash)
-    polyline({x, std::min(x + dash, x1)}, {y, y}, width, c);
+  for (float x = x0; x < x1; x += 2 * dash) polyline({x, std::min(x + dash, x1)}, {y, y}, width, c);
 }
 
 void Image::writePng(const std::string& path) const {

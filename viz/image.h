@@ -21,7 +21,9 @@ class Image {
   int width() const { return w_; }
   int height() const { return h_; }
   /// Pixel (x, y), x to the right, y down from the top row; channel c (0 r, 1 g, 2 b).
-  std::uint8_t at(int x, int y, int c) const { return px_[(static_cast<std::size_t>(y) * w_ + x) * 3 + c]; }
+  std::uint8_t at(int x, int y, int c) const {
+    return px_[(static_cast<std::size_t>(y) * w_ + x) * 3 + c];
+  }
   std::uint8_t* row(int y) { return px_.data() + static_cast<std::size_t>(y) * w_ * 3; }
   const std::uint8_t* data() const { return px_.data(); }
   std::uint8_t* data() { return px_.data(); }

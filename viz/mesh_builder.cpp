@@ -189,8 +189,7 @@ void addCone(SimTK::PolygonalMesh& mesh, const SimTK::Transform& X, double r, do
              int segments) {
   const int apex = vertex(mesh, X, Vec3(0, 0, height));
   std::vector<int> rim(segments);
-  for (int i = 0; i < segments; ++i)
-    rim[i] = vertex(mesh, X, polar(r, 2 * M_PI * i / segments, 0));
+  for (int i = 0; i < segments; ++i) rim[i] = vertex(mesh, X, polar(r, 2 * M_PI * i / segments, 0));
   for (int i = 0; i < segments; ++i) face(mesh, {rim[i], rim[(i + 1) % segments], apex});
   std::vector<Vec3> base;
   for (int i = 0; i < segments; ++i) base.push_back(X * polar(r, 2 * M_PI * i / segments, 0));

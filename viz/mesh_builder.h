@@ -12,7 +12,7 @@ namespace shearer::viz {
 /// the gear is bored to radius `r_other` (m, 0: solid, < root radius). Internal teeth (a
 /// ring): `r_other` is the outer rim radius (m, > root radius).
 void addGear(SimTK::PolygonalMesh& mesh, const ToothForm& form, double r_other, double z0,
-             double z1, int flank_levels = 8, int arc_points = 3);
+             double z1, int flank_levels = 6, int arc_points = 2);
 
 /// Adds a tube (r_in = 0: a solid cylinder) about the z axis of frame X, from z0 to z1 (m).
 void addTube(SimTK::PolygonalMesh& mesh, const SimTK::Transform& X, double r_in, double r_out,

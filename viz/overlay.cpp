@@ -10,11 +10,12 @@ namespace {
 /// Height of the chart strip at the bottom, as a fraction of the image height.
 constexpr double kChartStrip = 0.25;
 
-const Rgba kPanel{0.08f, 0.10f, 0.14f, 0.82f};
+// Panels are opaque: the renderer leaves their area a plain colour, so nothing shows through.
+const Rgba kPanel{0.21f, 0.23f, 0.26f, 1};
 const Rgba kWhite{1, 1, 1, 1};
 const Rgba kDim{0.78f, 0.82f, 0.88f, 1};
 const Rgba kAlarm{1.0f, 0.42f, 0.36f, 1};
-const Rgba kChartBg{1, 1, 1, 0.86f};
+const Rgba kChartBg{0.97f, 0.975f, 0.98f, 1};
 const Rgba kInk{0.12f, 0.13f, 0.16f, 1};
 const Rgba kGrid{0.55f, 0.58f, 0.62f, 0.35f};
 const Rgba kCurrent{0.10f, 0.35f, 0.80f, 1};
@@ -82,9 +83,16 @@ struct OverlayPainter::Chart {
 };
 
 OverlayPainter::OverlayPainter(int width, int height, std::string title, double t0, double t1,
-                               double window, double slowdown)
-    : w_(width), h_(height), lay_(overlayLayout(width, height)), title_(std::move(title)), t0_(t0), t1_(t1), window_(window),
-      slowdown_(slowdown) {
+                               double window, double slowdown, bool inset)
+    : w_(width),
+      h_(height),
+      lay_(overlayLayout(width, height)),
+      title_(std::move(title)),
+      t0_(t0),
+      t1_(t1),
+      window_(window),
+      slowdown_(slowdown),
+      inset_(inset) {
   const double s = height / 720.0;
   big_ = std::make_unique<TextRenderer>(fontPath("sans-bold"), std::max(8, int(26 * s)));
   text_ = std::make_unique<TextRenderer>(fontPath("sans"), std::max(7, int(17 * s)));
@@ -170,23 +178,28 @@ void OverlayPainter::paint(Image& img, const Overlay& o) {
 
   // Frame and label of the overview.
   const Viewport& I = lay_.inset;
-  const Rgba frame{0.08f, 0.10f, 0.14f, 0.9f};
-  const int bw = std::max(1, int(2 * s));
-  img.fillRect(I.x, I.y, I.x + I.w, I.y + bw, frame);
-  img.fillRect(I.x, I.y + I.h - bw, I.x + I.w, I.y + I.h, frame);
-  img.fillRect(I.x, I.y, I.x + bw, I.y + I.h, frame);
-  img.fillRect(I.x + I.w - bw, I.y, I.x + I.w, I.y + I.h, frame);
-  small_->draw(img, I.x + pad / 2, I.y + pad / 2 + small_->ascent(), "whole train", kInk);
+  if (inset_) {
+    const Rgba frame{0.08f, 0.10f, 0.14f, 0.9f};
+    const int bw = std::max(1, int(2 * s));
+    img.fillRect(I.x, I.y, I.x + I.w, I.y + bw, frame);
+    img.fillRect(I.x, I.y + I.h - bw, I.x + I.w, I.y + I.h, frame);
+    img.fillRect(I.x, I.y, I.x + bw, I.y + I.h, frame);
+    img.fillRect(I.x + I.w - bw, I.y, I.x + I.w, I.y + I.h, frame);
+    small_->draw(img, I.x + pad / 2, I.y + pad / 2 + small_->ascent(), "whole train", kInk);
+  }
 
   // Strip charts.
   const Viewport& C = lay_.charts;
   const int cgap = int(14 * s);
   const int cw = (C.w - cgap) / 2;
-  const Chart current_chart{"RMS current i_rms, A", &i_rms_, kCurrent, i_allow_,
+  const Chart current_chart{"RMS current i_rms, A",
+                            &i_rms_,
+                            kCurrent,
+                            i_allow_,
                             std::isnan(i_allow_) ? "" : fmt("allowable %.0f A", i_allow_),
                             "no machine model (ideal drive)"};
-  const Chart load{"drum load M_d, kN·m", &M_d_, kLoad, std::numeric_limits<double>::quiet_NaN(),
-                   "", "no load"};
+  const Chart load{
+      "drum load M_d, kN·m", &M_d_, kLoad, std::numeric_limits<double>::quiet_NaN(), "", "no load"};
   drawChart(img, current_chart, C.x, C.y, C.x + cw, C.y + C.h, t);
   drawChart(img, load, C.x + cw + cgap, C.y, C.x + C.w, C.y + C.h, t);
 }
@@ -238,8 +251,8 @@ void OverlayPainter::drawChart(Image& img, const Chart& c, int x0, int y0, int x
   }
   if (!std::isnan(c.limit)) {
     img.dashedHLine(float(ax0), float(ax1), Y(c.limit), 1.6f * float(s), 7 * float(s), kLimit);
-    small_->draw(img, ax1 - small_->width(c.limit_label), int(Y(c.limit)) - int(4 * s),
-                 c.limit_label, kLimit);
+    small_->draw(img, ax0 + pad, int(Y(c.limit)) + small_->ascent() + int(4 * s), c.limit_label,
+                 kLimit);
   }
   if (!any) {
     small_->draw(img, (ax0 + ax1 - small_->width(c.unavailable)) / 2, (ay0 + ay1) / 2,

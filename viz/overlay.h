@@ -2,12 +2,12 @@
 // value and the drum load as strip charts, the scheme phase, and the mesh-force colour key.
 #pragma once
 
+#include <Simbody.h>
+
 #include <limits>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Simbody.h>
 
 #include "camera.h"
 #include "image.h"
@@ -51,9 +51,9 @@ class OverlayPainter {
  public:
   /// `title` is shown at the top right (model name, view); the charts span [t0, t1] of
   /// simulated time (s), or a window of `window` s that scrolls when t1 is infinite;
-  /// `slowdown` is shown next to the time.
+  /// `slowdown` is shown next to the time; `inset`: frame the overview inset.
   OverlayPainter(int width, int height, std::string title, double t0, double t1, double window,
-                 double slowdown);
+                 double slowdown, bool inset = true);
   ~OverlayPainter();
 
   /// Adds `o` to the history and draws the overlay on `img` (its size as constructed).
@@ -67,6 +67,7 @@ class OverlayPainter {
   OverlayLayout lay_;
   std::string title_;
   double t0_, t1_, window_, slowdown_;
+  bool inset_;
   std::unique_ptr<TextRenderer> big_, text_, small_, mono_;
   std::vector<double> t_, i_rms_, M_d_;
   double i_allow_ = std::numeric_limits<double>::quiet_NaN();

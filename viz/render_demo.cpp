@@ -1,5 +1,6 @@
 // render_demo: loads a model, runs it in steady rolling and records a video and/or a
 // snapshot. Shows how a scenario attaches the VideoRecorder to its run.
+#include <chrono>
 #include <cmath>
 #include <iostream>
 
@@ -14,6 +15,8 @@ namespace {
 struct Timed {
   shearer::RunResult result;
   shearer::viz::VideoStats stats;
+  double setup_s = 0;   ///< building the scene, starting the renderer and ffmpeg, s
+  double finish_s = 0;  ///< drawing the frames still queued and closing the video, s
 };
 
 /// One run from steady rolling to `duration`; with video when `video` is enabled.
@@ -24,7 +27,10 @@ Timed runOnce(const shearer::Model& model, const shearer::BuildOptions& bo, doub
   DriveTrain train(model, bo);
   SimTK::State s = train.makeState();
   train.setSteadyRolling(s, model.op.w_m);
+  const auto t0 = std::chrono::steady_clock::now();
   viz::VideoRecorder recorder(train, video);
+  const double setup_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::string phase =
       train.driveType() == DriveType::Ideal ? "steady rolling, ideal drive" : "steady rolling";
   RunHooks hooks;
@@ -37,8 +43,11 @@ Timed runOnce(const shearer::Model& model, const shearer::BuildOptions& bo, doub
     if (recorder.due(st.getTime())) recorder.frame(st, viz::makeOverlay(train, st, phase));
   };
   Timed out;
+  out.setup_s = setup_s;
   out.result = simulate(train.system(), train.monitor(), s, duration, integ, hooks);
+  const auto t1 = std::chrono::steady_clock::now();
   recorder.finish();
+  out.finish_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   out.stats = recorder.stats();
   return out;
 }
@@ -63,13 +72,13 @@ int main(int argc, char** argv) {
   app.add_option("--drive", drive, "ideal (speed source) or model (the drive the file declares)")
       ->check(CLI::IsMember({"ideal", "model"}))
       ->capture_default_str();
-  app.add_flag("--timing", timing,
-               "run once without video first and report the cost of the video");
+  app.add_flag("--timing", timing, "run once without video first and report the cost of the video");
   viz::VideoOptions video;
   viz::addVideoFlags(app, video);
   CLI11_PARSE(app, argc, argv);
   try {
-    if (!video.enabled()) throw std::invalid_argument("nothing to record: give --video and/or --snapshot");
+    if (!video.enabled())
+      throw std::invalid_argument("nothing to record: give --video and/or --snapshot");
     installStopSignalHandlers();
     std::vector<std::string> warnings;
     const Model model = loadModel(model_path, &warnings);
@@ -92,13 +101,17 @@ int main(int argc, char** argv) {
     std::cout << "  renderer: " << st.renderer << "\n";
     if (st.renders > 0)
       std::cout << "  " << st.renders << " images rendered, " << st.frames << " video frames ("
-                << video.width << "x" << video.height << "): render "
-                << st.render_ms / st.renders << " ms, overlay " << st.overlay_ms / st.renders
-                << " ms, pipe " << (st.frames ? st.write_ms / st.frames : 0.0)
-                << " ms per frame; the run waited " << st.wait_ms << " ms for the renderer\n";
-    if (timing)
-      std::cout << "  wall time without video " << wall_off << " s, with video " << on.result.wall_s
-                << " s: ratio " << on.result.wall_s / wall_off << "\n";
+                << video.width << "x" << video.height << "): render " << st.render_ms / st.renders
+                << " ms, overlay " << st.overlay_ms / st.renders << " ms, pipe "
+                << (st.frames ? st.write_ms / st.frames : 0.0) << " ms per frame; the run waited "
+                << st.wait_ms << " ms for the renderer\n";
+    if (timing) {
+      const double wall_on = on.result.wall_s + on.finish_s;
+      std::cout << "  wall time of the run without video " << wall_off << " s, with video "
+                << wall_on << " s (run " << on.result.wall_s << " s, then " << on.finish_s
+                << " s to finish the video): ratio " << wall_on / wall_off << "; setting the "
+                << "video up took " << on.setup_s << " s more\n";
+    }
     if (!video.file.empty()) std::cout << "  video: " << video.file << "\n";
     if (!video.snapshot.empty()) std::cout << "  snapshot: " << video.snapshot << "\n";
     return on.result.completed ? 0 : 3;

@@ -1,13 +1,17 @@
 #include "renderer.h"
 
 #define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
+#include <map>
 #include <stdexcept>
+#include <string>
 
 namespace shearer::viz {
 namespace {
@@ -18,59 +22,68 @@ constexpr double kCreaseAngle = 40.0 * M_PI / 180.0;
 /// Contact spots a single item can be coloured by (a sun or ring with up to this many planets).
 constexpr int kMaxContacts = 12;
 
+// Lighting per vertex (directional lights and an orthographic camera: exact on flat faces,
+// smooth enough on the flanks), so that the fragment work stays small on llvmpipe; only the
+// load colour around the pitch points is per fragment.
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_nrm;
 uniform mat4 u_view_proj;
 uniform mat4 u_model;
-out vec3 v_pos;
-out vec3 v_nrm;
-void main() {
-  vec4 p = u_model * vec4(a_pos, 1.0);
-  v_pos = p.xyz;
-  v_nrm = mat3(u_model) * a_nrm;
-  gl_Position = u_view_proj * p;
-}
-)";
-
-const char* kFragmentShader = R"(#version 330 core
-in vec3 v_pos;
-in vec3 v_nrm;
-uniform vec3 u_color;
 uniform float u_spec;
 uniform vec3 u_to_viewer;
 uniform vec3 u_key;
 uniform vec3 u_fill;
 uniform vec3 u_up;
-uniform int u_ncontact;
-uniform vec4 u_contact[12];
-uniform float u_contact_r[12];
+out vec2 v_xy;
+out float v_diffuse;
+out float v_specular;
+void main() {
+  vec4 p = u_model * vec4(a_pos, 1.0);
+  vec3 n = normalize(mat3(u_model) * a_nrm);
+  // Two-sided: light the side that faces the viewer.
+  if (dot(n, u_to_viewer) < 0.0) n = -n;
+  float hemi = 0.5 + 0.5 * dot(n, u_up);
+  v_diffuse = 0.22 + 0.12 * hemi + 0.75 * max(dot(n, u_key), 0.0) + 0.28 * max(dot(n, u_fill), 0.0);
+  v_specular = pow(max(dot(n, normalize(u_key + u_to_viewer)), 0.0), 48.0) * u_spec;
+  v_xy = p.xy;
+  gl_Position = u_view_proj * p;
+}
+)";
+
+/// Fragment shader for items coloured by `contacts` pitch points. The count is a compile-time
+/// constant: llvmpipe runs a loop over a uniform count slowly even when it is empty.
+std::string fragmentShader(int contacts) {
+  return "#version 330 core\n#define N_CONTACT " + std::to_string(contacts) + "\n" + R"(
+in vec2 v_xy;
+in float v_diffuse;
+in float v_specular;
+uniform vec3 u_color;
 out vec4 frag;
+#if N_CONTACT > 0
+uniform vec4 u_contact[N_CONTACT];
+uniform float u_contact_r[N_CONTACT];
 // Load colour: yellow at no load, orange at the operating point, red at twice it.
 vec3 heat(float x) {
   vec3 a = vec3(1.0, 0.92, 0.25), b = vec3(1.0, 0.48, 0.05), c = vec3(0.80, 0.05, 0.05);
   return x < 0.5 ? mix(a, b, x * 2.0) : mix(b, c, x * 2.0 - 1.0);
 }
+#endif
 void main() {
-  vec3 n = normalize(v_nrm);
-  if (!gl_FrontFacing) n = -n;
   vec3 base = u_color;
-  for (int i = 0; i < u_ncontact; ++i) {
-    float d = length(v_pos.xy - u_contact[i].xy);
+#if N_CONTACT > 0
+  for (int i = 0; i < N_CONTACT; ++i) {
+    float d = length(v_xy - u_contact[i].xy);
     float w = 1.0 - smoothstep(0.5 * u_contact_r[i], u_contact_r[i], d);
     float load = u_contact[i].w;
     vec3 hc = load >= 0.0 ? heat(clamp(0.5 * load, 0.0, 1.0)) : vec3(0.15, 0.45, 1.0);
     base = mix(base, hc, w * clamp(1.5 * abs(load), 0.0, 1.0) * 0.9);
   }
-  float hemi = 0.5 + 0.5 * dot(n, u_up);
-  float amb = 0.22 + 0.12 * hemi;
-  float d1 = max(dot(n, u_key), 0.0), d2 = max(dot(n, u_fill), 0.0);
-  vec3 h = normalize(u_key + u_to_viewer);
-  float s = pow(max(dot(n, h), 0.0), 48.0) * u_spec;
-  vec3 c = base * (amb + 0.75 * d1 + 0.28 * d2) + vec3(s);
-  frag = vec4(clamp(c, 0.0, 1.0), 1.0);
+#endif
+  frag = vec4(clamp(base * v_diffuse + vec3(v_specular), 0.0, 1.0), 1.0);
 }
 )";
+}
 
 const char* kBackgroundVertex = R"(#version 330 core
 out float v_y;
@@ -121,13 +134,17 @@ GLuint link(const char* vs, const char* fs) {
   return p;
 }
 
-/// Triangles of a polygonal mesh with crease-angle normals, as interleaved position/normal
-/// floats in the decoration's frame.
-std::vector<float> triangles(const SimTK::DecorativeMesh& d) {
-  const SimTK::PolygonalMesh& m = d.getMesh();
-  const SimTK::Transform& X = d.getTransform();
+/// A mesh ready for GL: interleaved position/normal floats and triangle indices.
+struct MeshData {
+  std::vector<float> vertices;
+  std::vector<unsigned> indices;
+};
+
+/// Triangles of a polygonal mesh with crease-angle normals, in the frame X (the decoration's
+/// transform), with the corners that share position and normal merged into one vertex.
+MeshData triangles(const SimTK::PolygonalMesh& m, const SimTK::Transform& X) {
   const int nv = m.getNumVertices(), nf = m.getNumFaces();
-  std::vector<SimTK::Vec3> fn(nf);  // area-weighted face normals
+  std::vector<SimTK::Vec3> fn(nf);  // area-weighted face normals (Newell)
   std::vector<std::vector<int>> faces_of(nv);
   for (int f = 0; f < nf; ++f) {
     SimTK::Vec3 n(0);
@@ -142,13 +159,15 @@ std::vector<float> triangles(const SimTK::DecorativeMesh& d) {
     for (int i = 0; i < k; ++i) faces_of[m.getFaceVertex(f, i)].push_back(f);
   }
   const double cos_crease = std::cos(kCreaseAngle);
-  std::vector<float> out;
+  MeshData out;
+  std::map<std::array<float, 6>, unsigned> index;
+  std::vector<unsigned> corner;
   for (int f = 0; f < nf; ++f) {
     const double area = fn[f].norm();
     if (!(area > 0)) continue;
     const SimTK::Vec3 nf_unit = fn[f] / area;
     const int k = m.getNumVerticesForFace(f);
-    std::vector<SimTK::Vec3> pos(k), nrm(k);
+    corner.clear();
     for (int i = 0; i < k; ++i) {
       const int v = m.getFaceVertex(f, i);
       SimTK::Vec3 n(0);
@@ -156,15 +175,42 @@ std::vector<float> triangles(const SimTK::DecorativeMesh& d) {
         const double ag = fn[g].norm();
         if (ag > 0 && SimTK::dot(fn[g] / ag, nf_unit) > cos_crease) n += fn[g];
       }
-      pos[i] = X * m.getVertexPosition(v);
-      nrm[i] = X.R() * n.normalize();
+      const SimTK::Vec3 p = X * m.getVertexPosition(v), q = X.R() * n.normalize();
+      const std::array<float, 6> key = {float(p[0]), float(p[1]), float(p[2]),
+                                        float(q[0]), float(q[1]), float(q[2])};
+      const auto it = index.find(key);
+      if (it != index.end()) {
+        corner.push_back(it->second);
+        continue;
+      }
+      const unsigned id = static_cast<unsigned>(out.vertices.size() / 6);
+      out.vertices.insert(out.vertices.end(), key.begin(), key.end());
+      index.emplace(key, id);
+      corner.push_back(id);
     }
     for (int i = 1; i + 1 < k; ++i)
-      for (int j : {0, i, i + 1})
-        for (const SimTK::Vec3* a : {&pos[j], &nrm[j]})
-          for (int c = 0; c < 3; ++c) out.push_back(static_cast<float>((*a)[c]));
+      out.indices.insert(out.indices.end(), {corner[0], corner[i], corner[i + 1]});
   }
   return out;
+}
+
+/// Whether a swept bound can show inside the pixel rectangle of a camera.
+bool mayShow(const SweptBound& b, const Camera& cam, const Viewport& rect) {
+  double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
+  constexpr int kRim = 16;
+  for (int i = 0; i < kRim; ++i) {
+    const double a = 2 * M_PI * i / kRim;
+    // The rim polygon lies inside the circle: enlarge it to the circumscribed one.
+    const double r = b.radius / std::cos(M_PI / kRim);
+    for (double z : {b.z0, b.z1}) {
+      const SimTK::Vec2 p = cam.project(b.axis + SimTK::Vec3(r * std::cos(a), r * std::sin(a), z));
+      x0 = std::min(x0, p[0]);
+      x1 = std::max(x1, p[0]);
+      y0 = std::min(y0, p[1]);
+      y1 = std::max(y1, p[1]);
+    }
+  }
+  return x1 >= rect.x && x0 <= rect.x + rect.w && y1 >= rect.y && y0 <= rect.y + rect.h;
 }
 
 std::array<float, 16> glMatrix(const SimTK::Transform& X) {
@@ -182,16 +228,27 @@ std::array<float, 16> glMatrix(const SimTK::Transform& X) {
 struct Renderer::Gl {
   OSMesaContext ctx = nullptr;
   std::vector<unsigned char> buffer;  // RGBA, bottom row first
-  GLuint program = 0, background = 0, empty_vao = 0;
-  GLuint fbo = 0, color_rb = 0, depth_rb = 0;
-  GLint u_view_proj = -1, u_model = -1, u_color = -1, u_spec = -1, u_to_viewer = -1, u_key = -1,
-        u_fill = -1, u_up = -1, u_ncontact = -1, u_contact = -1, u_contact_r = -1;
-  struct Mesh {
-    GLuint vao = 0, vbo = 0;
-    GLsizei count = 0;
-    int item = 0;
+  /// The shaded program for one number of contact spots, and its uniforms.
+  struct Program {
+    GLuint id = 0;
+    GLint u_view_proj = -1, u_model = -1, u_color = -1, u_spec = -1, u_to_viewer = -1, u_key = -1,
+          u_fill = -1, u_up = -1, u_contact = -1, u_contact_r = -1;
   };
-  std::vector<Mesh> meshes;
+  std::map<int, Program> programs;  ///< by number of contact spots
+  GLuint background = 0, empty_vao = 0;
+  GLuint fbo = 0, color_rb = 0, depth_rb = 0;
+  struct Mesh {
+    GLuint vao = 0, vbo = 0, ebo = 0;
+    GLsizei count = 0;
+  };
+  struct Item {
+    int item = 0;                       ///< index in the scene
+    Mesh fine, coarse;                  ///< full detail, and the coarse mesh for the overview
+    int contacts = 0;                   ///< contact spots that colour it
+    bool main = true, overview = true;  ///< drawn in the main view, in the overview
+    bool in_view = true, in_inset = true;
+  };
+  std::vector<Item> items;
   const TrainScene* scene = nullptr;
 };
 
@@ -199,6 +256,11 @@ Renderer::Renderer(int width, int height, int samples)
     : w_(width), h_(height), gl_(std::make_unique<Gl>()) {
   if (width < 16 || height < 16 || width > 8192 || height > 8192)
     throw std::invalid_argument("renderer: size must lie in [16, 8192] pixels");
+  // llvmpipe's own rasteriser threads compete with the simulation and the encoder for the
+  // few cores of a build machine, and cost more than they give (a 1 s DTC run with video
+  // took 19 s with them, 8 s without): rasterise on the calling thread, unless the user has
+  // set LP_NUM_THREADS. Mesa reads it when the first context is made.
+  setenv("LP_NUM_THREADS", "0", 0);
   const int attribs[] = {OSMESA_FORMAT,
                          OSMESA_RGBA,
                          OSMESA_DEPTH_BITS,
@@ -218,21 +280,9 @@ Renderer::Renderer(int width, int height, int samples)
   if (!gl_->ctx) throw std::runtime_error("OSMesa: cannot create a GL 3.3 core context");
   gl_->buffer.assign(static_cast<std::size_t>(w_) * h_ * 4, 0);
   makeCurrent();
-  gl_->program = link(kVertexShader, kFragmentShader);
   gl_->background = link(kBackgroundVertex, kBackgroundFragment);
   glGenVertexArrays(1, &gl_->empty_vao);
-  const GLuint p = gl_->program;
-  gl_->u_view_proj = glGetUniformLocation(p, "u_view_proj");
-  gl_->u_model = glGetUniformLocation(p, "u_model");
-  gl_->u_color = glGetUniformLocation(p, "u_color");
-  gl_->u_spec = glGetUniformLocation(p, "u_spec");
-  gl_->u_to_viewer = glGetUniformLocation(p, "u_to_viewer");
-  gl_->u_key = glGetUniformLocation(p, "u_key");
-  gl_->u_fill = glGetUniformLocation(p, "u_fill");
-  gl_->u_up = glGetUniformLocation(p, "u_up");
-  gl_->u_ncontact = glGetUniformLocation(p, "u_ncontact");
-  gl_->u_contact = glGetUniformLocation(p, "u_contact");
-  gl_->u_contact_r = glGetUniformLocation(p, "u_contact_r");
+  compileProgram(0);
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples_ = samples > 1 ? std::min(samples, static_cast<int>(max_samples)) : 0;
@@ -245,10 +295,8 @@ Renderer::Renderer(int width, int height, int samples)
     glBindRenderbuffer(GL_RENDERBUFFER, gl_->depth_rb);
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, w_, h_);
     glBindFramebuffer(GL_FRAMEBUFFER, gl_->fbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                              gl_->color_rb);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                              gl_->depth_rb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->color_rb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, gl_->depth_rb);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       samples_ = 0;
@@ -260,19 +308,33 @@ Renderer::Renderer(int width, int height, int samples)
 Renderer::~Renderer() {
   if (!gl_->ctx) return;
   makeCurrent();
-  for (const Gl::Mesh& m : gl_->meshes) {
-    glDeleteBuffers(1, &m.vbo);
-    glDeleteVertexArrays(1, &m.vao);
-  }
+  releaseMeshes();
   glDeleteVertexArrays(1, &gl_->empty_vao);
   if (gl_->fbo) {
     glDeleteFramebuffers(1, &gl_->fbo);
     glDeleteRenderbuffers(1, &gl_->color_rb);
     glDeleteRenderbuffers(1, &gl_->depth_rb);
   }
-  glDeleteProgram(gl_->program);
+  for (const auto& p : gl_->programs) glDeleteProgram(p.second.id);
   glDeleteProgram(gl_->background);
   OSMesaDestroyContext(gl_->ctx);
+}
+
+void Renderer::compileProgram(int contacts) {
+  if (gl_->programs.count(contacts)) return;
+  Gl::Program p;
+  p.id = link(kVertexShader, fragmentShader(contacts).c_str());
+  p.u_view_proj = glGetUniformLocation(p.id, "u_view_proj");
+  p.u_model = glGetUniformLocation(p.id, "u_model");
+  p.u_color = glGetUniformLocation(p.id, "u_color");
+  p.u_spec = glGetUniformLocation(p.id, "u_spec");
+  p.u_to_viewer = glGetUniformLocation(p.id, "u_to_viewer");
+  p.u_key = glGetUniformLocation(p.id, "u_key");
+  p.u_fill = glGetUniformLocation(p.id, "u_fill");
+  p.u_up = glGetUniformLocation(p.id, "u_up");
+  p.u_contact = glGetUniformLocation(p.id, "u_contact");
+  p.u_contact_r = glGetUniformLocation(p.id, "u_contact_r");
+  gl_->programs.emplace(contacts, p);
 }
 
 void Renderer::makeCurrent() {
@@ -287,35 +349,74 @@ std::string Renderer::rendererInfo() const {
   return std::string(r ? r : "?") + ", OpenGL " + (v ? v : "?");
 }
 
-void Renderer::setScene(const TrainScene& scene, PartSet parts) {
+void Renderer::releaseMeshes() {
+  for (const Gl::Item& it : gl_->items)
+    for (const Gl::Mesh* m : {&it.fine, &it.coarse}) {
+      glDeleteBuffers(1, &m->vbo);
+      glDeleteBuffers(1, &m->ebo);
+      glDeleteVertexArrays(1, &m->vao);
+    }
+  gl_->items.clear();
+}
+
+namespace {
+
+void upload(const MeshData& data, GLuint& vao, GLuint& vbo, GLuint& ebo, GLsizei& count) {
+  glGenVertexArrays(1, &vao);
+  glGenBuffers(1, &vbo);
+  glGenBuffers(1, &ebo);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.vertices.size() * sizeof(float)),
+               data.vertices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(data.indices.size() * sizeof(unsigned)), data.indices.data(),
+               GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        reinterpret_cast<const void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+  count = static_cast<GLsizei>(data.indices.size());
+}
+
+}  // namespace
+
+void Renderer::setScene(const TrainScene& scene, PartSet parts, PartSet overview_parts) {
   makeCurrent();
-  for (const Gl::Mesh& m : gl_->meshes) {
-    glDeleteBuffers(1, &m.vbo);
-    glDeleteVertexArrays(1, &m.vao);
-  }
-  gl_->meshes.clear();
+  releaseMeshes();
   gl_->scene = &scene;
   for (std::size_t i = 0; i < scene.items().size(); ++i) {
     const SceneItem& it = scene.items()[i];
-    if (!parts.has(it.part)) continue;
-    const std::vector<float> data = triangles(it.mesh);
-    Gl::Mesh m;
-    m.item = static_cast<int>(i);
-    m.count = static_cast<GLsizei>(data.size() / 6);
-    glGenVertexArrays(1, &m.vao);
-    glGenBuffers(1, &m.vbo);
-    glBindVertexArray(m.vao);
-    glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)),
-                 data.data(), GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          reinterpret_cast<const void*>(3 * sizeof(float)));
-    gl_->meshes.push_back(m);
+    if (!parts.has(it.part) && !overview_parts.has(it.part)) continue;
+    Gl::Item g;
+    g.item = static_cast<int>(i);
+    g.contacts = std::min(static_cast<int>(it.contacts.size()), kMaxContacts);
+    compileProgram(g.contacts);
+    g.main = parts.has(it.part);
+    g.overview = overview_parts.has(it.part);
+    const SimTK::Transform& X = it.mesh.getTransform();
+    upload(triangles(it.mesh.getMesh(), X), g.fine.vao, g.fine.vbo, g.fine.ebo, g.fine.count);
+    if (it.coarse.getNumFaces() > 0)
+      upload(triangles(it.coarse, X), g.coarse.vao, g.coarse.vbo, g.coarse.ebo, g.coarse.count);
+    else
+      g.overview = false;
+    gl_->items.push_back(g);
   }
-  glBindVertexArray(0);
+  updateVisibility();
+}
+
+void Renderer::updateVisibility() {
+  if (!gl_->scene) return;
+  const Viewport full{0, 0, w_, h_};
+  const Viewport& view = view_rect_.w > 0 && view_rect_.h > 0 ? view_rect_ : full;
+  for (Gl::Item& g : gl_->items) {
+    const SweptBound& b = gl_->scene->items()[g.item].bound;
+    g.in_view = g.main && mayShow(b, camera_, view);
+    g.in_inset = inset_ && g.overview && mayShow(b, inset_camera_, inset_rect_);
+  }
 }
 
 void Renderer::render(const SceneFrame& frame, Image& out) {
@@ -325,6 +426,14 @@ void Renderer::render(const SceneFrame& frame, Image& out) {
   makeCurrent();
   glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? gl_->fbo : 0);
   glViewport(0, 0, w_, h_);
+  const bool part = view_rect_.w > 0 && view_rect_.h > 0;
+  if (part) {
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.80f, 0.82f, 0.86f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(view_rect_.x, h_ - view_rect_.y - view_rect_.h, view_rect_.w, view_rect_.h);
+  }
   glDisable(GL_DEPTH_TEST);
   glUseProgram(gl_->background);
   glBindVertexArray(gl_->empty_vao);
@@ -333,13 +442,18 @@ void Renderer::render(const SceneFrame& frame, Image& out) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glClear(GL_DEPTH_BUFFER_BIT);
-  drawItems(frame, camera_);
+  // The solids are closed and wound outwards: their back faces never show.
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  drawItems(frame, camera_, false);
+  glDisable(GL_SCISSOR_TEST);
   if (inset_) {
     glEnable(GL_SCISSOR_TEST);
     glScissor(inset_rect_.x, h_ - inset_rect_.y - inset_rect_.h, inset_rect_.w, inset_rect_.h);
     glClearColor(0.92f, 0.93f, 0.95f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    drawItems(frame, inset_camera_);
+    drawItems(frame, inset_camera_, true);
     glDisable(GL_SCISSOR_TEST);
   }
   if (samples_ > 1) {
@@ -362,45 +476,63 @@ void Renderer::render(const SceneFrame& frame, Image& out) {
   }
 }
 
+void Renderer::setCamera(const Camera& camera, const Viewport& rect) {
+  camera_ = camera;
+  view_rect_ = rect;
+  updateVisibility();
+}
+
 void Renderer::setInset(const Camera& camera, const Viewport& rect) {
   inset_ = true;
   inset_camera_ = camera;
   inset_rect_ = rect;
+  updateVisibility();
 }
 
-void Renderer::drawItems(const SceneFrame& frame, const Camera& camera) {
+void Renderer::drawItems(const SceneFrame& frame, const Camera& camera, bool overview) {
   const TrainScene& scene = *gl_->scene;
-  glUseProgram(gl_->program);
   const auto vp = camera.viewProjection();
-  glUniformMatrix4fv(gl_->u_view_proj, 1, GL_FALSE, vp.data());
   const SimTK::Vec3 back = camera.towardsViewer(), right = camera.right(), up = camera.up();
   const SimTK::Vec3 key = (-0.45 * right + 0.65 * up + 0.75 * back).normalize();
   const SimTK::Vec3 fill = (0.7 * right - 0.25 * up + 0.6 * back).normalize();
-  glUniform3f(gl_->u_to_viewer, float(back[0]), float(back[1]), float(back[2]));
-  glUniform3f(gl_->u_key, float(key[0]), float(key[1]), float(key[2]));
-  glUniform3f(gl_->u_fill, float(fill[0]), float(fill[1]), float(fill[2]));
-  glUniform3f(gl_->u_up, float(up[0]), float(up[1]), float(up[2]));
-  for (const Gl::Mesh& m : gl_->meshes) {
-    const SceneItem& it = scene.items()[m.item];
-    glUniformMatrix4fv(gl_->u_model, 1, GL_FALSE, glMatrix(frame.X_GB[m.item]).data());
-    const SimTK::Vec3 c = it.mesh.getColor();
-    glUniform3f(gl_->u_color, float(c[0]), float(c[1]), float(c[2]));
-    glUniform1f(gl_->u_spec, static_cast<float>(it.specular));
-    float spots[4 * kMaxContacts] = {};
-    float radii[kMaxContacts] = {};
-    int n = 0;
-    for (int ci : it.contacts) {
-      if (n == kMaxContacts || ci >= static_cast<int>(frame.contact_p.size())) break;
-      for (int k = 0; k < 3; ++k) spots[4 * n + k] = static_cast<float>(frame.contact_p[ci][k]);
-      spots[4 * n + 3] = static_cast<float>(frame.contact_load[ci]);
-      radii[n] = static_cast<float>(scene.contacts()[ci].radius);
-      ++n;
+  for (const auto& entry : gl_->programs) {
+    const Gl::Program& p = entry.second;
+    glUseProgram(p.id);
+    glUniformMatrix4fv(p.u_view_proj, 1, GL_FALSE, vp.data());
+    glUniform3f(p.u_to_viewer, float(back[0]), float(back[1]), float(back[2]));
+    glUniform3f(p.u_key, float(key[0]), float(key[1]), float(key[2]));
+    glUniform3f(p.u_fill, float(fill[0]), float(fill[1]), float(fill[2]));
+    glUniform3f(p.u_up, float(up[0]), float(up[1]), float(up[2]));
+  }
+  GLuint current = 0;
+  for (const Gl::Item& g : gl_->items) {
+    if (!(overview ? g.in_inset : g.in_view)) continue;
+    const Gl::Mesh& m = overview ? g.coarse : g.fine;
+    const SceneItem& it = scene.items()[g.item];
+    // The overview is too small for the load colours.
+    const Gl::Program& p = gl_->programs.at(overview ? 0 : g.contacts);
+    if (p.id != current) {
+      glUseProgram(p.id);
+      current = p.id;
     }
-    glUniform1i(gl_->u_ncontact, n);
-    glUniform4fv(gl_->u_contact, kMaxContacts, spots);
-    glUniform1fv(gl_->u_contact_r, kMaxContacts, radii);
+    glUniformMatrix4fv(p.u_model, 1, GL_FALSE, glMatrix(frame.X_GB[g.item]).data());
+    const SimTK::Vec3 c = it.mesh.getColor();
+    glUniform3f(p.u_color, float(c[0]), float(c[1]), float(c[2]));
+    glUniform1f(p.u_spec, static_cast<float>(it.specular));
+    if (!overview && g.contacts > 0) {
+      float spots[4 * kMaxContacts] = {};
+      float radii[kMaxContacts] = {};
+      for (int n = 0; n < g.contacts; ++n) {
+        const int ci = it.contacts[n];
+        for (int k = 0; k < 3; ++k) spots[4 * n + k] = static_cast<float>(frame.contact_p[ci][k]);
+        spots[4 * n + 3] = static_cast<float>(frame.contact_load[ci]);
+        radii[n] = static_cast<float>(scene.contacts()[ci].radius);
+      }
+      glUniform4fv(p.u_contact, g.contacts, spots);
+      glUniform1fv(p.u_contact_r, g.contacts, radii);
+    }
     glBindVertexArray(m.vao);
-    glDrawArrays(GL_TRIANGLES, 0, m.count);
+    glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
   }
   glBindVertexArray(0);
 }

@@ -23,10 +23,12 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  /// Uploads the geometry of the selected parts (once per scene).
-  void setScene(const TrainScene& scene, PartSet parts);
-  /// Camera to draw with.
-  void setCamera(const Camera& camera) { camera_ = camera; }
+  /// Uploads the geometry of the parts drawn in the main view and in the overview inset (once
+  /// per scene).
+  void setScene(const TrainScene& scene, PartSet parts, PartSet overview_parts = PartSet());
+  /// Camera to draw with, and the part of the image it draws into (empty: the whole image;
+  /// the rest is left a plain colour for the overlay's panels).
+  void setCamera(const Camera& camera, const Viewport& rect = {});
   const Camera& camera() const { return camera_; }
   /// Also draws the scene with `camera` inside `rect` (an overview inset), on a plain
   /// background.
@@ -45,11 +47,16 @@ class Renderer {
  private:
   struct Gl;
   void makeCurrent();
-  void drawItems(const SceneFrame& frame, const Camera& camera);
+  /// Compiles the shaded program for `contacts` spots, once.
+  void compileProgram(int contacts);
+  void drawItems(const SceneFrame& frame, const Camera& camera, bool overview);
+  void releaseMeshes();
+  void updateVisibility();
 
   int w_, h_, samples_ = 0;
   std::unique_ptr<Gl> gl_;
   Camera camera_;
+  Viewport view_rect_;
   bool inset_ = false;
   Camera inset_camera_;
   Viewport inset_rect_;

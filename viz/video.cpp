@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdio>
 #include <deque>
 #include <exception>
 #include <future>
@@ -38,7 +39,8 @@ void VideoOptions::validate() const {
   if (!(t_start >= 0)) throw std::invalid_argument("video: start time must be >= 0 s");
   if (!(t_end > t_start)) throw std::invalid_argument("video: end time must exceed the start");
   if (!(snapshot_time >= 0)) throw std::invalid_argument("video: snapshot time must be >= 0 s");
-  if (samples < 0 || samples > 16) throw std::invalid_argument("video: samples must lie in [0, 16]");
+  if (samples < -1 || samples > 16)
+    throw std::invalid_argument("video: samples must lie in [0, 16] (-1: automatic)");
   if (!(chart_window > 0)) throw std::invalid_argument("video: chart window must be > 0 s");
 }
 
@@ -142,24 +144,34 @@ class VideoRecorder::Worker {
 
  private:
   void setup() {
-    renderer_ = std::make_unique<Renderer>(opt_.width, opt_.height, opt_.samples);
-    renderer_->setScene(scene_, opt_.parts);
+    const int samples = opt_.samples >= 0 ? opt_.samples : (opt_.file.empty() ? 4 : 0);
+    renderer_ = std::make_unique<Renderer>(opt_.width, opt_.height, samples);
+    const bool inset = opt_.overlay && opt_.inset;
+    renderer_->setScene(scene_, opt_.parts, inset ? opt_.overview_parts : PartSet(0));
     const OverlayLayout lay = overlayLayout(opt_.width, opt_.height);
     const Viewport full{0, 0, opt_.width, opt_.height};
     std::vector<SweptBound> focus =
         partBounds(scene_, PartSet(opt_.parts.bits() & opt_.focus.bits()));
     if (focus.empty()) focus = partBounds(scene_, opt_.parts);
-    renderer_->setCamera(Camera::frame(opt_.view, focus, opt_.overlay ? lay.view : full,
-                                       opt_.width, opt_.height, 0.04,
-                                       partBounds(scene_, opt_.parts)));
-    if (opt_.overlay && opt_.inset)
-      renderer_->setInset(Camera::frame(View::Iso, partBounds(scene_, opt_.parts), lay.inset,
-                                        opt_.width, opt_.height, 0.06),
+    renderer_->setCamera(Camera::frame(opt_.view, focus, opt_.overlay ? lay.view : full, opt_.width,
+                                       opt_.height, 0.04, partBounds(scene_, opt_.parts)),
+                         opt_.overlay ? lay.view : full);
+    if (inset)
+      renderer_->setInset(Camera::frame(View::Iso, partBounds(scene_, opt_.overview_parts),
+                                        lay.inset, opt_.width, opt_.height, 0.06),
                           lay.inset);
     if (opt_.overlay)
-      painter_ = std::make_unique<OverlayPainter>(opt_.width, opt_.height, title_, opt_.t_start,
-                                                  opt_.t_end, opt_.chart_window, opt_.slowdown);
+      painter_ =
+          std::make_unique<OverlayPainter>(opt_.width, opt_.height, title_, opt_.t_start,
+                                           opt_.t_end, opt_.chart_window, opt_.slowdown, inset);
     stats_.renderer = renderer_->rendererInfo();
+    // One frame before the run, so that compiling the shaders (llvmpipe compiles them on
+    // first use, about a second) does not fall on a frame.
+    SceneFrame warm;
+    warm.X_GB.assign(scene_.items().size(), SimTK::Transform());
+    warm.contact_p.assign(scene_.contacts().size(), SimTK::Vec3(0));
+    warm.contact_load.assign(scene_.contacts().size(), 0.0);
+    renderer_->render(warm, image_);
     if (!opt_.file.empty())
       pipe_ = std::make_unique<FfmpegPipe>(opt_.file, opt_.width, opt_.height, opt_.fps);
   }
@@ -248,7 +260,7 @@ VideoRecorder::~VideoRecorder() {
 
 double VideoRecorder::nextFrameTime() const {
   double t = std::numeric_limits<double>::infinity();
-  if (finished_) return t;
+  if (finished_ || failure_) return t;
   if (!opt_.file.empty()) {
     const double tk = frameTime(opt_, next_k_);
     if (tk < opt_.t_end - kTimeTol) t = tk;
@@ -280,16 +292,26 @@ void VideoRecorder::frame(const SimTK::State& s, const Overlay& o) {
   job.frame = scene_->capture(s);
   job.overlay = o;
   if (std::isnan(job.overlay.t)) job.overlay.t = t;
-  worker_->submit(std::move(job));
+  try {
+    worker_->submit(std::move(job));
+  } catch (const std::exception& e) {
+    // A failed video must not stop the run: no more frames, and finish() reports it.
+    failure_ = std::current_exception();
+    std::fprintf(stderr, "%s; the run goes on without video\n", e.what());
+  }
 }
 
 void VideoRecorder::finish() {
   if (finished_) return;
   finished_ = true;
+  if (failure_) {
+    worker_.reset();  // closes what ffmpeg got so far
+    std::rethrow_exception(failure_);
+  }
   stats_ = worker_->finish();
   if (snapshot_pending_)
-    throw std::runtime_error("video: the run ended before the snapshot time; no " +
-                             opt_.snapshot + " written");
+    throw std::runtime_error("video: the run ended before the snapshot time; no " + opt_.snapshot +
+                             " written");
 }
 
 }  // namespace shearer::viz

@@ -11,6 +11,7 @@
 
 #include <Simbody.h>
 
+#include <exception>
 #include <limits>
 #include <memory>
 #include <string>
@@ -24,26 +25,31 @@ namespace shearer::viz {
 
 /// What to record and how.
 struct VideoOptions {
-  std::string file;        ///< MP4 to write ("" = no video)
-  double fps = 30;         ///< video frames per second of video, > 0
-  int width = 1280;        ///< frame width, pixels (even)
-  int height = 720;        ///< frame height, pixels (even)
-  double slowdown = 10;    ///< video seconds per simulated second, > 0 (10: ten times slower)
-  double t_start = 0;      ///< first simulated time shown, s
+  std::string file;      ///< MP4 to write ("" = no video)
+  double fps = 30;       ///< video frames per second of video, > 0
+  int width = 1280;      ///< frame width, pixels (even)
+  int height = 720;      ///< frame height, pixels (even)
+  double slowdown = 10;  ///< video seconds per simulated second, > 0 (10: ten times slower)
+  double t_start = 0;    ///< first simulated time shown, s
   /// End of the video (exclusive), s; infinite: as long as the run goes. clampToRun() sets it
   /// to the run's end so that the charts span the run.
   double t_end = std::numeric_limits<double>::infinity();
-  View view = View::Axial; ///< main camera
-  PartSet parts;           ///< what to draw (default: everything)
+  View view = View::Axial;  ///< main camera
+  /// What the main view draws (default: all but the drum, whose large faces cost the most
+  /// to fill; it turns in the overview).
+  PartSet parts = PartSet::parse("gearbox");
   /// What the main camera frames, among the drawn parts (default: the gears, close up).
   PartSet focus = PartSet::parse("gears");
-  bool inset = true;       ///< with the overlay: an overview of all drawn parts at the right
-  std::string snapshot;    ///< PNG to write ("" = none)
+  bool inset = true;         ///< with the overlay: an overview of the whole train at the right
+  PartSet overview_parts;    ///< what the overview draws (default: everything)
+  std::string snapshot;      ///< PNG to write ("" = none)
   double snapshot_time = 0;  ///< simulated time of the snapshot, s
-  int samples = 4;         ///< multisampling samples per pixel (0: none)
-  bool overlay = true;     ///< draw the signals overlay
-  bool threaded = true;    ///< render and encode on a worker thread, beside the simulation
-  std::string title;       ///< top-right title ("" = the model's name)
+  /// Multisampling samples per pixel; -1: automatic, 4 for a snapshot alone and none for a
+  /// video (on llvmpipe each sample costs about as much as the whole frame).
+  int samples = -1;
+  bool overlay = true;        ///< draw the signals overlay
+  bool threaded = true;       ///< render and encode on a worker thread, beside the simulation
+  std::string title;          ///< top-right title ("" = the model's name)
   double chart_window = 2.0;  ///< strip-chart span when t_end is infinite, s
 
   /// True when a video or a snapshot is asked for.
@@ -63,13 +69,13 @@ long expectedFrameCount(const VideoOptions& o, double t_run_end);
 
 /// Cost of what was recorded, for reports.
 struct VideoStats {
-  long frames = 0;          ///< video frames written (repeats included)
-  long renders = 0;         ///< images rendered
-  double render_ms = 0;     ///< total GL rendering and read-back, ms
-  double overlay_ms = 0;    ///< total overlay drawing, ms
-  double write_ms = 0;      ///< total time handing frames to ffmpeg, ms
-  double wait_ms = 0;       ///< total time the run waited for the worker, ms
-  std::string renderer;     ///< GL renderer and version
+  long frames = 0;        ///< video frames written (repeats included)
+  long renders = 0;       ///< images rendered
+  double render_ms = 0;   ///< total GL rendering and read-back, ms
+  double overlay_ms = 0;  ///< total overlay drawing, ms
+  double write_ms = 0;    ///< total time handing frames to ffmpeg, ms
+  double wait_ms = 0;     ///< total time the run waited for the worker, ms
+  std::string renderer;   ///< GL renderer and version
 };
 
 /// The frame reporter of one run.
@@ -91,7 +97,8 @@ class VideoRecorder {
   bool due(double t) const;
   /// Records the state if a frame is due at its time (else returns at once). `s` must be
   /// realized to Velocity at least (the output callback's state is). The overlay's time is
-  /// taken from `s` when o.t is NaN.
+  /// taken from `s` when o.t is NaN. If the video fails (ffmpeg gone, disk full) it says so
+  /// on stderr once and records nothing more; the run goes on and finish() throws.
   void frame(const SimTK::State& s, const Overlay& o);
   /// Waits for the frames in flight, closes the video and checks ffmpeg. Throws
   /// std::runtime_error if anything failed on the way.
@@ -110,6 +117,7 @@ class VideoRecorder {
   long next_k_ = 0;
   bool snapshot_pending_ = false;
   bool finished_ = false;
+  std::exception_ptr failure_;
   VideoStats stats_;
 };
 

@@ -52,8 +52,7 @@ void addVideoFlags(CLI::App& app, VideoOptions& o) {
           "WxH"))
       ->default_str(std::to_string(o.width) + "x" + std::to_string(o.height))
       ->group(group);
-  app.add_option("--video-slowdown", o.slowdown,
-                 "slow motion: video seconds per simulated second")
+  app.add_option("--video-slowdown", o.slowdown, "slow motion: video seconds per simulated second")
       ->check(CLI::PositiveNumber)
       ->capture_default_str()
       ->group(group);
@@ -61,11 +60,13 @@ void addVideoFlags(CLI::App& app, VideoOptions& o) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str()
       ->group(group);
-  app.add_option("--video-end", o.t_end, "end of the video in simulated time, s (default: the run's end)")
+  app.add_option("--video-end", o.t_end,
+                 "end of the video in simulated time, s (default: the run's end)")
       ->check(CLI::PositiveNumber)
       ->group(group);
   app.add_option_function<std::string>(
-         "--video-view", [&o](const std::string& v) { o.view = v == "axial" ? View::Axial : View::Iso; },
+         "--video-view",
+         [&o](const std::string& v) { o.view = v == "axial" ? View::Axial : View::Iso; },
          "main camera: axial (along the axes) or iso (from the front, above, right)")
       ->check(CLI::IsMember({"axial", "iso"}))
       ->default_str(o.view == View::Axial ? "axial" : "iso")

@@ -1,0 +1,202 @@
+// Video and snapshot export: frame timing, a valid H.264 file with the expected number of
+// frames, a PNG snapshot, and the flags. (Empty in shearer_tests, which has no renderer.)
+#ifdef SHEARER_HAVE_VIZ
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "sim/simulation.h"
+#include "support/test_models.h"
+#include "viz/video.h"
+#include "viz/video_flags.h"
+
+using namespace shearer;
+using namespace shearer::viz;
+
+namespace {
+
+/// A file name in the temporary directory, unique to this process.
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("shearer_viz_" + std::to_string(getpid()) + "_" + name))
+      .string();
+}
+
+/// ffprobe's key=value report on the first video stream of a file, frames counted.
+std::map<std::string, std::string> probe(const std::string& file) {
+  const std::string cmd =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,pix_fmt,width,height,nb_read_frames -of default=noprint_wrappers=1 '" +
+      file + "'";
+  std::map<std::string, std::string> out;
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  char line[256];
+  while (std::fgets(line, sizeof line, p)) {
+    std::string s(line);
+    while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+    const auto eq = s.find('=');
+    if (eq != std::string::npos) out[s.substr(0, eq)] = s.substr(eq + 1);
+  }
+  pclose(p);
+  return out;
+}
+
+/// Runs the shearer model in steady rolling to t_end with the recorder attached to the
+/// output callback at `output_period`, as a scenario does.
+VideoStats record(const VideoOptions& o, double t_end, double output_period) {
+  DriveTrain train(test::shearerModel());
+  SimTK::State s = train.makeState();
+  train.setSteadyRolling(s, train.model().op.w_m);
+  VideoRecorder rec(train, o);
+  RunHooks hooks;
+  hooks.progress = false;
+  hooks.output_period = output_period;
+  hooks.output = [&](const SimTK::State& st) {
+    if (rec.due(st.getTime())) rec.frame(st, makeOverlay(train, st, "test"));
+  };
+  const RunResult r = simulate(train.system(), train.monitor(), s, t_end, {}, hooks);
+  REQUIRE(r.completed);
+  rec.finish();
+  CHECK(std::isinf(rec.nextFrameTime()));
+  return rec.stats();
+}
+
+}  // namespace
+
+TEST_CASE("Frame times follow the frame rate and the slowdown", "[viz]") {
+  // Frame k at t_start + k / (fps slowdown); a run of T s gives T slowdown fps frames when
+  // the video ends with the run.
+  VideoOptions o;
+  o.fps = 25;
+  o.slowdown = 8;
+  o.t_start = 0.1;
+  CHECK_THAT(frameTime(o, 0), Catch::Matchers::WithinAbs(0.1, 1e-15));
+  CHECK_THAT(frameTime(o, 50), Catch::Matchers::WithinAbs(0.1 + 50.0 / 200, 1e-15));
+  CHECK_THAT(o.framePeriod(), Catch::Matchers::WithinAbs(1.0 / 200, 1e-15));
+  VideoOptions run = o;
+  clampToRun(run, 0.6);
+  CHECK(run.t_end == 0.6);
+  CHECK(expectedFrameCount(run, 0.6) == 100);  // 0.5 s x 8 x 25
+  // Without an end, frames up to and including the run's last instant.
+  CHECK(expectedFrameCount(o, 0.6) == 101);
+  o.snapshot = "x.png";
+  o.snapshot_time = 1.0;
+  CHECK_THROWS_WITH(clampToRun(o, 0.6), Catch::Contains("snapshot time"));
+}
+
+TEST_CASE("The video is H.264 with the expected frame count", "[viz]") {
+  VideoOptions o;
+  o.width = 320;
+  o.height = 180;
+  SECTION("output finer than the frames") {
+    o.file = tempPath("fine.mp4");
+    o.fps = 30;
+    o.slowdown = 10;
+    clampToRun(o, 0.1);
+    const VideoStats st = record(o, 0.1, o.framePeriod() / 4);
+    CHECK(st.frames == 30);  // 0.1 s x 10 x 30
+    CHECK(st.renders == 30);
+  }
+  SECTION("output coarser than the frames: images repeat") {
+    o.file = tempPath("coarse.mp4");
+    o.fps = 25;
+    o.slowdown = 20;
+    clampToRun(o, 0.06);
+    const VideoStats st = record(o, 0.06, 5e-3);
+    CHECK(st.frames == 30);  // 0.06 s x 20 x 25
+    CHECK(st.renders < st.frames);
+  }
+  CHECK(expectedFrameCount(o, o.t_end) == 30);
+  auto info = probe(o.file);
+  INFO(o.file);
+  CHECK(info["codec_name"] == "h264");
+  CHECK(info["pix_fmt"] == "yuv420p");
+  CHECK(info["width"] == "320");
+  CHECK(info["height"] == "180");
+  CHECK(info["nb_read_frames"] == "30");
+  std::filesystem::remove(o.file);
+}
+
+TEST_CASE("A snapshot is a PNG of the frame size at its time", "[viz]") {
+  VideoOptions o;
+  o.width = 320;
+  o.height = 180;
+  o.snapshot = tempPath("snap.png");
+  o.snapshot_time = 0.013;
+  record(o, 0.02, 1e-3);
+  std::ifstream in(o.snapshot, std::ios::binary);
+  REQUIRE(in);
+  unsigned char head[24] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  CHECK(std::equal(signature, signature + 8, head));
+  auto be32 = [&](int i) {
+    return (head[i] << 24) | (head[i + 1] << 16) | (head[i + 2] << 8) | head[i + 3];
+  };
+  CHECK(be32(16) == 320);
+  CHECK(be32(20) == 180);
+  std::filesystem::remove(o.snapshot);
+}
+
+TEST_CASE("A failing encoder does not stop the run", "[viz]") {
+  // An encoder that exits at once: the run completes, frames stop, finish() reports it.
+  setenv("SHEARER_FFMPEG", "false", 1);
+  VideoOptions o;
+  o.width = 320;
+  o.height = 180;
+  o.file = tempPath("fails.mp4");
+  clampToRun(o, 0.05);
+  DriveTrain train(test::shearerModel());
+  SimTK::State s = train.makeState();
+  train.setSteadyRolling(s, train.model().op.w_m);
+  VideoRecorder rec(train, o);
+  RunHooks hooks;
+  hooks.progress = false;
+  hooks.output_period = o.framePeriod();
+  hooks.output = [&](const SimTK::State& st) {
+    if (rec.due(st.getTime())) rec.frame(st, makeOverlay(train, st));
+  };
+  const RunResult r = simulate(train.system(), train.monitor(), s, 0.05, {}, hooks);
+  unsetenv("SHEARER_FFMPEG");
+  CHECK(r.completed);
+  CHECK_THROWS_AS(rec.finish(), std::runtime_error);
+  std::filesystem::remove(o.file);
+}
+
+TEST_CASE("Video flags set the options and reject bad values", "[viz]") {
+  VideoOptions o;
+  CLI::App app;
+  addVideoFlags(app, o);
+  app.parse(
+      "--video out.mp4 --video-fps 24 --video-size 640x360 --video-slowdown 5 --video-start 0.5 "
+      "--video-end 2 --video-view iso --video-parts planetary --video-focus sun "
+      "--snapshot s.png --snapshot-time 1.5",
+      false);
+  CHECK(o.file == "out.mp4");
+  CHECK(o.fps == 24);
+  CHECK(o.width == 640);
+  CHECK(o.height == 360);
+  CHECK(o.slowdown == 5);
+  CHECK(o.t_start == 0.5);
+  CHECK(o.t_end == 2);
+  CHECK(o.view == View::Iso);
+  CHECK(o.parts.str() == "sun,planets,ring,carrier");
+  CHECK(o.focus.str() == "sun");
+  CHECK(o.snapshot == "s.png");
+  CHECK(o.snapshot_time == 1.5);
+  for (const char* bad : {"--video-size 641x360", "--video-size 640", "--video-view side",
+                          "--video-parts wheels", "--video-slowdown 0", "--video-fps 0"}) {
+    VideoOptions v;
+    CLI::App a;
+    addVideoFlags(a, v);
+    INFO(bad);
+    CHECK_THROWS_AS(a.parse(bad, false), CLI::ParseError);
+  }
+}
+#endif
