@@ -7,7 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SHEARER_BUILD_TESTS "Build the Catch2 test suite" ON)
-option(SHEARER_BUILD_VIZ "Build the OSMesa renderer and video export (work in progress)" OFF)
+option(SHEARER_BUILD_VIZ "Build the OSMesa renderer and video export (--video, --snapshot)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Optimized CACHE STRING "Build type" FORCE)
@@ -29,6 +29,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
 set(SHEARER_WARNINGS -Wall -Wextra)
+if(SHEARER_BUILD_TESTS)
+  enable_testing()
+endif()
 
 # ---- forces/: the Simbody force-element plugin, installable on its own --------------------
 file(GLOB SHEARER_FORCES_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/forces/*.cpp)
@@ -54,6 +57,11 @@ target_compile_definitions(shearer PUBLIC
   SHEARER_VERSION="${PROJECT_VERSION}"
   SHEARER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# ---- viz/: headless rendering (OSMesa) and video export; src/ and forces/ never use it ------
+if(SHEARER_BUILD_VIZ)
+  add_subdirectory(viz)
+endif()
+
 # ---- scenarios/: one executable per scenario ----------------------------------------------
 file(GLOB SHEARER_SCENARIO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.cpp)
 list(FILTER SHEARER_SCENARIO_SOURCES EXCLUDE REGEX "_common\\.cpp$")
@@ -62,6 +70,10 @@ add_library(shearer_scenario_common STATIC ${PROJECT_SOURCE_DIR}/scenarios/scena
 target_link_libraries(shearer_scenario_common PUBLIC shearer CLI11::CLI11)
 target_include_directories(shearer_scenario_common PUBLIC ${PROJECT_SOURCE_DIR}/scenarios)
 target_compile_options(shearer_scenario_common PRIVATE ${SHEARER_WARNINGS})
+if(SHEARER_BUILD_VIZ)
+  # The video flags of every scenario (SHEARER_HAVE_VIZ comes with the library).
+  target_link_libraries(shearer_scenario_common PUBLIC shearer_viz)
+endif()
 foreach(src ${SHEARER_SCENARIO_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -88,11 +100,7 @@ install(FILES ${PROJECT_BINARY_DIR}/ShearerForcesConfig.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ShearerForces)
 
 if(SHEARER_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 
-# ---- viz/: headless rendering (OSMesa) and video export; nothing else depends on it --------
-if(SHEARER_BUILD_VIZ)
-  add_subdirectory(viz)
-endif()
+add_subdirectory(bench)

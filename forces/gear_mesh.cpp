@@ -27,6 +27,30 @@ SimTK::Vec2 unit(double a) {
   return {std::cos(a), std::sin(a)};
 }
 
+bool isGroundBody(const SimTK::MobilizedBody& b) {
+  return b.getMobilizedBodyIndex() == SimTK::GroundIndex;
+}
+
+double sign2(const GearMeshGeometry& g) {
+  return g.internal ? -1.0 : 1.0;
+}
+
+// The mesh equations of gear_mesh.h over the relative coordinates (rad, rad/s).
+double meshCycle(const GearMeshGeometry& g, double rel1) {
+  return sign2(g) * g.z_1 * rel1 / (2.0 * M_PI) + g.gamma;
+}
+
+double deflection(const GearMeshLaw& law, const GearMeshGeometry& g, double rel1, double rel2) {
+  return g.r_b1 * rel1 + sign2(g) * g.r_b2 * rel2 - law.error(meshCycle(g, rel1));
+}
+
+double deflectionRate(const GearMeshLaw& law, const GearMeshGeometry& g, double rel1,
+                      double rel1_dot, double rel2_dot) {
+  const double xi_dot = sign2(g) * g.z_1 * rel1_dot / (2.0 * M_PI);
+  return g.r_b1 * rel1_dot + sign2(g) * g.r_b2 * rel2_dot -
+         law.errorSlope(meshCycle(g, rel1)) * xi_dot;
+}
+
 }  // namespace
 
 void GearMeshLaw::validate() const {
@@ -85,35 +109,36 @@ GearMesh::GearMesh(const SimTK::MobilizedBody& gear1, const SimTK::MobilizedBody
     throw std::invalid_argument("gear mesh: z_1 must be >= 1, got " + std::to_string(geom_.z_1));
 }
 
+// A MobilizedBody accessor finds the mobilizer through the matter subsystem (several
+// dynamic_casts in Debian's Simbody build) and costs more than the mesh law itself: each
+// coordinate is read once per call, and the frame is told from Ground by its index.
 double GearMesh::rel1(const SimTK::State& s) const {
   const double q = gear1_.getOneQ(s, 0);
-  return geom_.gear1_absolute && hasFrame() ? q - frame_.getOneQ(s, 0) : q;
+  return geom_.gear1_absolute && !isGroundBody(frame_) ? q - frame_.getOneQ(s, 0) : q;
 }
 double GearMesh::rel2(const SimTK::State& s) const {
   const double q = gear2_.getOneQ(s, 0);
-  return geom_.gear2_absolute && hasFrame() ? q - frame_.getOneQ(s, 0) : q;
+  return geom_.gear2_absolute && !isGroundBody(frame_) ? q - frame_.getOneQ(s, 0) : q;
 }
 double GearMesh::rel1Dot(const SimTK::State& s) const {
   const double u = gear1_.getOneU(s, 0);
-  return geom_.gear1_absolute && hasFrame() ? u - frame_.getOneU(s, 0) : u;
+  return geom_.gear1_absolute && !isGroundBody(frame_) ? u - frame_.getOneU(s, 0) : u;
 }
 double GearMesh::rel2Dot(const SimTK::State& s) const {
   const double u = gear2_.getOneU(s, 0);
-  return geom_.gear2_absolute && hasFrame() ? u - frame_.getOneU(s, 0) : u;
+  return geom_.gear2_absolute && !isGroundBody(frame_) ? u - frame_.getOneU(s, 0) : u;
 }
 
 double GearMesh::calcMeshCycle(const SimTK::State& s) const {
-  return sign2() * geom_.z_1 * rel1(s) / (2.0 * M_PI) + geom_.gamma;
+  return meshCycle(geom_, rel1(s));
 }
 
 double GearMesh::calcDeflection(const SimTK::State& s) const {
-  return geom_.r_b1 * rel1(s) + sign2() * geom_.r_b2 * rel2(s) - law_.error(calcMeshCycle(s));
+  return deflection(law_, geom_, rel1(s), rel2(s));
 }
 
 double GearMesh::calcDeflectionRate(const SimTK::State& s) const {
-  const double xi_dot = sign2() * geom_.z_1 * rel1Dot(s) / (2.0 * M_PI);
-  return geom_.r_b1 * rel1Dot(s) + sign2() * geom_.r_b2 * rel2Dot(s) -
-         law_.errorSlope(calcMeshCycle(s)) * xi_dot;
+  return deflectionRate(law_, geom_, rel1(s), rel1Dot(s), rel2Dot(s));
 }
 
 double GearMesh::calcStiffness(const SimTK::State& s) const {
@@ -121,13 +146,16 @@ double GearMesh::calcStiffness(const SimTK::State& s) const {
 }
 
 double GearMesh::calcMeshForce(const SimTK::State& s) const {
-  return law_.force(calcDeflection(s), calcDeflectionRate(s), calcMeshCycle(s));
+  const double r1 = rel1(s);
+  return law_.force(deflection(law_, geom_, r1, rel2(s)),
+                    deflectionRate(law_, geom_, r1, rel1Dot(s), rel2Dot(s)), meshCycle(geom_, r1));
 }
 
 double GearMesh::calcDissipatedPower(const SimTK::State& s) const {
-  const double delta = calcDeflection(s);
+  const double r1 = rel1(s);
+  const double delta = deflection(law_, geom_, r1, rel2(s));
   if (law_.backlash > 0 && std::abs(delta) <= 0.5 * law_.backlash) return 0.0;
-  const double r = calcDeflectionRate(s);
+  const double r = deflectionRate(law_, geom_, r1, rel1Dot(s), rel2Dot(s));
   return law_.c * r * r;
 }
 
@@ -138,7 +166,7 @@ void GearMesh::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec
     // -dV/dq of the deflection's linear form.
     gear1_.applyOneMobilityForce(s, 0, -F * geom_.r_b1, mobilityForces);
     gear2_.applyOneMobilityForce(s, 0, -F * sign2() * geom_.r_b2, mobilityForces);
-    if (hasFrame()) {
+    if (!isGroundBody(frame_)) {
       double on_frame = 0;
       if (geom_.gear1_absolute) on_frame += F * geom_.r_b1;
       if (geom_.gear2_absolute) on_frame += F * sign2() * geom_.r_b2;
@@ -154,7 +182,7 @@ void GearMesh::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec
   const SimTK::Vec2 t1 = geom_.c_1 + geom_.r_b1 * n;
   const SimTK::Vec2 t2 = geom_.internal ? geom_.c_2 + geom_.r_b2 * n : geom_.c_2 - geom_.r_b2 * n;
   const SimTK::Vec2 dir = unit(a - 0.5 * M_PI);
-  const double qf = hasFrame() ? frame_.getOneQ(s, 0) : 0.0;
+  const double qf = isGroundBody(frame_) ? 0.0 : frame_.getOneQ(s, 0);
   const SimTK::Rotation R_GF(qf, SimTK::ZAxis);
   const SimTK::Vec3 p1_G = R_GF * SimTK::Vec3(t1[0], t1[1], 0);
   const SimTK::Vec3 p2_G = R_GF * SimTK::Vec3(t2[0], t2[1], 0);

@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   app.add_option("--t-harden", t_harden, "time the seam hardens, s")
       ->check(CLI::Range(0.0, 600.0))
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   try {
     SchemeMetrics m;
     double w_op = 0, w_required = 0;

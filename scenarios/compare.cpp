@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
         return std::string();
       })
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   try {
     std::vector<SchemeColumn> cols;
     std::stringstream ss(schemes);
@@ -105,6 +105,20 @@ int main(int argc, char** argv) {
     while (std::getline(ss, item, ',')) {
       CommonOptions oi = o;
       SchemeColumn c;
+#ifdef SHEARER_HAVE_VIZ
+      // One video (and snapshot) per scheme: FILE.mp4 becomes FILE_scheme1.mp4 and so on.
+      const std::string tag = item == "1" ? "scheme1" : item == "2" ? "scheme2" : "coordinated";
+      auto tagged = [&tag](const std::string& path) {
+        if (path.empty()) return path;
+        const auto dot = path.find_last_of('.');
+        const auto slash = path.find_last_of('/');
+        if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+          return path + "_" + tag;
+        return path.substr(0, dot) + "_" + tag + path.substr(dot);
+      };
+      oi.video.file = tagged(o.video.file);
+      oi.video.snapshot = tagged(o.video.snapshot);
+#endif
       if (item == "1") {
         c.title = "scheme 1";
         oi.out = o.out + "/scheme1";

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   app.add_option("--rate", rate_rpm_s, "speed-reference rate, r/min/s (0: scheme 1's)")
       ->check(CLI::Range(0.0, 5000.0))
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   try {
     SchemeMetrics m;
     runScheme(

@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
                  "drum speed range of the Campbell diagram, LOW:HIGH as fractions of the "
                  "operating drum speed")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   try {
     const auto t0 = std::chrono::steady_clock::now();
     const auto [s_lo, s_hi] = parseRange("--speed-range", speed_range);

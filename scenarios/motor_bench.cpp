@@ -47,6 +47,7 @@
 #include "forces/dtc_induction_motor.h"
 #include "model/model.h"
 #include "model/model_io.h"
+#include "scenario_common.h"
 #include "sim/recorder.h"
 #include "sim/simulation.h"
 #include "system/run_monitor.h"
@@ -505,7 +506,7 @@ int main(int argc, char** argv) {
   BenchFlags f;
   GivenFlags g{};
   addFlags(app, f, g);
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = shearer::parseOrExplain(app, argc, argv); rc >= 0) return rc;
   try {
     std::vector<std::string> warnings;
     const Model model = loadModel(f.model_path, &warnings);

@@ -1,15 +1,97 @@
 #include "scenario_common.h"
 
+#include <algorithm>
+#include <cctype>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
+#include "model/gear_geometry.h"
 #include "model/model_io.h"
+#include "sim/guards.h"
+#ifdef SHEARER_HAVE_VIZ
+#include "viz/video_flags.h"
+#endif
 
 namespace shearer {
 namespace {
 constexpr double kRadPerSToRpm = 60.0 / (2.0 * M_PI);
+/// The output period may undercut the step by round-off of 1 / rate.
+constexpr double kPeriodRel = 1e-9;
+
+// Edit distance of two names, case-insensitive (insertions, deletions, substitutions).
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  auto lower = [](char c) {
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  };
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1,
+                         prev[j - 1] + (lower(a[i - 1]) != lower(b[j - 1]) ? 1 : 0)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+// A number for messages, 6 significant digits.
+std::string shortNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// A multi-line message (SimTK exceptions) as one line: lines trimmed, joined by spaces.
+std::string oneLine(const std::string& text) {
+  std::string out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto b = line.find_first_not_of(" \t");
+    if (b == std::string::npos) continue;
+    out += (out.empty() ? "" : " ") + line.substr(b, line.find_last_not_of(" \t\r") - b + 1);
+  }
+  return out;
+}
+
+std::string stripDashes(const std::string& s) {
+  const auto b = s.find_first_not_of('-');
+  return b == std::string::npos ? std::string() : s.substr(b);
+}
+}  // namespace
+
+CLI::Validator finiteNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        std::size_t used = 0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::out_of_range&) {
+          return "'" + text + "' is out of the range of a double";
+        } catch (const std::invalid_argument&) {
+          return "'" + text + "' is not a number";
+        }
+        if (used != text.size()) return "'" + text + "' is not a number";
+        if (!std::isfinite(v)) return "'" + text + "' is not a finite number";
+        return {};
+      },
+      "NUMBER", "finite number");
+}
+
+CLI::Validator wholeNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+          return "'" + text + "' is not a whole number >= 0";
+        return {};
+      },
+      "UINT", "whole number");
 }
 
 void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
@@ -22,15 +104,33 @@ void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
       ->capture_default_str();
   app.add_option("--out", o.out, "output folder")->capture_default_str();
   app.add_option("--duration", o.duration, "simulated time, s")
+      ->check(finiteNumber())
       ->check(CLI::Range(1e-4, 600.0))
       ->capture_default_str();
-  app.add_option("--seed", o.seed, "seed of every random process")->capture_default_str();
+  app.add_option("--seed", o.seed, "seed of every random process")
+      ->check(wholeNumber())
+      ->capture_default_str();
   app.add_option("--output-rate", o.output_rate, "output rows per simulated second, Hz")
+      ->check(finiteNumber())
       ->check(CLI::Range(1.0, 200000.0))
       ->capture_default_str();
   app.add_option("--step", o.step, "fixed integrator step, s")
+      ->check(finiteNumber())
       ->check(CLI::Range(1e-7, 1e-4))
       ->capture_default_str();
+  app.add_option("--overspeed", o.overspeed_rpm,
+                 "motor speed that stops the run, r/min (default: 1.3 x the larger of the "
+                 "operating speed and the speed reference)")
+      ->check(finiteNumber())
+      ->check(CLI::Range(1.0, 1e5));
+  app.add_option("--drum-speed", o.drum_speed_rpm,
+                 "operating drum speed, r/min (default: the model's operating point)")
+      ->check(finiteNumber())
+      ->check(CLI::Range(1.0, 200.0));
+  app.add_option("--haul-speed", o.haul_speed_m_min,
+                 "operating haul speed, m/min (default: the model's operating point)")
+      ->check(finiteNumber())
+      ->check(CLI::Range(0.01, 30.0));
   app.add_option("--integrator", o.integrator, "rk3, rkm (Runge-Kutta-Merson) or rk2")
       ->check(CLI::IsMember({"rk3", "rkm", "rk2"}))
       ->capture_default_str();
@@ -46,6 +146,73 @@ void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
       ->capture_default_str();
   app.add_flag("!--no-progress", o.progress, "no progress lines");
   app.add_flag("!--no-figures", o.figures, "do not draw the PNG figures");
+#ifdef SHEARER_HAVE_VIZ
+  viz::addVideoFlags(app, o.video);
+#endif
+  // Checks of the combination, once every flag has its value.
+  app.parse_complete_callback([&o] {
+    if (o.step * o.output_rate > 1.0 + kPeriodRel)
+      throw CLI::ValidationError(
+          "--output-rate", shortNumber(o.output_rate) + " Hz gives rows closer than the step " +
+                               shortNumber(o.step) + " s, expected at most 1 / --step = " +
+                               shortNumber(1.0 / o.step) + " Hz");
+    if (o.out.empty()) throw CLI::ValidationError("--out", "empty, expected a folder name");
+    std::error_code ec;
+    if (std::filesystem::exists(o.out, ec) && !std::filesystem::is_directory(o.out, ec))
+      throw CLI::ValidationError("--out", "'" + o.out + "' is a file, expected a folder");
+  });
+}
+
+std::string suggestFlag(const CLI::App& app, const std::string& arg) {
+  const std::string name = stripDashes(arg.substr(0, arg.find('=')));
+  if (name.empty()) return {};
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const CLI::Option* opt : app.get_options()) {
+    for (const std::string& l : opt->get_lnames()) {
+      const std::size_t d = editDistance(name, l);
+      if (d < best_d) {
+        best_d = d;
+        best = "--" + l;
+      }
+    }
+    for (const std::string& sn : opt->get_snames()) {
+      const std::size_t d = editDistance(name, sn);
+      if (d < best_d) {
+        best_d = d;
+        best = "-" + sn;
+      }
+    }
+  }
+  // Close: at most a third of the name changes (two edits for short names).
+  const std::size_t close = std::max<std::size_t>(2, name.size() / 3);
+  return best_d <= close ? best : std::string();
+}
+
+std::string unknownFlagMessage(const CLI::App& app, const std::vector<std::string>& extras) {
+  for (const std::string& a : extras) {
+    if (a.size() < 2 || a[0] != '-') continue;
+    const std::string flag = a.substr(0, a.find('='));
+    const std::string nearest = suggestFlag(app, flag);
+    return "unknown flag " + flag +
+           (nearest.empty() ? std::string(" (see --help for the flags)")
+                            : "; did you mean " + nearest + "?");
+  }
+  if (!extras.empty())
+    return "unexpected argument '" + extras.front() + "' (a value without its flag?)";
+  return "unexpected arguments";
+}
+
+int parseOrExplain(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ExtrasError& e) {
+    std::cerr << app.get_name() << ": " << unknownFlagMessage(app, app.remaining()) << "\n";
+    return e.get_exit_code();
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return -1;
 }
 
 ScenarioRun prepareRun(const CommonOptions& o, const std::function<void(DriveTrain&)>& attach) {
@@ -53,6 +220,10 @@ ScenarioRun prepareRun(const CommonOptions& o, const std::function<void(DriveTra
   std::vector<std::string> warnings;
   run.model = loadModel(o.model_path, &warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+  // Operating-point overrides: the resolved model written next to the results carries them.
+  if (o.drum_speed_rpm > 0)
+    run.model.op.w_m = o.drum_speed_rpm / kRadPerSToRpm * totalRatio(run.model);
+  if (o.haul_speed_m_min > 0) run.model.op.v_q = o.haul_speed_m_min / 60.0;
   BuildOptions b;
   b.seed = o.seed;
   b.use_model_drive = o.drive == "model";
@@ -149,16 +320,77 @@ RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_
     rec.n_ref.push_back(row[c_nref]);
     rec.n_m.push_back(row[c_nm]);
   };
-  hooks.guard = [](const SimTK::State& s) -> std::string {
-    for (int i = 0; i < s.getNY(); ++i)
-      if (!std::isfinite(s.getY()[i]))
-        return "non-finite state at t = " + std::to_string(s.getTime()) + " s";
-    return {};
+#ifdef SHEARER_HAVE_VIZ
+  // Video and snapshot: frames are taken from the output callback's state when due.
+  std::unique_ptr<viz::VideoRecorder> video;
+  if (o.video.enabled()) {
+    viz::VideoOptions vo = o.video;
+    viz::clampToRun(vo, o.duration);
+    if (vo.title.empty()) vo.title = run.model.name;
+    video = std::make_unique<viz::VideoRecorder>(*run.train, vo);
+    hooks.output = [&, record = hooks.output](const SimTK::State& s) {
+      record(s);
+      if (video->due(s.getTime()))
+        video->frame(s,
+                     viz::makeOverlay(*run.train, s, run.phase_at ? run.phase_at(s.getTime()) : "",
+                                      run.allowable_A));
+    };
+  }
+#endif
+  // Runtime guards (src/sim/guards.h): the first diagnosis stops the run and is kept.
+  GuardLimits limits = defaultGuardLimits();
+  if (o.overspeed_rpm > 0) limits.overspeed = o.overspeed_rpm / kRadPerSToRpm;
+  RunGuards guards(*run.train, limits);
+  hooks.guard = [&guards, &sys](const SimTK::State& s) {
+    sys.realize(s, SimTK::Stage::Velocity);
+    return guards.check(s);
   };
   installStopSignalHandlers();
-  rec.result = simulate(sys, run.train->monitor(), run.state, o.duration,
-                        IntegratorSettings{o.integrator, o.step}, hooks);
+  const auto wall_start = std::chrono::steady_clock::now();
+  try {
+    rec.result = simulate(sys, run.train->monitor(), run.state, o.duration,
+                          IntegratorSettings{o.integrator, o.step}, hooks);
+  } catch (const std::exception& e) {
+    // The integrator gave up inside a step (a NaN in a realization, a failed step) before
+    // a check could see it: the run ends there, at its last recorded row, like a guard.
+    rec.result = RunResult{};
+    rec.result.t_end = csv.rows() > 0 ? csv.lastRow().front() : 0.0;
+    rec.result.ended_by = "guard: integrator failed: " + oneLine(e.what());
+    rec.result.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  }
   csv.flush();
+#ifdef SHEARER_HAVE_VIZ
+  if (video) {
+    // A failed video costs the video only: the CSV and the summary are still written.
+    try {
+      video->finish();
+      const viz::VideoStats& vs = video->stats();
+      const double renders = std::max<long>(1, vs.renders);
+      rec.video = {{"file", o.video.file},
+                   {"snapshot", o.video.snapshot},
+                   {"frames", vs.frames},
+                   {"renders", vs.renders},
+                   {"size", std::to_string(o.video.width) + "x" + std::to_string(o.video.height)},
+                   {"fps", o.video.fps},
+                   {"slowdown", o.video.slowdown},
+                   {"render_ms_per_frame", vs.render_ms / renders},
+                   {"overlay_ms_per_frame", vs.overlay_ms / renders},
+                   {"write_ms_per_frame", vs.write_ms / renders},
+                   {"run_wait_ms", vs.wait_ms},
+                   {"renderer", vs.renderer}};
+      if (!o.video.file.empty())
+        std::cout << "video: " << o.video.file << " (" << vs.frames << " frames, "
+                  << shortNumber(vs.render_ms / renders) << " ms render per frame)\n";
+      if (!o.video.snapshot.empty()) std::cout << "snapshot: " << o.video.snapshot << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "video failed: " << oneLine(e.what()) << "\n";
+      rec.video = {{"file", o.video.file}, {"error", oneLine(e.what())}};
+    }
+  }
+#endif
+  if (!rec.result.completed)
+    std::cerr << "run stopped at t = " << rec.result.t_end << " s: " << rec.result.ended_by << "\n";
   for (std::size_t i = 0; i < acc.size(); ++i) {
     rec.names.push_back(csv.columns()[i].name);
     rec.stats.push_back(acc[i].get());
@@ -202,6 +434,7 @@ nlohmann::json summaryBase(const std::string& scenario, const CommonOptions& o,
                         {"max", c.max},   {"t_min", c.t_min},         {"t_max", c.t_max}};
   }
   j["statistics"] = st;
+  if (!rec.video.is_null()) j["video"] = rec.video;
   return j;
 }
 

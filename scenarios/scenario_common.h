@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -13,6 +14,9 @@
 #include "sim/recorder.h"
 #include "sim/simulation.h"
 #include "system/drive_train.h"
+#ifdef SHEARER_HAVE_VIZ
+#include "viz/video.h"
+#endif
 
 namespace shearer {
 
@@ -30,17 +34,56 @@ struct CommonOptions {
   std::string drive = "model";            ///< --drive model|ideal
   bool progress = true;                   ///< --no-progress turns it off
   bool figures = true;                    ///< --no-figures turns them off
+  /// --overspeed, r/min: motor speed that stops the run (0: 1.3 x the larger of the
+  /// operating speed and the speed reference, see src/sim/guards.h).
+  double overspeed_rpm = 0;
+  /// --drum-speed, r/min: replaces the model's operating drum speed (the motor speed is this
+  /// times the total ratio); 0 keeps the model's.
+  double drum_speed_rpm = 0;
+  /// --haul-speed, m/min: replaces the model's operating haul speed; 0 keeps the model's.
+  double haul_speed_m_min = 0;
+#ifdef SHEARER_HAVE_VIZ
+  /// --video FILE, --video-fps, --video-size, --video-slowdown, --video-start/-end, the
+  /// view and parts, --snapshot FILE.png and --snapshot-time (viz/video_flags.h).
+  viz::VideoOptions video;
+#endif
 };
 
-/// Registers the common flags on `app`, with defaults for scenario `name`.
+/// Registers the common flags on `app`, with defaults for scenario `name`. Every value is
+/// range-checked as it is parsed, and the combination once parsing is complete (an output
+/// period not shorter than the step, --out not an existing file): the check is the app's
+/// parse-complete callback, so a scenario must not set its own.
 void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
                     double default_duration);
+
+/// A CLI11 validator that accepts finite numbers only (CLI::Range lets "nan" through and
+/// calls "abc" out of range). Put it before a Range check: ->check(finiteNumber()).
+CLI::Validator finiteNumber();
+/// A CLI11 validator for a whole number >= 0 (an unsigned option would wrap "-1").
+CLI::Validator wholeNumber();
+
+/// The option of `app` nearest to `arg` by edit distance ("--duraton" -> "--duration"), with
+/// its dashes; "" when no option is close (more than a third of the name would change).
+std::string suggestFlag(const CLI::App& app, const std::string& arg);
+/// The message for arguments `extras` that `app` did not expect: "unknown flag --duraton;
+/// did you mean --duration?" for a flag, "unexpected argument 'x'" for a stray value.
+std::string unknownFlagMessage(const CLI::App& app, const std::vector<std::string>& extras);
+
+/// Parses the command line like CLI11_PARSE, and explains an unknown flag with the nearest
+/// valid one. Returns -1 when the scenario should run, else the exit code to return from
+/// main (0 after --help). In main: if (int rc = parseOrExplain(app, argc, argv); rc >= 0)
+/// return rc;
+int parseOrExplain(CLI::App& app, int argc, char** argv);
 
 /// A loaded model, its built drive train and an initialized state.
 struct ScenarioRun {
   Model model;
   std::unique_ptr<DriveTrain> train;
   SimTK::State state;
+  /// The scenario phase at a simulated time (s), shown in the video overlay; may be empty.
+  std::function<std::string(double)> phase_at;
+  /// Allowable RMS current drawn against i_rms in the video, A (NaN: the rated current).
+  double allowable_A = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Loads the model (printing its warnings), builds the train, calls `attach` (to add a
@@ -70,6 +113,8 @@ struct RecordedRun {
   std::vector<double> i_rms;    ///< filtered RMS current at every row, A (NaN: ideal drive)
   std::vector<double> n_ref;    ///< motor speed reference at every row, r/min
   std::vector<double> n_m;      ///< motor speed at every row, r/min
+  /// The video's cost and files (summary.json "video"), null when none was made.
+  nlohmann::json video;
   /// Statistics of column `name` over window `window` (throws if either is unknown).
   const ColumnStats& at(const std::string& window, const std::string& name) const;
 };

@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   SchemeFlags f;
   addCommonFlags(app, o, "scheme1", 6.0);
   addSchemeFlags(app, f);
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   try {
     SchemeMetrics m;
     runScheme(

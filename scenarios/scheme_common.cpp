@@ -109,6 +109,12 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
     log = &attachScenario(t, sc);
   });
   writeResolvedModel(run, o);
+  run.allowable_A = I_allow;
+  run.phase_at = [&sc](double t) {
+    for (const Phase& p : sc.phases)
+      if (t >= p.t0 && t < p.t1) return p.name;
+    return std::string();
+  };
   const double t_after0 = std::max(sc.t_change_end + 0.5, o.duration - 1.0);
   std::vector<StatsWindow> windows = {{"before", sc.t_settle, sc.t_change},
                                       {"after", t_after0, o.duration}};

@@ -12,9 +12,10 @@ int main(int argc, char** argv) {
   addCommonFlags(app, o, "steady_cut", 1.0);
   double settle = 0.2;
   app.add_option("--settle", settle, "statistics are taken after this time, s")
+      ->check(finiteNumber())
       ->check(CLI::Range(0.0, 600.0))
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   try {
     ScenarioRun run = prepareRun(o);
     writeResolvedModel(run, o);

@@ -2,7 +2,7 @@ find_package(Catch2 REQUIRED)
 include(Catch)
 
 file(GLOB_RECURSE SHEARER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER SHEARER_TEST_SOURCES EXCLUDE REGEX "/consumer/|/fuzz/")
+list(FILTER SHEARER_TEST_SOURCES EXCLUDE REGEX "/consumer/|/fuzz/|/viz/")
 add_executable(shearer_tests ${SHEARER_TEST_SOURCES})
 target_link_libraries(shearer_tests PRIVATE shearer shearer_scenario_common Catch2::Catch2)
 target_include_directories(shearer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -10,6 +10,7 @@ target_compile_options(shearer_tests PRIVATE ${SHEARER_WARNINGS})
 target_compile_definitions(shearer_tests PRIVATE
   SHEARER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SHEARER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_definitions(shearer_tests PRIVATE SHEARER_BIN_DIR="${PROJECT_BINARY_DIR}")
 # -w NoTests: a discovered name that matches nothing must fail, not pass (PITFALLS.md #8).
 catch_discover_tests(shearer_tests EXTRA_ARGS -w NoTests
   PROPERTIES TIMEOUT 600)
@@ -29,3 +30,9 @@ add_test(NAME forces_package_consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_check.cmake)
 set_tests_properties(forces_package_consumer PROPERTIES TIMEOUT 600)
+
+# The sweep executable: a 2 x 2 grid, resume, and 2 shards under GNU parallel merged.
+add_test(NAME sweep_grid_resume_shards
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep/test_sweep.py
+    ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_test)
+set_tests_properties(sweep_grid_resume_shards PROPERTIES TIMEOUT 600)

@@ -52,7 +52,8 @@ if(SHEARER_BUILD_TESTS)
   target_include_directories(shearer_viz_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(shearer_viz_tests PRIVATE ${SHEARER_WARNINGS})
   target_compile_definitions(shearer_viz_tests PRIVATE
-    SHEARER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+    SHEARER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    SHEARER_BIN_DIR="${PROJECT_BINARY_DIR}")
   # -w NoTests: a discovered name that matches nothing must fail, not pass (PITFALLS.md #8).
   catch_discover_tests(shearer_viz_tests EXTRA_ARGS -w NoTests
     PROPERTIES TIMEOUT 600)

@@ -8,6 +8,7 @@
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -58,6 +59,45 @@ std::string shortNumber(double v) {
 
 bool startsWith(const std::string& s, const std::string& prefix) {
   return s.compare(0, prefix.size(), prefix) == 0;
+}
+
+// Names (links, joints, stages) are letters, digits, '_', '-' and '.': urdfdom reads the URDF
+// with TinyXML 1, which decodes entities and stray '&' differently from tinyxml2, so any
+// other character could make the two parsers see different names (fuzzing found "motor&&").
+bool isSafeName(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+      return false;
+  return true;
+}
+const char* const kNameExpected = "a non-empty name of letters, digits, '_', '-' and '.'";
+
+// Text for an XML attribute value.
+std::string xmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
 }
 
 const std::string kPrefix = "shearer:";
@@ -114,7 +154,61 @@ class Source {
     return elementLine;
   }
 
+  /// Looks for an element whose start tag begins on or before `line` (and ends on or after
+  /// it) naming one attribute twice; returns the line of the repeated attribute and sets
+  /// *element and *attribute, or returns 0. tinyxml2 rejects such a tag as a generic attribute
+  /// error, so this names the attribute.
+  int duplicateAttribute(int line, std::string* element, std::string* attribute) const {
+    if (line <= 0 || line > static_cast<int>(starts_.size())) return 0;
+    const std::size_t end_of_line =
+        line < static_cast<int>(starts_.size()) ? starts_[line] : text_.size();
+    // The last '<' at or before the end of the error line opens the offending tag.
+    std::size_t open = text_.rfind('<', end_of_line == 0 ? 0 : end_of_line - 1);
+    while (open != std::string::npos) {
+      std::size_t i = open + 1;
+      std::size_t j = i;
+      while (j < text_.size() && isNameChar(text_[j])) ++j;
+      if (j > i) {
+        *element = text_.substr(i, j - i);
+        std::set<std::string> seen;
+        int l = lineOf(open);
+        char quote = 0;
+        for (std::size_t k = j; k < text_.size(); ++k) {
+          const char ch = text_[k];
+          if (ch == '\n') ++l;
+          if (quote) {
+            if (ch == quote) quote = 0;
+            continue;
+          }
+          if (ch == '"' || ch == '\'') {
+            quote = ch;
+            continue;
+          }
+          if (ch == '>' || ch == '<') break;
+          if (isNameChar(ch) && !isNameChar(text_[k - 1])) {
+            std::size_t m = k;
+            while (m < text_.size() && isNameChar(text_[m])) ++m;
+            const std::string name = text_.substr(k, m - k);
+            if (!seen.insert(name).second) {
+              *attribute = name;
+              return l;
+            }
+            k = m - 1;
+          }
+        }
+        return 0;
+      }
+      if (open == 0) break;
+      open = text_.rfind('<', open - 1);
+    }
+    return 0;
+  }
+
  private:
+  int lineOf(std::size_t pos) const {
+    return static_cast<int>(std::upper_bound(starts_.begin(), starts_.end(), pos) -
+                            starts_.begin());
+  }
   static bool isNameChar(char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == ':' || c == '-' ||
            c == '.';
@@ -211,9 +305,12 @@ class ElementReader {
       return a.default_value.empty() ? fallback : a.default_value;
     }
     const std::string s = t;
-    if (s.empty() || s.find_first_of(" \t\r\n") != std::string::npos)
-      fail(name, "name " + quoted(s) + " is empty or contains white space",
-           "a non-empty name without spaces");
+    if (!isSafeName(s))
+      fail(name,
+           "name " + quoted(s) +
+               " is empty or has other characters than letters, digits, "
+               "'_', '-' and '.'",
+           kNameExpected);
     return s;
   }
 
@@ -366,6 +463,13 @@ class Loader {
   void parseXml() {
     doc_.Parse(src_.text().c_str(), src_.text().size());
     if (doc_.Error()) {
+      if (doc_.ErrorID() == tinyxml2::XML_ERROR_PARSING_ATTRIBUTE) {
+        std::string element, attribute;
+        const int line = src_.duplicateAttribute(doc_.ErrorLineNum(), &element, &attribute);
+        if (line > 0)
+          fail(line, element, attribute, "attribute " + quoted(attribute) + " given twice",
+               "each attribute once per element");
+      }
       std::string detail = doc_.ErrorStr() ? doc_.ErrorStr() : "";
       std::string element = "xml";
       const auto name_at = detail.find("name=");
@@ -395,6 +499,12 @@ class Loader {
   void scanRobot() {
     static const std::set<std::string> urdf_tags = {"link", "joint", "material", "transmission",
                                                     "gazebo"};
+    for (const tinyxml2::XMLAttribute* a = robot_->FirstAttribute(); a; a = a->Next())
+      if (startsWith(a->Name(), kPrefix))
+        fail(robot_->GetLineNum(), "robot", a->Name(),
+             "attribute " + quoted(a->Name()) + " of the shearer: namespace on <robot>",
+             "no shearer: attributes on URDF elements (the extension values go in the "
+             "shearer: elements, models/README.md)");
     for (const auto* e = robot_->FirstChildElement(); e; e = e->NextSiblingElement()) {
       const std::string name = e->Name();
       if (startsWith(name, kPrefix)) {
@@ -402,6 +512,12 @@ class Loader {
         top_.push_back({e, spec});
         checkChildren(e, spec);
       } else {
+        if ((name == "link" || name == "joint") && e->Attribute("name") &&
+            !isSafeName(e->Attribute("name")))
+          fail(e->GetLineNum(), name, "name",
+               name + " name " + quoted(e->Attribute("name")) +
+                   " is empty or has other characters than letters, digits, '_', '-' and '.'",
+               kNameExpected);
         if (name == "link" && e->Attribute("name")) {
           const std::string link = e->Attribute("name");
           if (link_elements_.count(link))
@@ -413,12 +529,53 @@ class Loader {
         if (name == "joint") {
           const auto* child = e->FirstChildElement("child");
           if (child && child->Attribute("link")) joint_elements_[child->Attribute("link")] = e;
-          if (e->Attribute("name")) joint_names_[e->Attribute("name")] = e;
+          if (e->Attribute("name")) {
+            const std::string joint = e->Attribute("name");
+            if (joint_names_.count(joint))
+              fail(e->GetLineNum(), "joint", "name", "duplicate joint " + quoted(joint),
+                   "a unique joint name (first at line " +
+                       std::to_string(joint_names_[joint]->GetLineNum()) + ")");
+            joint_names_[joint] = e;
+          }
         }
         if (!urdf_tags.count(name))
           warn(e->GetLineNum(), name, "",
                "element <" + name + "> is neither URDF nor in the shearer: namespace; ignored");
         rejectNested(e);
+        rejectNamespacedAttributes(e);
+      }
+    }
+    rejectJointLoops();
+  }
+
+  // urdfdom links a joint whose child is its own parent, or a loop of joints, into a cycle of
+  // shared pointers that it never frees (fuzzing found the leak), and the model is not a tree
+  // anyway: reject both before urdfdom sees them.
+  void rejectJointLoops() const {
+    std::map<std::string, std::pair<std::string, const tinyxml2::XMLElement*>> parent_of;
+    for (const auto* e = robot_->FirstChildElement("joint"); e;
+         e = e->NextSiblingElement("joint")) {
+      const auto* pe = e->FirstChildElement("parent");
+      const auto* ce = e->FirstChildElement("child");
+      if (!pe || !ce || !pe->Attribute("link") || !ce->Attribute("link")) continue;
+      const std::string parent = pe->Attribute("link"), child = ce->Attribute("link");
+      if (parent == child)
+        fail(ce->GetLineNum(), "child", "link",
+             "joint " + quoted(e->Attribute("name") ? e->Attribute("name") : "") +
+                 " connects link " + quoted(child) + " to itself",
+             "a child link other than the parent link");
+      parent_of.emplace(child, std::make_pair(parent, e));
+    }
+    for (const auto& kv : parent_of) {
+      std::string link = kv.second.first;
+      for (std::size_t n = 0; n <= parent_of.size(); ++n) {
+        if (link == kv.first)
+          fail(kv.second.second->GetLineNum(), "joint", "",
+               "the joints make a loop through link " + quoted(kv.first),
+               "a tree of joints rooted at 'housing' (mesh loops go in shearer: elements)");
+        const auto up = parent_of.find(link);
+        if (up == parent_of.end()) break;
+        link = up->second.first;
       }
     }
   }
@@ -451,6 +608,21 @@ class Loader {
       specFor(c, spec->name);
       checkChildren(c, findElementSpec(name));
     }
+  }
+
+  // The shearer: namespace has no attributes on URDF elements: urdfdom would ignore one
+  // silently, so a value the user meant to set would not be used.
+  void rejectNamespacedAttributes(const tinyxml2::XMLElement* e) {
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      const std::string name = a->Name();
+      if (startsWith(name, kPrefix))
+        fail(e->GetLineNum(), e->Name(), name,
+             "attribute " + quoted(name) + " of the shearer: namespace on a URDF element",
+             "no shearer: attributes on URDF elements (the extension values go in the "
+             "shearer: elements, models/README.md)");
+    }
+    for (const auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+      rejectNamespacedAttributes(c);
   }
 
   // A shearer: element anywhere inside a URDF element is misplaced.
@@ -733,6 +905,12 @@ class Loader {
 
   // ---- bodies from the URDF ----
 
+  std::vector<std::string> linkNames() const {
+    std::vector<std::string> links;
+    for (const auto& kv : urdf_->links_) links.push_back(kv.first);
+    return links;
+  }
+
   int childLine(const tinyxml2::XMLElement* e, const char* child) const {
     const auto* c = e ? e->FirstChildElement(child) : nullptr;
     return c ? c->GetLineNum() : (e ? e->GetLineNum() : robot_->GetLineNum());
@@ -743,14 +921,18 @@ class Loader {
   BodyParams readBody(const std::string& link, const SourceRef& named, const std::string& attribute,
                       const std::string& parent) {
     const urdf::LinkConstSharedPtr l = urdf_->getLink(link);
-    if (!l) {
-      std::vector<std::string> links;
-      for (const auto& kv : urdf_->links_) links.push_back(kv.first);
+    if (!l)
       fail(named.line, named.element, attribute, "link " + quoted(link) + " is not in the URDF",
-           "a URDF link (nearest: " + quoted(nearestName(link, links)) + ")");
-    }
+           "a URDF link (nearest: " + quoted(nearestName(link, linkNames())) + ")");
     used_.insert(link);
-    const tinyxml2::XMLElement* le = link_elements_.at(link);
+    const auto found = link_elements_.find(link);
+    if (found == link_elements_.end())
+      fail(named.line, named.element, attribute,
+           "link " + quoted(link) +
+               " is in urdfdom's reading of the URDF but not a <link> "
+               "element of <robot>",
+           "a <link name=\"" + link + "\"> directly inside <robot>");
+    const tinyxml2::XMLElement* le = found->second;
     const int link_line = le->GetLineNum();
     if (link == "housing")
       fail(named.line, named.element, attribute, "the housing cannot be a moving body",
@@ -850,7 +1032,8 @@ class Loader {
       for (const auto* l : {&s->from, &s->to})
         if (!urdf_->getLink(*l))
           fail(s->where.line, s->where.element, l == &s->from ? "from" : "to",
-               "link " + quoted(*l) + " is not in the URDF", "a link of the drive train");
+               "link " + quoted(*l) + " is not in the URDF",
+               "a link of the drive train (nearest: " + quoted(nearestName(*l, linkNames())) + ")");
   }
 
   static bool hasShaft(const Model& m, const std::string& link) {
@@ -918,7 +1101,7 @@ class ElementWriter {
       const auto it = values_.find(a.name);
       if (it == values_.end())
         throw std::logic_error("writeModel: " + spec_.name + " " + a.name + " not written");
-      s += "\n" + indent + "    " + a.name + "=\"" + it->second + "\"";
+      s += "\n" + indent + "    " + a.name + "=\"" + xmlEscape(it->second) + "\"";
     }
     if (children.empty()) return s + "/>\n";
     return s + ">\n" + children + indent + "</" + spec_.name + ">\n";
@@ -1035,7 +1218,8 @@ std::string writeModel(const Model& m) {
     << "<!-- Resolved model written by shearer-sim " << SHEARER_VERSION << ": every default\n"
     << "     filled in, every value in SI units. URDF inertias: izz is the polar inertia J\n"
     << "     the simulator uses; ixx = iyy = izz / 2 (thin disc) are informative. -->\n"
-    << "<robot name=\"" << m.name << "\" xmlns:shearer=\"" << kShearerNamespace << "\">\n"
+    << "<robot name=\"" << xmlEscape(m.name) << "\" xmlns:shearer=\"" << kShearerNamespace
+    << "\">\n"
     << "  <link name=\"housing\"/>\n";
   std::vector<const BodyParams*> ground = {&m.motor.body};
   for (const auto& b : m.shafts) ground.push_back(&b);

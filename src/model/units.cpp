@@ -181,6 +181,10 @@ ParsedValue parseQuantity(const std::string& raw, Quantity q) {
   const std::size_t end = readNumber(text, 0, &v, &problem);
   if (end == std::string::npos) return fail(problem, numberExpected(q));
   const std::string unit = trim(text.substr(end));
+  if (unit.size() > 1 && unit[0] == ',' && unit[1] >= '0' && unit[1] <= '9')
+    return fail("'" + text + "' has a decimal comma",
+                "a decimal point, e.g. '" + text.substr(0, end) + "." +
+                    unit.substr(1, unit.find_first_not_of("0123456789", 1) - 1) + "'");
   double factor = 1.0;
   if (!unit.empty() && !unitFactor(unit, q, &factor))
     return fail(unitProblem(unit, q), unitExpected(q));

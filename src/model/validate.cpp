@@ -25,6 +25,11 @@ constexpr double kMeshStiffnessHigh = 1e11;  // N/m: above, stiffer than any ste
 constexpr double kContactRatioHigh = 2.5;    // -: above, three pairs in contact most of the time
 constexpr double kDtcPeriodHigh = 200e-6;    // s: above, the DTC torque ripple grows large
 
+// Real planetary stages carry 3 to 12 planets; the cap keeps the pairwise layout checks, the
+// built system (two meshes per planet) and the CSV (two columns per planet) bounded whatever
+// the file says (1e9 planets would take 8 GB of angles and 1e18 pair checks).
+constexpr int kMaxPlanets = 32;
+
 // Check tolerances.
 constexpr double kAngleTol = 1e-9;     // rad: two planet angles closer than this are the same
 constexpr double kToothTol = 1e-3;     // teeth: "whole number" within a thousandth of a tooth,
@@ -41,6 +46,9 @@ Range nonNegative() {
 }
 Range atLeastOne() {
   return {1, std::numeric_limits<double>::infinity(), false, false, ">= 1"};
+}
+Range planetCount() {
+  return {1, kMaxPlanets, false, false, "in [1, " + std::to_string(kMaxPlanets) + "]"};
 }
 Range cycle() {
   return {0, 1, false, true, "in [0, 1)"};
@@ -281,7 +289,7 @@ std::vector<ElementSpec> buildSchema() {
          "URDF has ONE planet link (the template, child of the carrier); `planets` sets how "
          "many there are.",
          {
-             integer("planets", atLeastOne(), "number of planets N"),
+             integer("planets", planetCount(), "number of planets N"),
              integer("sun_teeth", atLeastOne(), "sun teeth z_s"),
              integer("planet_teeth", atLeastOne(), "planet teeth z_p"),
              integer("ring_teeth", atLeastOne(), "ring teeth z_r = z_s + 2 z_p"),
@@ -455,11 +463,13 @@ const BodyParams* findBody(const Model& m, const std::string& link) {
 }
 
 void checkPlanetary(const Checker& c, const PlanetaryParams& p) {
-  if (p.z_r != p.z_s + 2 * p.z_p)
+  // Teeth may be up to 1e9 each (parseInteger): sums in long long cannot overflow.
+  const long long z_r_expected = static_cast<long long>(p.z_s) + 2LL * p.z_p;
+  if (p.z_r != z_r_expected)
     c.fail(p.where, "ring_teeth",
            "ring_teeth = " + std::to_string(p.z_r) +
-               " but sun_teeth + 2 planet_teeth = " + std::to_string(p.z_s + 2 * p.z_p),
-           "ring_teeth = " + std::to_string(p.z_s + 2 * p.z_p) + " (gears without profile shift)");
+               " but sun_teeth + 2 planet_teeth = " + std::to_string(z_r_expected),
+           "ring_teeth = " + std::to_string(z_r_expected) + " (gears without profile shift)");
   const int N = p.N;
   if (static_cast<int>(p.planet_angles.size()) != N)
     c.fail(p.where, "planet_angles",
@@ -475,11 +485,11 @@ void checkPlanetary(const Checker& c, const PlanetaryParams& p) {
                "distinct planet angles");
 
   const bool equal = p.planet_angles == equallySpacedAngles(N);
-  const int zsum = p.z_s + p.z_r;
+  const long long zsum = static_cast<long long>(p.z_s) + p.z_r;
   if (equal) {
     if (zsum % N != 0) {
       std::string divisors;
-      for (int d = 1; d <= std::min(zsum, 12); ++d)
+      for (long long d = 1; d <= std::min(zsum, 12LL); ++d)
         if (zsum % d == 0) divisors += (divisors.empty() ? "" : ", ") + std::to_string(d);
       c.fail(p.where, "planets",
              "(sun_teeth + ring_teeth) / planets = " + std::to_string(zsum) + " / " +
@@ -510,7 +520,7 @@ void checkPlanetary(const Checker& c, const PlanetaryParams& p) {
       if (d > tip) continue;
       if (equal) {
         int most = 1;
-        while (2 * g.r_c * std::sin(kPi / (most + 1)) > tip) ++most;
+        while (most < kMaxPlanets && 2 * g.r_c * std::sin(kPi / (most + 1)) > tip) ++most;
         c.fail(p.where, "planets",
                std::to_string(N) + " planets overlap: centre distance 2 r_c sin(pi/N) = " + mm(d) +
                    " is not more than the planet tip diameter " + mm(tip),

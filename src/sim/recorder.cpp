@@ -1,9 +1,20 @@
 #include "sim/recorder.h"
 
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 
 namespace shearer {
+namespace {
+
+/// Longest text of one number at %.9g: sign, 9 digits, point, exponent e-308.
+constexpr std::size_t kNumberChars = 24;
+/// Buffered bytes that trigger a write to the file.
+constexpr std::size_t kBlockBytes = 1 << 16;
+/// Significant digits of every number written.
+constexpr int kDigits = 9;
+
+}  // namespace
 
 void RunningStats::add(double t, double x) {
   ++n_;
@@ -34,7 +45,11 @@ ColumnStats RunningStats::get() const {
 }
 
 CsvRecorder::CsvRecorder(const std::string& path, std::vector<Column> columns, int flush_rows)
-    : path_(path), columns_(std::move(columns)), row_(columns_.size()), flush_rows_(flush_rows) {
+    : path_(path),
+      columns_(std::move(columns)),
+      row_(columns_.size()),
+      buffer_(kBlockBytes + columns_.size() * (kNumberChars + 1) + 1),
+      flush_rows_(flush_rows) {
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw std::runtime_error("cannot write " + path);
   for (std::size_t i = 0; i < columns_.size(); ++i)
@@ -44,19 +59,40 @@ CsvRecorder::CsvRecorder(const std::string& path, std::vector<Column> columns, i
 }
 
 CsvRecorder::~CsvRecorder() {
-  if (file_) std::fclose(file_);
+  if (!file_) return;
+  drain();
+  std::fclose(file_);
 }
 
 void CsvRecorder::write(const SimTK::State& s) {
-  for (std::size_t i = 0; i < columns_.size(); ++i) {
-    row_[i] = columns_[i].get(s);
-    std::fprintf(file_, i ? ",%.9g" : "%.9g", row_[i]);
+  for (std::size_t i = 0; i < columns_.size(); ++i) row_[i] = columns_[i].get(s);
+  appendRow();
+  if (++rows_ % flush_rows_ == 0)
+    flush();
+  else if (used_ >= kBlockBytes)
+    drain();
+}
+
+void CsvRecorder::appendRow() {
+  // std::to_chars with a precision formats exactly as printf("%.9g") does (C++17
+  // [utility.to.chars]), without the locale and format-string work of printf.
+  char* p = buffer_.data() + used_;
+  char* const end = buffer_.data() + buffer_.size();
+  for (std::size_t i = 0; i < row_.size(); ++i) {
+    if (i) *p++ = ',';
+    p = std::to_chars(p, end, row_[i], std::chars_format::general, kDigits).ptr;
   }
-  std::fputc('\n', file_);
-  if (++rows_ % flush_rows_ == 0) std::fflush(file_);
+  *p++ = '\n';
+  used_ = static_cast<std::size_t>(p - buffer_.data());
+}
+
+void CsvRecorder::drain() {
+  if (used_ > 0) std::fwrite(buffer_.data(), 1, used_, file_);
+  used_ = 0;
 }
 
 void CsvRecorder::flush() {
+  drain();
   std::fflush(file_);
 }
 

@@ -38,7 +38,9 @@ class RunningStats {
 };
 
 /// Writes one CSV row per call as the run goes, so a run that stops early keeps every row
-/// it produced. Rows are flushed to the OS every `flush_rows` rows and on close.
+/// it produced. Rows are flushed to the OS every `flush_rows` rows and on close. Numbers are
+/// written as printf's %.9g would write them (std::to_chars, same text) into a buffer that
+/// goes to the file in blocks.
 class CsvRecorder {
  public:
   CsvRecorder(const std::string& path, std::vector<Column> columns, int flush_rows = 2000);
@@ -48,6 +50,7 @@ class CsvRecorder {
 
   /// Appends the row for state `s` (realized to Acceleration by the caller).
   void write(const SimTK::State& s);
+  /// Hands every buffered row to the OS.
   void flush();
   /// Column index by name, -1 when absent.
   int find(const std::string& name) const;
@@ -58,9 +61,16 @@ class CsvRecorder {
   const std::string& path() const { return path_; }
 
  private:
+  /// Formats row_ at the end of buffer_.
+  void appendRow();
+  /// Writes buffer_ to the file and empties it.
+  void drain();
+
   std::string path_;
   std::vector<Column> columns_;
   std::vector<double> row_;
+  std::vector<char> buffer_;  ///< formatted rows not yet written
+  std::size_t used_ = 0;      ///< bytes of buffer_ in use
   std::FILE* file_ = nullptr;
   int flush_rows_;
   long rows_ = 0;

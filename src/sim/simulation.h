@@ -1,5 +1,5 @@
-// The run loop: a Simbody TimeStepper with a fixed-step Runge-Kutta integrator, reporters
-// at the output rate, progress, and guards that stop a run cleanly.
+// The run loop: a fixed-step explicit integrator over the Simbody system, with Simbody's
+// scheduled and triggered events and reporters, progress, and guards that stop a run cleanly.
 #pragma once
 
 #include <Simbody.h>
@@ -11,11 +11,32 @@
 
 namespace shearer {
 
-/// Integrator choice. Fixed step: the DTC and the mesh-stiffness switches cap the step
-/// anyway, and a fixed step converges as the step is halved (tests check it).
+/// Integrator choice. Fixed step: the 20 us DTC sample caps the step anyway, and a fixed
+/// step converges as the step is halved (tests check it).
+///
+/// Default: "rk3" at 20 us, one step per DTC sample (two where a 20 kHz output row falls
+/// between samples). Halving it changes the drum-load mean, the peak filtered RMS current and
+/// the sun-planet mesh-force RMS of scheme 1 by under 0.05 % and the drum-acceleration RMS by
+/// under 0.01 % (bench/README.md, tests/sim/test_integrator_convergence.cpp). "rk2" at 20 us
+/// passes the 0.5 % bound too at two thirds of the cost, but its drum acceleration (the
+/// 5 kHz sun mode, which the explicit trapezoid undamps) changes by about 4 %.
+///
+/// Methods of the fixed-step loop in simulation.cpp, each over Simbody's realize() of the
+/// whole system (force evaluations per step):
+///   "rk3"  Runge-Kutta 3 (Butcher's 3(2), Simbody's RungeKutta3 tableau), 3 evaluations;
+///   "rkm"  Runge-Kutta-Merson 4, 5 evaluations;
+///   "rk2"  explicit trapezoid (Heun), 2 evaluations;
+///   "se"   semi-explicit Euler (u and z explicit, then q from the new u), 1 evaluation.
+/// A step ends at every scheduled event and report time; times that differ by round-off
+/// only are taken as one instant, and a scheduled time within 5 % short of or 0.1 % beyond
+/// a full step ends that step instead of leaving a sliver (Simbody's rule).
+/// "simbody-rk3", "simbody-rkm", "simbody-rk2", "simbody-se": the same methods run by
+/// Simbody's own TimeStepper and Integrator objects (RungeKutta3, RungeKuttaMerson,
+/// RungeKutta2, SemiExplicitEuler), reports interpolated inside a step: the reference the
+/// benchmark measures the loop against.
 struct IntegratorSettings {
-  std::string method = "rk3";  ///< "rk3" (RungeKutta3), "rkm" (RK-Merson), "rk2"
-  double step = 1e-5;          ///< fixed step, s
+  std::string method = "rk3";  ///< see above
+  double step = 2e-5;          ///< fixed step, s, > 0
 };
 
 /// How a run ended.
@@ -38,7 +59,10 @@ struct RunHooks {
 };
 
 /// Advances `state` to t_end through `monitor` (part of the system since it was built).
-/// Stops early on SIGINT/SIGTERM or a guard, keeping the state reached.
+/// Stops early on SIGINT/SIGTERM or a guard, keeping the state reached. The state handed
+/// to reporters (and so to the hooks) is realized through Velocity; scheduled reports at an
+/// instant see the state before that instant's events, as with Simbody's TimeStepper.
+/// Triggered events are handled at the end of the step in which their witness changed sign.
 RunResult simulate(SimTK::MultibodySystem& system, RunMonitor& monitor, SimTK::State& state,
                    double t_end, const IntegratorSettings& settings, const RunHooks& hooks);
 

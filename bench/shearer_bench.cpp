@@ -1,0 +1,821 @@
+// shearer_bench: what a simulated second of the drive train costs, and what it buys.
+//
+// For one scenario (steady cutting at the model's operating point, or scheme 1) it measures
+// the full Simbody model (DTC every 20 us, switching meshes, 20 kHz output through the
+// scenario recorder) at the scenarios' integrator settings, the same model on Simbody's own
+// TimeStepper, the Simbody model with the ideal speed drive and no output, and the
+// independent reference integrator of the same ideal-drive equations (src/reference), all in
+// one run. Then the cost against simulated time and planet count, the change of the key
+// outputs when the step is halved, the throughput of parallel runs, and the peak memory of a
+// 6 s scheme. Every run except the sweep runs in a child process of its own, so its peak
+// resident memory is its own. See bench/README.md.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <iterator>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "model/gear_geometry.h"
+#include "model/model_io.h"
+#include "reference/reference_model.h"
+#include "scenario/scenario.h"
+#include "scenario_common.h"
+#include "sim/simulation.h"
+#include "system/drive_train.h"
+
+namespace {
+
+using namespace shearer;
+using nlohmann::json;
+
+/// Relative change of the key outputs that counts as converged (the bound).
+constexpr double kConvergedRel = 0.005;
+/// Speed rise of scheme 1, relative (the paper's 10 %).
+constexpr double kSchemeRise = 0.10;
+/// Sun teeth, planet teeth and ring teeth used for five planets: (z_s + z_r) / 5 = 16 is
+/// whole, z_r = z_s + 2 z_p, and the planet tips (184 mm) clear each other (188 mm apart at
+/// the default module and 160 mm carrier radius). The default 17/25/67 has 84 / 5 = 16.8.
+constexpr int kFivePlanetTeeth[3] = {19, 21, 61};
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double wallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// Peak resident memory of this process so far, MB.
+double peakRssMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in kB on Linux
+}
+
+/// What one run gives. Plain data: it crosses a pipe from the child that ran it.
+struct Measure {
+  double sim_s = 0;         ///< simulated time reached, s
+  double wall_s = 0;        ///< wall-clock time of the run (setup excluded), s
+  double cpu_s = 0;         ///< CPU time of the thread that ran it (setup excluded), s
+  double setup_cpu_s = 0;   ///< CPU time of building the system and its steady state, s
+  double evaluations = 0;   ///< force evaluations
+  double steps = 0;         ///< integrator steps
+  double output_bytes = 0;  ///< bytes of timeseries.csv
+  double peak_rss_mb = 0;   ///< peak resident memory of the process that ran it, MB
+  double T_cd_mean = 0;     ///< drum load: drum shaft torque mean over the statistics window, N m
+  double i_rms_peak = 0;    ///< peak filtered RMS current over the window, A (NaN: ideal drive)
+  double F_rms = 0;         ///< sun-planet 1 mesh force RMS about its mean over the window, N
+  double alpha_rms = 0;     ///< drum acceleration RMS about its mean over the window, rad/s^2
+  int completed = 0;
+};
+
+/// What a run is.
+struct Case {
+  enum class Kind {
+    Scenario,  ///< the scenario run with its CSV, as the scenario executables do it
+    Dynamics,  ///< simulate() alone, no output rows: the ideal-drive like-for-like
+    Reference  ///< the reference RK4 integrator (ideal drive, no output)
+  };
+  std::string label;
+  Kind kind = Kind::Scenario;
+  Model model;
+  bool dtc = true;            ///< the model's drive (DTC); false: the ideal speed drive
+  bool scheme = false;        ///< scheme 1; false: steady cutting
+  bool switching = true;      ///< false: every mesh at its mean stiffness (a diagnosis)
+  bool switch_stops = false;  ///< steps end at the mesh-stiffness switches (MeshSwitchStops)
+  double duration = 1;        ///< s
+  IntegratorSettings integ;
+  double output_rate = 20000;  ///< Hz
+  std::string out;             ///< folder of the CSV
+};
+
+/// Mesh switch stops (MeshSwitchStops): steps end this long before and after a switch, s.
+/// Above the prediction error at kSwitchNear: half the relative acceleration over the
+/// relative speed (about 1e3 /s for the sun-planet meshes in cutting) times kSwitchNear^2,
+/// 5e-10 s; far below any step.
+constexpr double kSwitchBracket = 2e-9;
+/// Mesh switch stops: within this time of a switch its predicted time is used as is, s.
+constexpr double kSwitchNear = 1e-6;
+/// Mesh switch stops: further away, a step ends this fraction of the way short of the
+/// predicted switch (its error there is about 1 % of the distance for a 20 us step).
+constexpr double kSwitchApproach = 0.05;
+
+/// Ends integrator steps at the stiffness switches of the planetary meshes (--switch-stops):
+/// "stopping at mesh-switch instants, against a small fixed step". The rectangular k(xi) of
+/// gear_mesh.h jumps where frac(xi) crosses 0 and eps - 1; a fixed step with a jump inside
+/// integrates it with the stage weights of its method, an O(h) error per switch and the
+/// largest step error of the train (with every mesh at its mean stiffness the outputs agree
+/// to 1e-6 between steps of 10 and 5 us). Steps that end kSwitchBracket before and after each
+/// switch leave the jump inside a step that short. Explicit parallel stages are left out:
+/// DriveTrain does not name their bodies per mesh (the default model has none). The time of a
+/// switch is predicted from xi and its rate at the present state; while it is further than
+/// kSwitchNear away a step ends kSwitchApproach of the way short of it, where the prediction is
+/// made again (its error, from the mesh's relative acceleration, shrinks with the square of the
+/// distance).
+class MeshSwitchStops : public SimTK::ScheduledEventHandler {
+ public:
+  /// Adds a mesh whose cycle is xi = sign z_1 rel / (2 pi) + gamma, rel the angle of `gear`
+  /// relative to `frame` when gear_absolute (else its own coordinate).
+  void add(const SimTK::MobilizedBody& gear, const SimTK::MobilizedBody& frame, bool gear_absolute,
+           const GearMesh& mesh) {
+    const GearMeshLaw& law = mesh.getLaw();
+    const GearMeshGeometry& g = mesh.getGeometry();
+    const double duty = law.eps - 1.0;
+    if (law.k_single == law.k_double || !(duty > 0 && duty < 1)) return;  // no switches
+    const bool relative = gear_absolute && !frame.isGround();
+    Group* group = nullptr;
+    for (Group& gr : groups_)
+      if (gr.gear.getMobilizedBodyIndex() == gear.getMobilizedBodyIndex() &&
+          gr.relative == relative &&
+          (!relative || gr.frame.getMobilizedBodyIndex() == frame.getMobilizedBodyIndex()))
+        group = &gr;
+    if (!group) {
+      groups_.push_back({gear, frame, relative, {}});
+      group = &groups_.back();
+    }
+    group->meshes.push_back({(g.internal ? -1.0 : 1.0) * g.z_1, g.gamma, duty});
+  }
+  bool empty() const { return groups_.empty(); }
+
+  SimTK::Real getNextEventTime(const SimTK::State& s, bool) const override {
+    const double t = s.getTime();
+    double next = SimTK::Infinity;
+    for (const Group& g : groups_) {
+      double rel = g.gear.getOneQ(s, 0), rate = g.gear.getOneU(s, 0);
+      if (g.relative) {
+        rel -= g.frame.getOneQ(s, 0);
+        rate -= g.frame.getOneU(s, 0);
+      }
+      for (const Mesh& m : g.meshes)
+        next = std::min(next, t + timeToStop(m.sign_z * rel / (2.0 * M_PI) + m.gamma,
+                                             m.sign_z * rate / (2.0 * M_PI), m.duty));
+    }
+    return next;
+  }
+  // The stop is all there is to it: the law switches by itself as xi passes.
+  void handleEvent(SimTK::State&, SimTK::Real, bool&) const override {}
+
+ private:
+  struct Mesh {
+    double sign_z;  ///< -z_1 for an internal mesh, else z_1
+    double gamma;   ///< phase, cycles
+    double duty;    ///< double-contact share eps - 1, in (0, 1)
+  };
+  /// Meshes whose cycle is read from the same coordinates.
+  struct Group {
+    SimTK::MobilizedBody gear, frame;
+    bool relative;
+    std::vector<Mesh> meshes;
+  };
+
+  /// Time from now to the next stop, s, for a mesh at cycle xi moving at xi_dot (1/s).
+  static double timeToStop(double xi, double xi_dot, double duty) {
+    if (!(std::abs(xi_dot) > 0)) return SimTK::Infinity;
+    const double f = xi - std::floor(xi);
+    double cycles;  // to the next switch in the direction of motion
+    if (xi_dot > 0)
+      cycles = f < duty ? duty - f : 1.0 - f;
+    else
+      cycles = f > duty ? f - duty : f;
+    const double dt = cycles / std::abs(xi_dot);
+    // Always at least kSwitchBracket ahead, so a stop is never now (or it would repeat).
+    if (dt > kSwitchNear) return (1.0 - kSwitchApproach) * dt;
+    if (dt > 2 * kSwitchBracket) return dt - kSwitchBracket;
+    return dt + kSwitchBracket;
+  }
+
+  std::vector<Group> groups_;
+};
+
+/// Adds MeshSwitchStops for every planetary mesh of `train` (before its state is made).
+void addSwitchStops(DriveTrain& train) {
+  auto stops = std::make_unique<MeshSwitchStops>();
+  for (int n = 0; n < train.planets(); ++n) {
+    stops->add(train.sun(), train.carrier(), true, train.sunPlanetMesh(n));
+    stops->add(train.ring(), train.carrier(), true, train.ringPlanetMesh(n));
+  }
+  if (!stops->empty()) train.system().addEventHandler(stops.release());
+}
+
+/// Scheme 1 scaled to `duration` (the paper's 6 s: change at 1 s over 1 s).
+Scenario scaledScheme1(const Model& m, double duration) {
+  return makeScheme1(m, kSchemeRise, duration / 6, duration / 6, duration);
+}
+
+/// The statistics window of the key outputs: steady cutting after a settling fifth (at most
+/// 0.2 s); scheme 1 after the change, as runScheme does (the last sixth).
+StatsWindow keyWindow(const Case& c) {
+  if (!c.scheme) return {"key", std::min(0.2, c.duration / 5), c.duration};
+  const Scenario sc = scaledScheme1(c.model, c.duration);
+  const double t0 = std::max(sc.t_change_end + c.duration / 12, c.duration - c.duration / 6);
+  return {"key", t0, c.duration};
+}
+
+Measure runScenario(const Case& c) {
+  Measure m;
+  const double cpu0 = threadCpuSeconds();
+  ScenarioRun run;
+  run.model = c.model;
+  BuildOptions b;
+  b.use_model_drive = c.dtc;
+  b.switching = c.switching;
+  run.train = std::make_unique<DriveTrain>(run.model, b);
+  if (c.switch_stops) addSwitchStops(*run.train);
+  Scenario sc;
+  if (c.scheme) {
+    sc = scaledScheme1(run.model, c.duration);
+    attachScenario(*run.train, sc);
+  }
+  run.state = run.train->makeState();
+  run.train->setSteadyRolling(run.state, run.model.op.w_m);
+  CommonOptions o;
+  o.out = c.out;
+  o.duration = c.duration;
+  o.output_rate = c.output_rate;
+  o.step = c.integ.step;
+  o.integrator = c.integ.method;
+  o.progress = false;
+  const StatsWindow w = keyWindow(c);
+  const double cpu1 = threadCpuSeconds(), wall1 = wallSeconds();
+  const RecordedRun rec = runAndRecord(run, o, w.t0, {w});
+  m.cpu_s = threadCpuSeconds() - cpu1;
+  m.wall_s = wallSeconds() - wall1;
+  m.setup_cpu_s = cpu1 - cpu0;
+  m.sim_s = rec.result.t_end;
+  m.completed = rec.result.completed;
+  m.evaluations = static_cast<double>(rec.result.realizations);
+  m.steps = static_cast<double>(rec.result.steps);
+  m.output_bytes = static_cast<double>(std::filesystem::file_size(rec.csv_path));
+  m.T_cd_mean = rec.at("key", "T_cd_Nm").mean;
+  m.F_rms = rec.at("key", "F_sp1_N").rms_fluct;
+  m.alpha_rms = rec.at("key", "alpha_d_rad_s2").rms_fluct;
+  m.i_rms_peak = std::nan("");
+  const double t_peak_from = c.scheme ? sc.t_change : w.t0;
+  for (std::size_t k = 0; k < rec.t.size(); ++k)
+    if (rec.t[k] >= t_peak_from && std::isfinite(rec.i_rms[k]))
+      m.i_rms_peak =
+          std::isfinite(m.i_rms_peak) ? std::max(m.i_rms_peak, rec.i_rms[k]) : rec.i_rms[k];
+  return m;
+}
+
+Measure runDynamics(const Case& c) {
+  Measure m;
+  const double cpu0 = threadCpuSeconds();
+  BuildOptions b;
+  b.use_model_drive = c.dtc;
+  DriveTrain train(c.model, b);
+  SimTK::State s = train.makeState();
+  train.setSteadyRolling(s, c.model.op.w_m);
+  const double cpu1 = threadCpuSeconds(), wall1 = wallSeconds();
+  RunHooks hooks;
+  hooks.progress = false;
+  const RunResult r = simulate(train.system(), train.monitor(), s, c.duration, c.integ, hooks);
+  m.cpu_s = threadCpuSeconds() - cpu1;
+  m.wall_s = wallSeconds() - wall1;
+  m.setup_cpu_s = cpu1 - cpu0;
+  m.sim_s = r.t_end;
+  m.completed = r.completed;
+  m.evaluations = static_cast<double>(r.realizations);
+  m.steps = static_cast<double>(r.steps);
+  m.i_rms_peak = m.T_cd_mean = m.F_rms = m.alpha_rms = std::nan("");
+  return m;
+}
+
+Measure runReference(const Case& c) {
+  Measure m;
+  const double cpu0 = threadCpuSeconds();
+  const Model& md = c.model;
+  reference::Options ro;
+  ro.h = c.integ.step;
+  ro.load = reference::Options::Load::Goktan;
+  ro.w_ref = md.op.w_m;
+  ro.v_q = md.op.v_q;
+  ro.sigma_t = md.op.hard ? md.coal.sigma_t_hard : md.coal.sigma_t_soft;
+  reference::ReferenceModel ref(md, ro);
+  const GoktanParams g = goktanParams(md.drum);
+  const double w_d = md.op.w_m / totalRatio(md);
+  ref.setLoadedRolling(
+      md.op.w_m, goktanDrumTorque(
+                     g, ro.sigma_t,
+                     meanChipDepth(engagementAngle(g), quasiStaticAdvance(md.op.v_q, w_d, g.m_l))));
+  const double cpu1 = threadCpuSeconds(), wall1 = wallSeconds();
+  ref.advanceTo(c.duration);
+  m.cpu_s = threadCpuSeconds() - cpu1;
+  m.wall_s = wallSeconds() - wall1;
+  m.setup_cpu_s = cpu1 - cpu0;
+  m.sim_s = ref.time();
+  m.completed = 1;
+  m.steps = std::round(ref.time() / ro.h);
+  m.evaluations = 4 * m.steps;  // classical RK4
+  m.i_rms_peak = m.T_cd_mean = m.F_rms = m.alpha_rms = std::nan("");
+  return m;
+}
+
+Measure runCase(const Case& c) {
+  Measure m;
+  switch (c.kind) {
+    case Case::Kind::Scenario:
+      m = runScenario(c);
+      break;
+    case Case::Kind::Dynamics:
+      m = runDynamics(c);
+      break;
+    case Case::Kind::Reference:
+      m = runReference(c);
+      break;
+  }
+  m.peak_rss_mb = peakRssMb();
+  return m;
+}
+
+/// Runs `c` in a child process, so the peak resident memory measured is that run's alone.
+Measure runIsolated(const Case& c) {
+  int fd[2];
+  if (pipe(fd) != 0) throw std::runtime_error("pipe failed");
+  std::cout.flush();
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    close(fd[0]);
+    int rc = 0;
+    try {
+      const Measure m = runCase(c);
+      if (write(fd[1], &m, sizeof m) != static_cast<ssize_t>(sizeof m)) rc = 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: %s\n", c.label.c_str(), e.what());
+      rc = 1;
+    }
+    close(fd[1]);
+    _exit(rc);
+  }
+  close(fd[1]);
+  Measure m;
+  const ssize_t n = read(fd[0], &m, sizeof m);
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (n != static_cast<ssize_t>(sizeof m) || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("run '" + c.label + "' failed");
+  return m;
+}
+
+/// The model with N planets, equally spaced. Five planets take kFivePlanetTeeth, with the
+/// input shaft ratio changed so the total ratio (and the operating point) stays the same.
+Model withPlanets(const Model& base, int N) {
+  Model m = base;
+  PlanetaryParams& p = m.planetary;
+  if ((p.z_s + p.z_r) % N != 0) {
+    const double ratio_before = 1.0 + static_cast<double>(p.z_r) / p.z_s;
+    p.z_s = kFivePlanetTeeth[0];
+    p.z_p = kFivePlanetTeeth[1];
+    p.z_r = kFivePlanetTeeth[2];
+    m.input_shaft.ratio *= ratio_before / (1.0 + static_cast<double>(p.z_r) / p.z_s);
+  }
+  p.N = N;
+  p.planet_angles.clear();
+  for (int n = 0; n < N; ++n) p.planet_angles.push_back(2.0 * M_PI * n / N);
+  validateModel(m);
+  return m;
+}
+
+double perSim(double x, const Measure& m) {
+  return m.sim_s > 0 ? x / m.sim_s : 0.0;
+}
+
+json toJson(const Measure& m) {
+  auto num = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };
+  return {{"sim_s", m.sim_s},
+          {"wall_per_sim_s", perSim(m.wall_s, m)},
+          {"cpu_per_sim_s", perSim(m.cpu_s, m)},
+          {"setup_cpu_s", m.setup_cpu_s},
+          {"evaluations_per_sim_s", perSim(m.evaluations, m)},
+          {"steps_per_sim_s", perSim(m.steps, m)},
+          {"us_per_evaluation", m.evaluations > 0 ? 1e6 * m.cpu_s / m.evaluations : 0.0},
+          {"peak_rss_MB", m.peak_rss_mb},
+          {"output_bytes_per_sim_s", perSim(m.output_bytes, m)},
+          {"T_cd_mean_Nm", num(m.T_cd_mean)},
+          {"i_rms_peak_A", num(m.i_rms_peak)},
+          {"F_sp1_rms_N", num(m.F_rms)},
+          {"alpha_d_rms_rad_s2", num(m.alpha_rms)},
+          {"completed", m.completed != 0}};
+}
+
+void printHeader(const char* first) {
+  std::printf("%-34s %8s %8s %10s %8s %8s %10s\n", first, "wall/s", "cpu/s", "evals/s", "us/eval",
+              "RSS MB", "bytes/s");
+}
+
+void printRow(const std::string& label, const Measure& m) {
+  std::printf("%-34s %8.3f %8.3f %10.0f %8.2f %8.1f %10.3g\n", label.c_str(), perSim(m.wall_s, m),
+              perSim(m.cpu_s, m), perSim(m.evaluations, m),
+              m.evaluations > 0 ? 1e6 * m.cpu_s / m.evaluations : 0.0, m.peak_rss_mb,
+              perSim(m.output_bytes, m));
+  std::fflush(stdout);
+}
+
+double relChange(double coarse, double fine) {
+  return std::abs(coarse - fine) / std::max(std::abs(fine), 1e-300);
+}
+
+/// Key outputs at step h and h/2: the three relative changes and the cost of both.
+json convergence(Case c, const std::string& tag, bool print) {
+  Case fine = c;
+  fine.integ.step = c.integ.step / 2;
+  c.label = tag + " h";
+  fine.label = tag + " h/2";
+  const Measure a = runIsolated(c), b = runIsolated(fine);
+  const double d_T = relChange(a.T_cd_mean, b.T_cd_mean);
+  const double d_i = c.dtc ? relChange(a.i_rms_peak, b.i_rms_peak) : 0.0;
+  const double d_F = relChange(a.F_rms, b.F_rms);
+  // Not one of the three criteria: the drum acceleration carries the 5 kHz modes, where a
+  // coarse step's numerical damping shows first.
+  const double d_a = relChange(a.alpha_rms, b.alpha_rms);
+  const bool ok = d_T < kConvergedRel && d_i < kConvergedRel && d_F < kConvergedRel;
+  if (print)
+    std::printf("%-12s %9.2g %9.3f %9.4f %9.4f %9.4f %9.4f %9.4f   %s\n", c.integ.method.c_str(),
+                c.integ.step, perSim(a.cpu_s, a), 100 * d_T, 100 * d_i, 100 * d_F,
+                100 * std::max({d_T, d_i, d_F}), 100 * d_a, ok ? "converged" : "NOT converged");
+  return {{"method", c.integ.method}, {"step_s", c.integ.step},    {"at_h", toJson(a)},
+          {"at_h_half", toJson(b)},   {"change_T_cd_mean", d_T},   {"change_i_rms_peak", d_i},
+          {"change_F_sp1_rms", d_F},  {"change_alpha_d_rms", d_a}, {"converged", ok}};
+}
+
+/// `runs` copies of `c` (each its own DriveTrain and CSV folder) on `threads` threads.
+json sweep(const Case& c, int runs, int threads) {
+  std::atomic<int> next{0};
+  std::atomic<int> failed{0};
+  std::vector<double> cpu(runs, 0.0);
+  const double wall0 = wallSeconds();
+  auto worker = [&] {
+    for (int k = next++; k < runs; k = next++) {
+      Case ck = c;
+      ck.out = c.out + "/run" + std::to_string(k);
+      try {
+        const double cpu0 = threadCpuSeconds();
+        const Measure m = runCase(ck);
+        cpu[k] = threadCpuSeconds() - cpu0;
+        if (!m.completed) ++failed;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "sweep run %d: %s\n", k, e.what());
+        ++failed;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  const double wall = wallSeconds() - wall0;
+  double cpu_sum = 0;
+  for (double x : cpu) cpu_sum += x;
+  // Thread safety: every run is the same case, so every CSV must equal the first, byte for
+  // byte, whatever ran beside it.
+  auto slurp = [](const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  };
+  const std::string first = slurp(c.out + "/run0/timeseries.csv");
+  bool identical = !first.empty();
+  for (int k = 1; k < runs && identical; ++k)
+    identical = slurp(c.out + "/run" + std::to_string(k) + "/timeseries.csv") == first;
+  return {{"threads", threads},
+          {"outputs_identical", identical},
+          {"runs", runs},
+          {"failed", failed.load()},
+          {"sim_s_per_run", c.duration},
+          {"wall_s", wall},
+          {"cpu_s", cpu_sum},
+          {"runs_per_hour", wall > 0 ? 3600.0 * runs / wall : 0.0},
+          {"sim_s_per_wall_s", wall > 0 ? runs * c.duration / wall : 0.0}};
+}
+
+/// The sweep in a child process, for its peak memory with every thread's run alive.
+json sweepIsolated(const Case& c, int runs, int threads) {
+  int fd[2];
+  if (pipe(fd) != 0) throw std::runtime_error("pipe failed");
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    json j = sweep(c, runs, threads);
+    j["peak_rss_MB"] = peakRssMb();
+    const std::string text = j.dump();
+    const bool ok = write(fd[1], text.data(), text.size()) == static_cast<ssize_t>(text.size());
+    close(fd[1]);
+    _exit(ok ? 0 : 1);
+  }
+  close(fd[1]);
+  std::string text;
+  char buf[4096];
+  for (ssize_t n; (n = read(fd[0], buf, sizeof buf)) > 0;) text.append(buf, n);
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("sweep failed");
+  return json::parse(text);
+}
+
+std::vector<double> parseList(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) v.push_back(std::stod(item));
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "shearer_bench: cost of the Simbody drive train against the reference integrator, "
+      "scaling, accuracy, sweep throughput and memory (bench/README.md)"};
+  std::string model_path = std::string(SHEARER_SOURCE_DIR) + "/models/shearer.urdf";
+  std::string scenario = "steady";
+  double duration = 1.0;
+  IntegratorSettings integ;  // the scenarios' defaults
+  double output_rate = 20000;
+  std::string out = (std::filesystem::temp_directory_path() / "shearer_bench").string();
+  bool as_json = false;
+  bool skip_stepper = false, skip_sweep = false, skip_memory = false, table_only = false;
+  bool mean_stiffness = false, switch_stops = false;
+  std::string times_text = "1,2,4";
+  std::string planets_text = "3,4,5";
+  std::string study_text;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int sweep_runs = 0;
+  double sweep_duration = 0.5;
+  double memory_duration = 6.0;
+  app.add_option("--model", model_path, "model file")
+      ->check(CLI::ExistingFile)
+      ->capture_default_str();
+  app.add_option("--scenario", scenario, "steady (cutting at the operating point) or scheme1")
+      ->check(CLI::IsMember({"steady", "scheme1"}))
+      ->capture_default_str();
+  app.add_option("--duration", duration, "simulated time of the main runs, s")
+      ->check(CLI::Range(0.01, 600.0))
+      ->capture_default_str();
+  app.add_option("--integrator", integ.method, "integrator of the Simbody runs (simulation.h)")
+      ->capture_default_str();
+  app.add_option("--step", integ.step, "integrator step of the Simbody runs, s")
+      ->check(CLI::Range(1e-7, 1e-4))
+      ->capture_default_str();
+  app.add_option("--output-rate", output_rate, "output rows per simulated second, Hz")
+      ->check(CLI::Range(1.0, 200000.0))
+      ->capture_default_str();
+  app.add_option("--times", times_text, "simulated times of the scaling runs, s (list)")
+      ->capture_default_str();
+  app.add_option("--planets", planets_text, "planet counts of the scaling runs (list)")
+      ->capture_default_str();
+  app.add_option("--study", study_text,
+                 "integrator study instead of the default benchmark: METHOD:STEP,... each run "
+                 "at STEP and STEP/2 on --scenario for --duration")
+      ->capture_default_str();
+  app.add_option("--threads", threads, "threads of the parallel sweep")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  app.add_option("--sweep-runs", sweep_runs, "runs per sweep (0: 2 x threads)")
+      ->check(CLI::Range(0, 10000));
+  app.add_option("--sweep-duration", sweep_duration, "simulated time of each sweep run, s")
+      ->check(CLI::Range(0.01, 600.0))
+      ->capture_default_str();
+  app.add_option("--memory-duration", memory_duration,
+                 "simulated time of the scheme-1 memory run, s")
+      ->check(CLI::Range(0.01, 600.0))
+      ->capture_default_str();
+  app.add_option("--out", out, "scratch folder for the runs' CSV files")->capture_default_str();
+  app.add_flag("--json", as_json, "print the results as JSON instead of tables");
+  app.add_flag("--skip-stepper", skip_stepper, "leave out the Simbody TimeStepper run");
+  app.add_flag("--skip-sweep", skip_sweep, "leave out the parallel sweep");
+  app.add_flag("--skip-memory", skip_memory, "leave out the 6 s scheme memory run");
+  app.add_flag("--table-only", table_only, "only the (a) against (b) table");
+  app.add_flag("--switch-stops", switch_stops,
+               "end the integrator steps at the mesh-stiffness switches (scenario runs)");
+  app.add_flag("--mean-stiffness", mean_stiffness,
+               "every mesh at its mean stiffness (no switching), to tell the switches' share of "
+               "the step error");
+  CLI11_PARSE(app, argc, argv);
+  const bool print = !as_json;
+  if (sweep_runs == 0) sweep_runs = 2 * threads;
+
+  try {
+    const Model base = loadModel(model_path);
+    std::filesystem::create_directories(out);
+    json j;
+    j["machine"] = {{"cores", std::thread::hardware_concurrency()}};
+    j["model"] = {{"file", model_path}, {"name", base.name}, {"planets", base.planetary.N}};
+    j["settings"] = {{"scenario", scenario},
+                     {"duration_s", duration},
+                     {"integrator", integ.method},
+                     {"step_s", integ.step},
+                     {"output_rate_Hz", output_rate}};
+
+    Case full;
+    full.model = base;
+    full.scheme = scenario == "scheme1";
+    full.switching = !mean_stiffness;
+    full.switch_stops = switch_stops;
+    full.duration = duration;
+    full.integ = integ;
+    full.output_rate = output_rate;
+    full.out = out + "/full";
+
+    if (!study_text.empty()) {
+      if (print) {
+        std::printf("integrator study: %s, %g s, key outputs at h against h/2 (%%)\n",
+                    scenario.c_str(), duration);
+        std::printf("%-12s %9s %9s %9s %9s %9s %9s %9s\n", "method", "h s", "cpu/s", "T_cd",
+                    "i_rms pk", "F_sp1 rms", "worst", "alpha_d");
+      }
+      std::stringstream ss(study_text);
+      for (std::string item; std::getline(ss, item, ',');) {
+        const auto colon = item.find(':');
+        if (colon == std::string::npos) throw std::invalid_argument("--study: METHOD:STEP");
+        Case c = full;
+        c.integ.method = item.substr(0, colon);
+        c.integ.step = std::stod(item.substr(colon + 1));
+        c.out = out + "/study";
+        j["study"].push_back(convergence(c, item, print));
+      }
+      if (as_json) std::cout << j.dump(2) << "\n";
+      return 0;
+    }
+
+    // ---- (a) against (b), one scenario, one run each ---------------------------------
+    if (print) {
+      std::printf(
+          "shearer_bench on %s (%d planets), %u cores; %s, %g s simulated; %s at %g s; "
+          "output %g Hz\n\n",
+          base.name.c_str(), base.planetary.N, std::thread::hardware_concurrency(),
+          scenario.c_str(), duration, integ.method.c_str(), integ.step, output_rate);
+      printHeader("run (per simulated second)");
+    }
+    std::vector<std::pair<std::string, Case>> table;
+    {
+      Case c = full;
+      c.label = "(a) full model, " + integ.method;
+      table.push_back({"full", c});
+      if (!skip_stepper) {
+        Case t = full;
+        t.integ.method = "simbody-" + integ.method;
+        t.label = "(a) same, Simbody TimeStepper";
+        table.push_back({"full_simbody_time_stepper", t});
+      }
+      Case ideal = full;
+      ideal.kind = Case::Kind::Dynamics;
+      ideal.dtc = false;
+      ideal.scheme = false;
+      ideal.label = "(a') ideal drive, no output";
+      table.push_back({"ideal_dynamics", ideal});
+      Case ref = ideal;
+      ref.kind = Case::Kind::Reference;
+      ref.label = "(b) reference RK4, same step";
+      table.push_back({"reference", ref});
+    }
+    json jt;
+    for (auto& [key, c] : table) {
+      const Measure m = runIsolated(c);
+      jt[key] = toJson(m);
+      jt[key]["label"] = c.label;
+      if (print) printRow(c.label, m);
+    }
+    auto ratio = [&](const char* a, const char* b, const char* what) {
+      const double x = jt[a][what].get<double>(), y = jt[b][what].get<double>();
+      return y > 0 ? x / y : 0.0;
+    };
+    j["table"] = jt;
+    j["ratios"] = {
+        {"full_over_reference_cpu_per_sim_s", ratio("full", "reference", "cpu_per_sim_s")},
+        {"ideal_over_reference_cpu_per_sim_s",
+         ratio("ideal_dynamics", "reference", "cpu_per_sim_s")},
+        {"ideal_over_reference_us_per_evaluation",
+         ratio("ideal_dynamics", "reference", "us_per_evaluation")},
+        {"real_time_factor_full_cpu", jt["full"]["cpu_per_sim_s"]},
+        {"real_time_factor_full_wall", jt["full"]["wall_per_sim_s"]}};
+    if (!skip_stepper)
+      j["ratios"]["time_stepper_over_loop_cpu_per_sim_s"] =
+          ratio("full_simbody_time_stepper", "full", "cpu_per_sim_s");
+    if (print) {
+      std::printf(
+          "\nratio a/b (CPU per simulated second): full %.1f, ideal-drive a'/b %.1f; "
+          "per evaluation a'/b %.1f\n",
+          j["ratios"]["full_over_reference_cpu_per_sim_s"].get<double>(),
+          j["ratios"]["ideal_over_reference_cpu_per_sim_s"].get<double>(),
+          j["ratios"]["ideal_over_reference_us_per_evaluation"].get<double>());
+      std::printf(
+          "real-time factor of the full model: %.2f s CPU (%.2f s wall) per simulated "
+          "second\n",
+          j["ratios"]["real_time_factor_full_cpu"].get<double>(),
+          j["ratios"]["real_time_factor_full_wall"].get<double>());
+    }
+
+    if (table_only) {
+      if (as_json) std::cout << j.dump(2) << "\n";
+      return 0;
+    }
+
+    // ---- cost against simulated time and planets -----------------------------------------
+    if (print) {
+      std::printf("\ncost against simulated time (full model)\n");
+      printHeader("simulated time");
+    }
+    for (double T : parseList(times_text)) {
+      Case c = full;
+      c.duration = T;
+      c.label = std::to_string(T).substr(0, 4) + " s";
+      const Measure m = runIsolated(c);
+      json r = toJson(m);
+      r["duration_s"] = T;
+      j["scaling_time"].push_back(r);
+      if (print) printRow(c.label, m);
+    }
+    if (print) {
+      std::printf("\ncost against planets (full model)\n");
+      printHeader("planets");
+    }
+    for (double Nd : parseList(planets_text)) {
+      const int N = static_cast<int>(Nd);
+      Case c = full;
+      c.model = withPlanets(base, N);
+      c.label = std::to_string(N) + " planets (z " + std::to_string(c.model.planetary.z_s) + "/" +
+                std::to_string(c.model.planetary.z_p) + "/" +
+                std::to_string(c.model.planetary.z_r) + ")";
+      const Measure m = runIsolated(c);
+      json r = toJson(m);
+      r["planets"] = N;
+      r["teeth"] = {c.model.planetary.z_s, c.model.planetary.z_p, c.model.planetary.z_r};
+      j["scaling_planets"].push_back(r);
+      if (print) printRow(c.label, m);
+    }
+
+    // ---- accuracy beside the cost ----------------------------------------------------------
+    if (print) {
+      std::printf("\naccuracy beside the cost: key outputs at h against h/2, %%\n");
+      std::printf("%-12s %9s %9s %9s %9s %9s %9s %9s\n", "method", "h s", "cpu/s", "T_cd",
+                  "i_rms pk", "F_sp1 rms", "worst", "alpha_d");
+    }
+    j["accuracy"] = convergence(full, integ.method, print);
+
+    // ---- parallel sweep ----------------------------------------------------------------------
+    if (!skip_sweep) {
+      Case c = full;
+      c.duration = sweep_duration;
+      c.scheme = false;
+      c.out = out + "/sweep";
+      const json one = sweepIsolated(c, sweep_runs, 1);
+      const json all = sweepIsolated(c, sweep_runs, threads);
+      j["sweep"] = {{"one_thread", one},
+                    {"all_threads", all},
+                    {"speedup", all["runs_per_hour"].get<double>() /
+                                    std::max(1e-12, one["runs_per_hour"].get<double>())}};
+      if (print)
+        std::printf(
+            "\nsweep of %d steady-cutting runs of %g s: 1 thread %.0f runs/h, %d threads "
+            "%.0f runs/h (x%.2f), peak RSS %.0f MB, outputs identical: %s\n",
+            sweep_runs, sweep_duration, one["runs_per_hour"].get<double>(), threads,
+            all["runs_per_hour"].get<double>(), j["sweep"]["speedup"].get<double>(),
+            all["peak_rss_MB"].get<double>(),
+            one["outputs_identical"].get<bool>() && all["outputs_identical"].get<bool>() ? "yes"
+                                                                                         : "NO");
+    }
+
+    // ---- memory of a long scheme -------------------------------------------------------------
+    if (!skip_memory) {
+      Case c = full;
+      c.scheme = true;
+      c.duration = memory_duration;
+      c.label = "scheme 1, " + std::to_string(memory_duration).substr(0, 4) + " s";
+      const Measure m = runIsolated(c);
+      j["memory"] = toJson(m);
+      if (print) {
+        std::printf("\nmemory: %s at %g Hz output\n", c.label.c_str(), output_rate);
+        printHeader("run");
+        printRow(c.label, m);
+      }
+    }
+    if (as_json) std::cout << j.dump(2) << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "shearer_bench: " << e.what() << "\n";
+    return 2;
+  }
+}

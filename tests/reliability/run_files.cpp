@@ -1,0 +1,117 @@
+#include "reliability/run_files.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace shearer::test {
+namespace {
+
+std::string quoteForShell(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::vector<std::string> splitFields(const std::string& line) {
+  std::vector<std::string> f;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      f.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  f.push_back(cur);
+  return f;
+}
+
+bool isNumber(const std::string& s, double* v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  *v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+}  // namespace
+
+std::string freshDir(const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() /
+                       ("shearer_reliability_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+std::string executable(const std::string& name) {
+  return std::string(SHEARER_BIN_DIR) + "/" + name;
+}
+
+ProcessResult runProcess(const std::string& exe, const std::vector<std::string>& args,
+                         const std::string& dir) {
+  std::string cmd = quoteForShell(exe);
+  for (const auto& a : args) cmd += " " + quoteForShell(a);
+  const std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
+  cmd += " >" + quoteForShell(out) + " 2>" + quoteForShell(err);
+  const int status = std::system(cmd.c_str());
+  ProcessResult r;
+  r.exit_code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = readBytes(out);
+  r.err = readBytes(err);
+  return r;
+}
+
+CsvCheck checkCsv(const std::string& path) {
+  CsvCheck c;
+  const std::string text = readBytes(path);
+  if (text.empty()) return c;
+  c.readable = true;
+  c.ends_with_newline = text.back() == '\n';
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  c.header = splitFields(line);
+  c.fields = c.header.size();
+  while (std::getline(in, line)) {
+    ++c.rows;
+    const std::vector<std::string> f = splitFields(line);
+    bool ok = f.size() == c.fields;
+    double t = 0;
+    for (std::size_t i = 0; ok && i < f.size(); ++i) {
+      double v = 0;
+      ok = isNumber(f[i], &v);
+      if (i == 0) t = v;
+    }
+    if (!ok) {
+      ++c.bad_rows;
+      continue;
+    }
+    if (c.rows == 1) c.first_time = t;
+    c.last_time = t;
+  }
+  return c;
+}
+
+nlohmann::json readJson(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  return nlohmann::json::parse(in);
+}
+
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace shearer::test

@@ -1,0 +1,65 @@
+// A scenario executable records a video and a snapshot through its flags: the MP4 has the
+// frame count that the duration, frame rate and slowdown give, and summary.json says what it
+// cost. (Empty in shearer_tests, which has no renderer.)
+#ifdef SHEARER_HAVE_VIZ
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+std::string freshDir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() /
+                 ("shearer_viz_scenario_" + std::to_string(getpid()) + "_" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d.string();
+}
+
+std::string commandOutput(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  pclose(p);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("steady_cut --video writes an MP4 of duration x slowdown x fps frames", "[viz]") {
+  const std::string dir = freshDir("steady");
+  const std::string mp4 = dir + "/run.mp4", png = dir + "/still.png";
+  // 0.04 s simulated x slowdown 25 x 30 fps = 30 frames.
+  const std::string cmd = std::string(SHEARER_BIN_DIR) +
+                          "/steady_cut --duration 0.04 --output-rate 20000 --no-progress --out " +
+                          dir + "/out --video " + mp4 +
+                          " --video-size 320x240 --video-fps 30 --video-slowdown 25 --snapshot " +
+                          png + " --snapshot-time 0.02 > " + dir + "/log.txt 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const std::string frames = commandOutput(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,nb_read_frames -of csv=p=0 '" +
+      mp4 + "'");
+  CHECK(frames.find("h264,30") == 0);
+  std::ifstream in(dir + "/out/summary.json");
+  REQUIRE(in);
+  const nlohmann::json s = nlohmann::json::parse(in);
+  REQUIRE(s.contains("video"));
+  CHECK(s["video"]["frames"].get<long>() == 30);
+  CHECK(s["video"]["render_ms_per_frame"].get<double>() > 0);
+  // The snapshot is a PNG: its 8-byte signature.
+  std::ifstream p(png, std::ios::binary);
+  char sig[8] = {};
+  p.read(sig, 8);
+  CHECK(std::string(sig + 1, 3) == "PNG");
+  std::filesystem::remove_all(dir);
+}
+#endif
