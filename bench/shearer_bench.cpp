@@ -99,123 +99,15 @@ struct Case {
   std::string label;
   Kind kind = Kind::Scenario;
   Model model;
-  bool dtc = true;            ///< the model's drive (DTC); false: the ideal speed drive
-  bool scheme = false;        ///< scheme 1; false: steady cutting
-  bool switching = true;      ///< false: every mesh at its mean stiffness (a diagnosis)
-  bool switch_stops = false;  ///< steps end at the mesh-stiffness switches (MeshSwitchStops)
-  double duration = 1;        ///< s
+  bool dtc = true;           ///< the model's drive (DTC); false: the ideal speed drive
+  bool scheme = false;       ///< scheme 1; false: steady cutting
+  bool switching = true;     ///< false: every mesh at its mean stiffness (a diagnosis)
+  bool switch_stops = true;  ///< steps end at the mesh-stiffness switches (MeshSwitchStops)
+  double duration = 1;       ///< s
   IntegratorSettings integ;
   double output_rate = 20000;  ///< Hz
   std::string out;             ///< folder of the CSV
 };
-
-/// Mesh switch stops (MeshSwitchStops): steps end this long before and after a switch, s.
-/// Above the prediction error at kSwitchNear: half the relative acceleration over the
-/// relative speed (about 1e3 /s for the sun-planet meshes in cutting) times kSwitchNear^2,
-/// 5e-10 s; far below any step.
-constexpr double kSwitchBracket = 2e-9;
-/// Mesh switch stops: within this time of a switch its predicted time is used as is, s.
-constexpr double kSwitchNear = 1e-6;
-/// Mesh switch stops: further away, a step ends this fraction of the way short of the
-/// predicted switch (its error there is about 1 % of the distance for a 20 us step).
-constexpr double kSwitchApproach = 0.05;
-
-/// Ends integrator steps at the stiffness switches of the planetary meshes (--switch-stops):
-/// "stopping at mesh-switch instants, against a small fixed step". The rectangular k(xi) of
-/// gear_mesh.h jumps where frac(xi) crosses 0 and eps - 1; a fixed step with a jump inside
-/// integrates it with the stage weights of its method, an O(h) error per switch and the
-/// largest step error of the train (with every mesh at its mean stiffness the outputs agree
-/// to 1e-6 between steps of 10 and 5 us). Steps that end kSwitchBracket before and after each
-/// switch leave the jump inside a step that short. Explicit parallel stages are left out:
-/// DriveTrain does not name their bodies per mesh (the default model has none). The time of a
-/// switch is predicted from xi and its rate at the present state; while it is further than
-/// kSwitchNear away a step ends kSwitchApproach of the way short of it, where the prediction is
-/// made again (its error, from the mesh's relative acceleration, shrinks with the square of the
-/// distance).
-class MeshSwitchStops : public SimTK::ScheduledEventHandler {
- public:
-  /// Adds a mesh whose cycle is xi = sign z_1 rel / (2 pi) + gamma, rel the angle of `gear`
-  /// relative to `frame` when gear_absolute (else its own coordinate).
-  void add(const SimTK::MobilizedBody& gear, const SimTK::MobilizedBody& frame, bool gear_absolute,
-           const GearMesh& mesh) {
-    const GearMeshLaw& law = mesh.getLaw();
-    const GearMeshGeometry& g = mesh.getGeometry();
-    const double duty = law.eps - 1.0;
-    if (law.k_single == law.k_double || !(duty > 0 && duty < 1)) return;  // no switches
-    const bool relative = gear_absolute && !frame.isGround();
-    Group* group = nullptr;
-    for (Group& gr : groups_)
-      if (gr.gear.getMobilizedBodyIndex() == gear.getMobilizedBodyIndex() &&
-          gr.relative == relative &&
-          (!relative || gr.frame.getMobilizedBodyIndex() == frame.getMobilizedBodyIndex()))
-        group = &gr;
-    if (!group) {
-      groups_.push_back({gear, frame, relative, {}});
-      group = &groups_.back();
-    }
-    group->meshes.push_back({(g.internal ? -1.0 : 1.0) * g.z_1, g.gamma, duty});
-  }
-  bool empty() const { return groups_.empty(); }
-
-  SimTK::Real getNextEventTime(const SimTK::State& s, bool) const override {
-    const double t = s.getTime();
-    double next = SimTK::Infinity;
-    for (const Group& g : groups_) {
-      double rel = g.gear.getOneQ(s, 0), rate = g.gear.getOneU(s, 0);
-      if (g.relative) {
-        rel -= g.frame.getOneQ(s, 0);
-        rate -= g.frame.getOneU(s, 0);
-      }
-      for (const Mesh& m : g.meshes)
-        next = std::min(next, t + timeToStop(m.sign_z * rel / (2.0 * M_PI) + m.gamma,
-                                             m.sign_z * rate / (2.0 * M_PI), m.duty));
-    }
-    return next;
-  }
-  // The stop is all there is to it: the law switches by itself as xi passes.
-  void handleEvent(SimTK::State&, SimTK::Real, bool&) const override {}
-
- private:
-  struct Mesh {
-    double sign_z;  ///< -z_1 for an internal mesh, else z_1
-    double gamma;   ///< phase, cycles
-    double duty;    ///< double-contact share eps - 1, in (0, 1)
-  };
-  /// Meshes whose cycle is read from the same coordinates.
-  struct Group {
-    SimTK::MobilizedBody gear, frame;
-    bool relative;
-    std::vector<Mesh> meshes;
-  };
-
-  /// Time from now to the next stop, s, for a mesh at cycle xi moving at xi_dot (1/s).
-  static double timeToStop(double xi, double xi_dot, double duty) {
-    if (!(std::abs(xi_dot) > 0)) return SimTK::Infinity;
-    const double f = xi - std::floor(xi);
-    double cycles;  // to the next switch in the direction of motion
-    if (xi_dot > 0)
-      cycles = f < duty ? duty - f : 1.0 - f;
-    else
-      cycles = f > duty ? f - duty : f;
-    const double dt = cycles / std::abs(xi_dot);
-    // Always at least kSwitchBracket ahead, so a stop is never now (or it would repeat).
-    if (dt > kSwitchNear) return (1.0 - kSwitchApproach) * dt;
-    if (dt > 2 * kSwitchBracket) return dt - kSwitchBracket;
-    return dt + kSwitchBracket;
-  }
-
-  std::vector<Group> groups_;
-};
-
-/// Adds MeshSwitchStops for every planetary mesh of `train` (before its state is made).
-void addSwitchStops(DriveTrain& train) {
-  auto stops = std::make_unique<MeshSwitchStops>();
-  for (int n = 0; n < train.planets(); ++n) {
-    stops->add(train.sun(), train.carrier(), true, train.sunPlanetMesh(n));
-    stops->add(train.ring(), train.carrier(), true, train.ringPlanetMesh(n));
-  }
-  if (!stops->empty()) train.system().addEventHandler(stops.release());
-}
 
 /// Scheme 1 scaled to `duration` (the paper's 6 s: change at 1 s over 1 s).
 Scenario scaledScheme1(const Model& m, double duration) {
@@ -239,8 +131,8 @@ Measure runScenario(const Case& c) {
   BuildOptions b;
   b.use_model_drive = c.dtc;
   b.switching = c.switching;
+  b.switch_stops = c.switch_stops;
   run.train = std::make_unique<DriveTrain>(run.model, b);
-  if (c.switch_stops) addSwitchStops(*run.train);
   Scenario sc;
   if (c.scheme) {
     sc = scaledScheme1(run.model, c.duration);
@@ -283,6 +175,8 @@ Measure runDynamics(const Case& c) {
   const double cpu0 = threadCpuSeconds();
   BuildOptions b;
   b.use_model_drive = c.dtc;
+  // Like for like with the reference integrator, which steps over the switches.
+  b.switch_stops = false;
   DriveTrain train(c.model, b);
   SimTK::State s = train.makeState();
   train.setSteadyRolling(s, c.model.op.w_m);
@@ -557,7 +451,7 @@ int main(int argc, char** argv) {
   std::string out = (std::filesystem::temp_directory_path() / "shearer_bench").string();
   bool as_json = false;
   bool skip_stepper = false, skip_sweep = false, skip_memory = false, table_only = false;
-  bool mean_stiffness = false, switch_stops = false;
+  bool mean_stiffness = false, no_switch_stops = false;
   std::string times_text = "1,2,4";
   std::string planets_text = "3,4,5";
   std::string study_text;
@@ -608,8 +502,9 @@ int main(int argc, char** argv) {
   app.add_flag("--skip-sweep", skip_sweep, "leave out the parallel sweep");
   app.add_flag("--skip-memory", skip_memory, "leave out the 6 s scheme memory run");
   app.add_flag("--table-only", table_only, "only the (a) against (b) table");
-  app.add_flag("--switch-stops", switch_stops,
-               "end the integrator steps at the mesh-stiffness switches (scenario runs)");
+  app.add_flag("--no-switch-stops", no_switch_stops,
+               "let the mesh-stiffness switches fall inside the integrator steps (the error "
+               "that the stops of system/mesh_switch_stops.h remove)");
   app.add_flag("--mean-stiffness", mean_stiffness,
                "every mesh at its mean stiffness (no switching), to tell the switches' share of "
                "the step error");
@@ -633,7 +528,7 @@ int main(int argc, char** argv) {
     full.model = base;
     full.scheme = scenario == "scheme1";
     full.switching = !mean_stiffness;
-    full.switch_stops = switch_stops;
+    full.switch_stops = !no_switch_stops;
     full.duration = duration;
     full.integ = integ;
     full.output_rate = output_rate;

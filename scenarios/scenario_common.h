@@ -27,7 +27,7 @@ struct CommonOptions {
   double duration = 1.0;                  ///< --duration, s
   unsigned long long seed = 1;            ///< --seed
   double output_rate = 20000;             ///< --output-rate, Hz
-  double step = 1e-5;                     ///< --step, s (fixed integrator step)
+  double step = IntegratorSettings{}.step;  ///< --step, s (fixed integrator step)
   std::string integrator = "rk3";         ///< --integrator rk3|rkm|rk2
   std::string start = "steady";           ///< --start steady|rest
   std::string mesh_form = "generalized";  ///< --mesh-form generalized|spatial

@@ -14,12 +14,14 @@ namespace shearer {
 /// Integrator choice. Fixed step: the 20 us DTC sample caps the step anyway, and a fixed
 /// step converges as the step is halved (tests check it).
 ///
-/// Default: "rk3" at 20 us, one step per DTC sample (two where a 20 kHz output row falls
-/// between samples). Halving it changes the drum-load mean, the peak filtered RMS current and
-/// the sun-planet mesh-force RMS of scheme 1 by under 0.05 % and the drum-acceleration RMS by
-/// under 0.01 % (bench/README.md, tests/sim/test_integrator_convergence.cpp). "rk2" at 20 us
-/// passes the 0.5 % bound too at two thirds of the cost, but its drum acceleration (the
-/// 5 kHz sun mode, which the explicit trapezoid undamps) changes by about 4 %.
+/// Default: "rk3" at 10 us, two steps per DTC sample, with the steps ending at the mesh
+/// stiffness switches (system/mesh_switch_stops.h). Measured on the 6 s scheme 1
+/// (bench/README.md): halving the step to 5 us changes the drum-load mean, the peak
+/// filtered RMS current and the sun-planet mesh-force RMS by under 0.01 % and the drum-shaft
+/// torque ripple by 0.03 %. At 20 us the first three still change by under 0.1 %, but the
+/// torque ripple after the speed rise changes by 11 %: at 1485 r/min mesh orders near 137
+/// excite the 5 kHz sun mode, which RK3 damps numerically by about (w h)^4 / 24 per step,
+/// 0.65 % at 20 us and 0.04 % at 10 us. tests/sim/test_integrator_convergence.cpp checks it.
 ///
 /// Methods of the fixed-step loop in simulation.cpp, each over Simbody's realize() of the
 /// whole system (force evaluations per step):
@@ -36,7 +38,7 @@ namespace shearer {
 /// benchmark measures the loop against.
 struct IntegratorSettings {
   std::string method = "rk3";  ///< see above
-  double step = 2e-5;          ///< fixed step, s, > 0
+  double step = 1e-5;          ///< fixed step, s, > 0
 };
 
 /// How a run ended.

@@ -201,6 +201,20 @@ void DriveTrain::build() {
     const double c = meshDamping(m, eps, p1->J, g.r_b1, p2->J, g.r_b2);
     stage_meshes_.push_back(&GearMesh::add(forces_, b1, b2, matter_.getGround(),
                                            meshLaw(m, eps, c, opt_.switching), g, opt_.mesh_form));
+    stage_gears_.push_back(b1);
+  }
+  if (opt_.switching && opt_.switch_stops) {
+    auto stops = std::make_unique<MeshSwitchStops>();
+    for (int n = 0; n < planets(); ++n) {
+      stops->add(sun_, carrier_, true, *sp_[n]);
+      stops->add(ring_, carrier_, true, *rp_[n]);
+    }
+    for (std::size_t i = 0; i < stage_meshes_.size(); ++i)
+      stops->add(stage_gears_[i], matter_.getGround(), true, *stage_meshes_[i]);
+    if (!stops->empty()) {
+      switch_stops_ = stops.get();
+      system_.addEventHandler(stops.release());
+    }
   }
   // Shafts and ring support.
   auto shaftLaw = [&](const ShaftParams& sh) {

@@ -17,6 +17,7 @@
 #include "forces/shaft_coupling.h"
 #include "model/gear_geometry.h"
 #include "model/model.h"
+#include "system/mesh_switch_stops.h"
 #include "system/run_monitor.h"
 
 namespace shearer {
@@ -37,6 +38,10 @@ struct BuildOptions {
   bool profile_error = true;  ///< false: profile errors set to zero
   bool switching = true;      ///< false: every mesh at its duty-cycle mean stiffness
   bool drive = true;          ///< false: no drive torque on the motor (free system)
+  /// Integrator steps end at the mesh-stiffness switches (system/mesh_switch_stops.h): the
+  /// switching meshes then converge as the step is halved. false: the jumps fall inside
+  /// steps (an O(h) error per switch), for studies of that error.
+  bool switch_stops = true;
 };
 
 /// The assembled drive train and named access to its parts and signals (SI units).
@@ -78,6 +83,9 @@ class DriveTrain {
   const GearMesh& sunPlanetMesh(int n) const { return *sp_.at(n); }
   const GearMesh& ringPlanetMesh(int n) const { return *rp_.at(n); }
   const std::vector<const GearMesh*>& stageMeshes() const { return stage_meshes_; }
+  /// The stops at the mesh-stiffness switches, null when there are none (switch_stops off,
+  /// or no mesh switches).
+  const MeshSwitchStops* switchStops() const { return switch_stops_; }
   const ShaftCoupling& inputShaft() const { return *input_; }
   const ShaftCoupling& outputShaft() const { return *output_; }
   const RingSupport& ringSupport() const { return *ring_support_; }
@@ -153,8 +161,10 @@ class DriveTrain {
   SimTK::GeneralForceSubsystem forces_;
   SimTK::MobilizedBody motor_, sun_, carrier_, ring_, drum_;
   std::vector<SimTK::MobilizedBody> planets_, stage_bodies_;
+  std::vector<SimTK::MobilizedBody> stage_gears_;  ///< gear 1 of each explicit stage mesh
   std::vector<std::string> stage_links_;
   std::vector<const GearMesh*> sp_, rp_, stage_meshes_;
+  const MeshSwitchStops* switch_stops_ = nullptr;
   const ShaftCoupling* input_ = nullptr;
   const ShaftCoupling* output_ = nullptr;
   const RingSupport* ring_support_ = nullptr;

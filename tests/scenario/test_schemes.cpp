@@ -37,8 +37,8 @@ const Run& scheme1() {
     Run x;
     SchemeFlags f;
     x.summary = runScheme(
-        testOptions("scheme1", 3.0), f,
-        [](const DriveTrain& t, double) { return makeScheme1(t.model(), 0.10, 1.0, 1.0, 3.0); },
+        testOptions("scheme1", 6.0), f,
+        [](const DriveTrain& t, double) { return makeScheme1(t.model(), 0.10, 1.0, 1.0, 6.0); },
         &x.m);
     return x;
   }();
@@ -50,9 +50,9 @@ const Run& scheme2() {
     Run x;
     SchemeFlags f;
     x.summary = runScheme(
-        testOptions("scheme2", 5.0), f,
+        testOptions("scheme2", 6.0), f,
         [](const DriveTrain& t, double) {
-          return makeScheme2(t.model(), 0.10, 2.0 / 3.0, 1.0, 1.0, 5.0);
+          return makeScheme2(t.model(), 0.10, 2.0 / 3.0, 1.0, 1.0, 6.0);
         },
         &x.m);
     return x;
@@ -69,7 +69,10 @@ constexpr double kLoadDropRel = 0.02;
 }  // namespace
 
 // One test case runs both schemes once: ctest runs every test case in its own process, so
-// the two 3-5 s runs are shared by all the findings checked here.
+// the two runs are shared by all the findings checked here. They last the paper's 6 s: the
+// "after" window [5, 6] s then lies past the drum mode's ringing from the change (in a 3 s
+// run the window [2.5, 3] s still holds it, and the torque ripple there exceeds the one
+// before the change).
 TEST_CASE("Schemes 1 and 2 reproduce the paper findings on the default model", "[scenario]") {
   const Run& r1 = scheme1();
   const Run& r2 = scheme2();

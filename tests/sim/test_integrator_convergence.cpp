@@ -1,5 +1,6 @@
 // The default integrator settings (IntegratorSettings{}) are converged: on a short scheme 1
-// with the DTC drive, halving the step changes the key outputs by under 0.5 %.
+// with the DTC drive, halving the step changes the key outputs by under 0.5 %, and
+// the drum acceleration and drum-shaft torque ripple as well.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -27,7 +28,7 @@ constexpr double kRampStart = 0.1, kRampTime = 0.2, kRun = 0.5, kStatsFrom = 0.3
 constexpr double kOutputPeriod = 5e-5;
 
 struct KeyOutputs {
-  double T_cd_mean = 0, i_rms_peak = 0, F_rms = 0, alpha_rms = 0;
+  double T_cd_mean = 0, i_rms_peak = 0, F_rms = 0, alpha_rms = 0, T_cd_rms = 0;
 };
 
 KeyOutputs runScheme(const IntegratorSettings& settings) {
@@ -50,6 +51,7 @@ KeyOutputs runScheme(const IntegratorSettings& settings) {
   for (std::size_t i = 0; i < tr.t.size(); ++i)
     if (tr.t[i] >= kRampStart) k.i_rms_peak = std::max(k.i_rms_peak, tr.x[1][i]);
   k.F_rms = rmsFluctAfter(tr, 2, kStatsFrom);
+  k.T_cd_rms = rmsFluctAfter(tr, 0, kStatsFrom);
   k.alpha_rms = rmsFluctAfter(tr, 3, kStatsFrom);
   return k;
 }
@@ -72,4 +74,7 @@ TEST_CASE(
   CHECK_THAT(a.i_rms_peak, WithinRel(b.i_rms_peak, kConvergenceRel));
   CHECK_THAT(a.F_rms, WithinRel(b.F_rms, kConvergenceRel));
   CHECK_THAT(a.alpha_rms, WithinRel(b.alpha_rms, kAccelerationRel));
+  // The drum-shaft torque ripple at the raised speed, where the mesh orders near 137 excite
+  // the 5 kHz sun mode: the quantity that rules out a 20 us step (simulation.h).
+  CHECK_THAT(a.T_cd_rms, WithinRel(b.T_cd_rms, kConvergenceRel));
 }

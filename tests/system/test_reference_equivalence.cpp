@@ -23,6 +23,9 @@ Compared compare(MeshForceForm form) {
   const Model& m = shearerModel();
   BuildOptions b;
   b.mesh_form = form;
+  // The reference integrator steps over the stiffness switches: the same step sequence on
+  // both sides compares the two implementations of the equations, not two step rules.
+  b.switch_stops = false;
   DriveTrain train(m, b);
   SimTK::State s = train.makeState();
   // Kinematic rolling with every deflection zero and the drive integral empty: the load
