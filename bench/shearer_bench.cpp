@@ -148,8 +148,11 @@ Measure runScenario(const Case& c) {
   o.integrator = c.integ.method;
   o.progress = false;
   const StatsWindow w = keyWindow(c);
+  // The i_rms peak from the scheme's start (steady: over the key window).
+  const StatsWindow peak{"peak", c.scheme ? sc.t_change : w.t0, c.duration};
   const double cpu1 = threadCpuSeconds(), wall1 = wallSeconds();
-  const RecordedRun rec = runAndRecord(run, o, w.t0, {w});
+  // No traces in memory: the benchmark measures the streaming run, flat in memory.
+  const RecordedRun rec = runAndRecord(run, o, w.t0, {w, peak}, /*keep_traces=*/false);
   m.cpu_s = threadCpuSeconds() - cpu1;
   m.wall_s = wallSeconds() - wall1;
   m.setup_cpu_s = cpu1 - cpu0;
@@ -161,12 +164,7 @@ Measure runScenario(const Case& c) {
   m.T_cd_mean = rec.at("key", "T_cd_Nm").mean;
   m.F_rms = rec.at("key", "F_sp1_N").rms_fluct;
   m.alpha_rms = rec.at("key", "alpha_d_rad_s2").rms_fluct;
-  m.i_rms_peak = std::nan("");
-  const double t_peak_from = c.scheme ? sc.t_change : w.t0;
-  for (std::size_t k = 0; k < rec.t.size(); ++k)
-    if (rec.t[k] >= t_peak_from && std::isfinite(rec.i_rms[k]))
-      m.i_rms_peak =
-          std::isfinite(m.i_rms_peak) ? std::max(m.i_rms_peak, rec.i_rms[k]) : rec.i_rms[k];
+  m.i_rms_peak = c.dtc ? rec.at("peak", "i_rms_A").max : std::nan("");
   return m;
 }
 

@@ -235,6 +235,7 @@ BenchScenario resolve(const BenchFlags& f, const GivenFlags& g, const Model& m) 
   const MotorParams& mo = m.motor;
   const DriveParams& d = m.drive;
   InductionMachineParams& mp = sc.machine;
+  mp = machineParams(mo);
   mp.R_s = given(g.R_s) ? f.R_s : mo.R_s;
   mp.R_r = given(g.R_r) ? f.R_r : mo.R_r;
   mp.L_ls = given(g.L_ls) ? f.L_ls : mo.L_ls;
@@ -260,18 +261,8 @@ BenchScenario resolve(const BenchFlags& f, const GivenFlags& g, const Model& m) 
   double w_max = 0;  // largest speed the scenario asks for, rad/s
   if (sc.dtc) {
     DtcParams& dp = sc.drive;
-    dp.V_dc = d.V_dc;
-    dp.T_s = d.T_s;
-    dp.T_speed = d.T_speed;
-    dp.d_psi = d.d_psi;
-    dp.d_T = d.d_T;
-    dp.psi_ref = d.psi_ref;
-    dp.w_base = d.w_base;
-    dp.Kp = d.Kp;
-    dp.Ki = d.Ki;
-    dp.T_max = d.T_max;
-    dp.ramp_max = given(g.ramp) ? f.ramp * kRpm : d.ramp_max;
-    dp.true_flux = d.true_flux;
+    dp = dtcParams(d);
+    if (given(g.ramp)) dp.ramp_max = f.ramp * kRpm;
     dp.validate();
     sc.w_ref = given(g.speed_ref) ? f.speed_ref * kRpm : m.op.w_m;
     sc.step = dp.T_s / std::ceil(dp.T_s / kDtcMaxStep * (1 - 1e-9));

@@ -289,7 +289,7 @@ const ColumnStats& RecordedRun::at(const std::string& window, const std::string&
 }
 
 RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_from,
-                         const std::vector<StatsWindow>& windows) {
+                         const std::vector<StatsWindow>& windows, bool keep_traces) {
   std::filesystem::create_directories(o.out);
   RecordedRun rec;
   rec.windows = windows;
@@ -314,6 +314,7 @@ RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_
     for (std::size_t w = 0; w < windows.size(); ++w)
       if (t >= windows[w].t0 && t <= windows[w].t1)
         for (std::size_t i = 0; i < row.size(); ++i) wacc[w][i].add(t, row[i]);
+    if (!keep_traces) return;
     rec.t.push_back(t);
     rec.alpha_d.push_back(row[c_alpha]);
     rec.i_rms.push_back(c_irms >= 0 ? row[c_irms] : std::nan(""));

@@ -22,18 +22,18 @@ namespace shearer {
 
 /// Flags every scenario takes.
 struct CommonOptions {
-  std::string model_path;                 ///< --model FILE
-  std::string out;                        ///< --out DIR
-  double duration = 1.0;                  ///< --duration, s
-  unsigned long long seed = 1;            ///< --seed
-  double output_rate = 20000;             ///< --output-rate, Hz
+  std::string model_path;                   ///< --model FILE
+  std::string out;                          ///< --out DIR
+  double duration = 1.0;                    ///< --duration, s
+  unsigned long long seed = 1;              ///< --seed
+  double output_rate = 20000;               ///< --output-rate, Hz
   double step = IntegratorSettings{}.step;  ///< --step, s (fixed integrator step)
-  std::string integrator = "rk3";         ///< --integrator rk3|rkm|rk2
-  std::string start = "steady";           ///< --start steady|rest
-  std::string mesh_form = "generalized";  ///< --mesh-form generalized|spatial
-  std::string drive = "model";            ///< --drive model|ideal
-  bool progress = true;                   ///< --no-progress turns it off
-  bool figures = true;                    ///< --no-figures turns them off
+  std::string integrator = "rk3";           ///< --integrator rk3|rkm|rk2
+  std::string start = "steady";             ///< --start steady|rest
+  std::string mesh_form = "generalized";    ///< --mesh-form generalized|spatial
+  std::string drive = "model";              ///< --drive model|ideal
+  bool progress = true;                     ///< --no-progress turns it off
+  bool figures = true;                      ///< --no-figures turns them off
   /// --overspeed, r/min: motor speed that stops the run (0: 1.3 x the larger of the
   /// operating speed and the speed reference, see src/sim/guards.h).
   double overspeed_rpm = 0;
@@ -108,7 +108,7 @@ struct RecordedRun {
   std::vector<std::vector<ColumnStats>> window_stats;  ///< [window][column]
   std::vector<StatsWindow> windows;
   std::string csv_path;
-  std::vector<double> t;        ///< every output row's time, s
+  std::vector<double> t;        ///< every output row's time, s (with keep_traces)
   std::vector<double> alpha_d;  ///< drum angular acceleration at every row, rad/s^2
   std::vector<double> i_rms;    ///< filtered RMS current at every row, A (NaN: ideal drive)
   std::vector<double> n_ref;    ///< motor speed reference at every row, r/min
@@ -118,8 +118,13 @@ struct RecordedRun {
   /// Statistics of column `name` over window `window` (throws if either is unknown).
   const ColumnStats& at(const std::string& window, const std::string& name) const;
 };
+/// Runs `run` to o.duration, streaming timeseries.csv, with the statistics over
+/// t >= stats_from and over `windows`. With `keep_traces` the run also keeps the time, drum
+/// acceleration, i_rms, speed reference and motor speed of every row in memory (the scheme
+/// metrics and time-frequency maps need them: 40 bytes per row, 0.8 MB per simulated second
+/// at 20 kHz); without, memory stays flat however long the run.
 RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_from,
-                         const std::vector<StatsWindow>& windows = {});
+                         const std::vector<StatsWindow>& windows = {}, bool keep_traces = true);
 
 /// summary.json skeleton: software version, model, scenario flags, how the run ended.
 nlohmann::json summaryBase(const std::string& scenario, const CommonOptions& o,

@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
   try {
     ScenarioRun run = prepareRun(o);
     writeResolvedModel(run, o);
-    RecordedRun rec = runAndRecord(run, o, std::min(settle, 0.5 * o.duration));
+    RecordedRun rec =
+        runAndRecord(run, o, std::min(settle, 0.5 * o.duration), {}, /*keep_traces=*/false);
     nlohmann::json j = summaryBase("steady_cut", o, run, rec);
     j["operating_point"] = {{"n_m_rpm", run.model.op.w_m * 60 / (2 * M_PI)},
                             {"v_q_m_min", run.model.op.v_q * 60},

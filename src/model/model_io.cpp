@@ -548,9 +548,9 @@ class Loader {
     rejectJointLoops();
   }
 
-  // urdfdom links a joint whose child is its own parent, or a loop of joints, into a cycle of
-  // shared pointers that it never frees (fuzzing found the leak), and the model is not a tree
-  // anyway: reject both before urdfdom sees them.
+  // urdfdom links a joint whose child is its own parent, a link with two parent joints, or a
+  // loop of joints, into a cycle of shared pointers that it never frees (fuzzing found the
+  // leaks), and the model is not a tree anyway: reject them before urdfdom sees them.
   void rejectJointLoops() const {
     std::map<std::string, std::pair<std::string, const tinyxml2::XMLElement*>> parent_of;
     for (const auto* e = robot_->FirstChildElement("joint"); e;
@@ -564,6 +564,15 @@ class Loader {
              "joint " + quoted(e->Attribute("name") ? e->Attribute("name") : "") +
                  " connects link " + quoted(child) + " to itself",
              "a child link other than the parent link");
+      const auto seen = parent_of.find(child);
+      if (seen != parent_of.end()) {
+        const char* first = seen->second.second->Attribute("name");
+        fail(ce->GetLineNum(), "child", "link",
+             "link " + quoted(child) + " is the child of joint " + quoted(first ? first : "") +
+                 " (line " + std::to_string(seen->second.second->GetLineNum()) + ") and of joint " +
+                 quoted(e->Attribute("name") ? e->Attribute("name") : ""),
+             "one parent joint per link (a tree rooted at 'housing')");
+      }
       parent_of.emplace(child, std::make_pair(parent, e));
     }
     for (const auto& kv : parent_of) {

@@ -79,6 +79,12 @@ std::size_t readNumber(const std::string& text, std::size_t pos, double* v, std:
     *problem = "'" + text + "' is not a finite number";
     return std::string::npos;
   }
+  // A subnormal number (below 2.2e-308) keeps only part of its digits, and any arithmetic
+  // on it underflows to zero: no physical value of the model is that small.
+  if (*v != 0 && !std::isnormal(*v)) {
+    *problem = "'" + text + "' is below the smallest normal double (2.2e-308)";
+    return std::string::npos;
+  }
   return static_cast<std::size_t>(res.ptr - text.data());
 }
 
@@ -188,9 +194,12 @@ ParsedValue parseQuantity(const std::string& raw, Quantity q) {
   double factor = 1.0;
   if (!unit.empty() && !unitFactor(unit, q, &factor))
     return fail(unitProblem(unit, q), unitExpected(q));
+  const double si = v * factor;
+  if (!std::isfinite(si) || (si != 0 && !std::isnormal(si)))
+    return fail("'" + text + "' is out of the range of a double in SI units", numberExpected(q));
   ParsedValue r;
   r.ok = true;
-  r.value = v * factor;
+  r.value = si;
   return r;
 }
 

@@ -628,6 +628,15 @@ void checkDrive(const Checker& c, const DriveParams& d) {
       if (!(v > 0))
         c.fail(d.where, attr, std::string(attr) + " = " + num(v) + " for a DTC drive",
                "a value > 0 for type=\"dtc\"");
+    // Derived from the motor's rated values when not given: they must come out usable.
+    const std::pair<const char*, double> derived_values[] = {
+        {"V_dc", d.V_dc}, {"flux_ref", d.psi_ref}, {"base_speed", d.w_base}};
+    for (const auto& [attr, v] : derived_values)
+      if (!(v > 0) || !std::isnormal(v))
+        c.fail(d.where, attr,
+               std::string(attr) + " = " + num(v) +
+                   " (given, or derived from the rated values of shearer:motor)",
+               "a normal value > 0: give " + std::string(attr) + " or realistic rated values");
     if (d.T_s > kDtcPeriodHigh)
       c.warn(d.where, "T_s",
              "DTC period " + num(d.T_s * 1e6) + " us is above " + num(kDtcPeriodHigh * 1e6) +

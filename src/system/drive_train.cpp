@@ -100,6 +100,34 @@ GoktanParams goktanParams(const DrumParams& d) {
   return g;
 }
 
+InductionMachineParams machineParams(const MotorParams& mo) {
+  InductionMachineParams mp;
+  mp.R_s = mo.R_s;
+  mp.R_r = mo.R_r;
+  mp.L_ls = mo.L_ls;
+  mp.L_lr = mo.L_lr;
+  mp.L_m = mo.L_m;
+  mp.p = mo.p;
+  return mp;
+}
+
+DtcParams dtcParams(const DriveParams& d) {
+  DtcParams dp;
+  dp.V_dc = d.V_dc;
+  dp.T_s = d.T_s;
+  dp.T_speed = d.T_speed;
+  dp.d_psi = d.d_psi;
+  dp.d_T = d.d_T;
+  dp.psi_ref = d.psi_ref;
+  dp.w_base = d.w_base;
+  dp.Kp = d.Kp;
+  dp.Ki = d.Ki;
+  dp.T_max = d.T_max;
+  dp.ramp_max = d.ramp_max;
+  dp.true_flux = d.true_flux;
+  return dp;
+}
+
 DriveTrain::DriveTrain(const Model& model, const BuildOptions& options)
     : model_(model), opt_(options), matter_(system_), forces_(system_) {
   geom_ = planetaryGeometry(model_.planetary);
@@ -263,29 +291,10 @@ void DriveTrain::build() {
     ideal_ = &IdealSpeedDrive::add(forces_, motor_, law, model_.op.w_m);
     return;
   }
-  InductionMachineParams mp;
-  mp.R_s = mo.R_s;
-  mp.R_r = mo.R_r;
-  mp.L_ls = mo.L_ls;
-  mp.L_lr = mo.L_lr;
-  mp.L_m = mo.L_m;
-  mp.p = mo.p;
+  const InductionMachineParams mp = machineParams(mo);
   const DriveParams& d = model_.drive;
   if (drive_type_ == DriveType::Dtc) {
-    DtcParams dp;
-    dp.V_dc = d.V_dc;
-    dp.T_s = d.T_s;
-    dp.T_speed = d.T_speed;
-    dp.d_psi = d.d_psi;
-    dp.d_T = d.d_T;
-    dp.psi_ref = d.psi_ref;
-    dp.w_base = d.w_base;
-    dp.Kp = d.Kp;
-    dp.Ki = d.Ki;
-    dp.T_max = d.T_max;
-    dp.ramp_max = d.ramp_max;
-    dp.true_flux = d.true_flux;
-    machine_ = &DtcInductionMotor::add(forces_, motor_, mp, dp);
+    machine_ = &DtcInductionMotor::add(forces_, motor_, mp, dtcParams(d));
     dtc_ramp_ = new ReferenceRamp(forces_, *machine_, d.T_speed, model_.op.w_m);
     SimTK::Force::Custom(forces_, dtc_ramp_);
     system_.addEventHandler(new ReferenceRamp::Updater(*dtc_ramp_));

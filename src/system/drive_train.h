@@ -44,6 +44,11 @@ struct BuildOptions {
   bool switch_stops = true;
 };
 
+/// The induction machine data of a model's motor element.
+InductionMachineParams machineParams(const MotorParams& motor);
+/// The DTC inverter data of a model's drive element (type dtc).
+DtcParams dtcParams(const DriveParams& drive);
+
 /// The assembled drive train and named access to its parts and signals (SI units).
 class DriveTrain {
  public:
