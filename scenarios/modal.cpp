@@ -131,6 +131,13 @@ int main(int argc, char** argv) {
                  "operating drum speed")
       ->capture_default_str();
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
+#ifdef SHEARER_HAVE_VIZ
+  if (o.video.enabled()) {
+    std::cerr << "modal: --video and --snapshot need a run in time; modal solves the "
+                 "eigenproblems of the train and has none (use steady_cut or a scheme)\n";
+    return 2;
+  }
+#endif
   try {
     const auto t0 = std::chrono::steady_clock::now();
     const auto [s_lo, s_hi] = parseRange("--speed-range", speed_range);

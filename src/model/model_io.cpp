@@ -130,28 +130,13 @@ class Source {
     while (p != std::string::npos && p < end && !isBoundary(p + open.size()))
       p = text_.find(open, p + 1);
     if (p == std::string::npos || p >= end) return elementLine;
-    int line = elementLine;
-    char quote = 0;
-    for (std::size_t i = p + open.size(); i < text_.size(); ++i) {
-      const char ch = text_[i];
-      if (ch == '\n') ++line;
-      if (quote) {
-        if (ch == quote) quote = 0;
-        continue;
-      }
-      if (ch == '"' || ch == '\'') {
-        quote = ch;
-        continue;
-      }
-      if (ch == '>') break;
-      if (isNameChar(ch) && !isNameChar(text_[i - 1])) {
-        std::size_t j = i;
-        while (j < text_.size() && isNameChar(text_[j])) ++j;
-        if (text_.compare(i, j - i, attr) == 0 && j - i == attr.size()) return line;
-        i = j - 1;
-      }
-    }
-    return elementLine;
+    int found = elementLine;
+    forEachAttribute(p + open.size(), elementLine, false, [&](const std::string& name, int line) {
+      if (name != attr) return false;
+      found = line;
+      return true;
+    });
+    return found;
   }
 
   /// Looks for an element whose start tag begins on or before `line` (and ends on or after
@@ -171,32 +156,14 @@ class Source {
       if (j > i) {
         *element = text_.substr(i, j - i);
         std::set<std::string> seen;
-        int l = lineOf(open);
-        char quote = 0;
-        for (std::size_t k = j; k < text_.size(); ++k) {
-          const char ch = text_[k];
-          if (ch == '\n') ++l;
-          if (quote) {
-            if (ch == quote) quote = 0;
-            continue;
-          }
-          if (ch == '"' || ch == '\'') {
-            quote = ch;
-            continue;
-          }
-          if (ch == '>' || ch == '<') break;
-          if (isNameChar(ch) && !isNameChar(text_[k - 1])) {
-            std::size_t m = k;
-            while (m < text_.size() && isNameChar(text_[m])) ++m;
-            const std::string name = text_.substr(k, m - k);
-            if (!seen.insert(name).second) {
-              *attribute = name;
-              return l;
-            }
-            k = m - 1;
-          }
-        }
-        return 0;
+        int repeated = 0;
+        forEachAttribute(j, lineOf(open), true, [&](const std::string& name, int l) {
+          if (seen.insert(name).second) return false;
+          *attribute = name;
+          repeated = l;
+          return true;
+        });
+        return repeated;
       }
       if (open == 0) break;
       open = text_.rfind('<', open - 1);
@@ -205,6 +172,33 @@ class Source {
   }
 
  private:
+  /// Calls f(name, line) for each attribute name of the start tag from text position `pos`
+  /// (on line `line`) until f returns true or the tag ends at '>' (or at '<' with
+  /// `stop_at_open`); quoted values are skipped.
+  template <class F>
+  void forEachAttribute(std::size_t pos, int line, bool stop_at_open, F&& f) const {
+    char quote = 0;
+    for (std::size_t i = pos; i < text_.size(); ++i) {
+      const char ch = text_[i];
+      if (ch == '\n') ++line;
+      if (quote) {
+        if (ch == quote) quote = 0;
+        continue;
+      }
+      if (ch == '"' || ch == '\'') {
+        quote = ch;
+        continue;
+      }
+      if (ch == '>' || (stop_at_open && ch == '<')) break;
+      if (isNameChar(ch) && !isNameChar(text_[i - 1])) {
+        std::size_t j = i;
+        while (j < text_.size() && isNameChar(text_[j])) ++j;
+        if (f(text_.substr(i, j - i), line)) return;
+        i = j - 1;
+      }
+    }
+  }
+
   int lineOf(std::size_t pos) const {
     return static_cast<int>(std::upper_bound(starts_.begin(), starts_.end(), pos) -
                             starts_.begin());
