@@ -568,9 +568,19 @@ int main(int argc, char** argv) {
       c.label = "(a) full model, " + integ.method;
       table.push_back({"full", c});
       if (!skip_stepper) {
+        // Simbody has no classic RK4: the loop against Simbody's TimeStepper is measured on
+        // RK3 at half the step (the step RK3 needs for the same accuracy).
         Case t = full;
-        t.integ.method = "simbody-" + integ.method;
-        t.label = "(a) same, Simbody TimeStepper";
+        if (integ.method == "rk4") {
+          t.integ = {"rk3", integ.step / 2};
+          Case loop3 = t;
+          loop3.label = "(a) full model, rk3 at h/2";
+          table.push_back({"full_rk3_loop", loop3});
+          t.label = "(a) rk3 at h/2, Simbody TimeStepper";
+        } else {
+          t.label = "(a) same, Simbody TimeStepper";
+        }
+        t.integ.method = "simbody-" + t.integ.method;
         table.push_back({"full_simbody_time_stepper", t});
       }
       Case ideal = full;
@@ -606,7 +616,8 @@ int main(int argc, char** argv) {
         {"real_time_factor_full_wall", jt["full"]["wall_per_sim_s"]}};
     if (!skip_stepper)
       j["ratios"]["time_stepper_over_loop_cpu_per_sim_s"] =
-          ratio("full_simbody_time_stepper", "full", "cpu_per_sim_s");
+          ratio("full_simbody_time_stepper",
+                jt.contains("full_rk3_loop") ? "full_rk3_loop" : "full", "cpu_per_sim_s");
     if (print) {
       std::printf(
           "\nratio a/b (CPU per simulated second): full %.1f, ideal-drive a'/b %.1f; "

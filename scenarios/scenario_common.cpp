@@ -131,8 +131,9 @@ void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
                  "operating haul speed, m/min (default: the model's operating point)")
       ->check(finiteNumber())
       ->check(CLI::Range(0.01, 30.0));
-  app.add_option("--integrator", o.integrator, "rk3, rkm (Runge-Kutta-Merson) or rk2")
-      ->check(CLI::IsMember({"rk3", "rkm", "rk2"}))
+  app.add_option("--integrator", o.integrator,
+                 "rk3, rk4 (classic), rkm (Runge-Kutta-Merson) or rk2 (src/sim/simulation.h)")
+      ->check(CLI::IsMember({"rk3", "rk4", "rkm", "rk2"}))
       ->capture_default_str();
   app.add_option("--start", o.start, "steady: consistent steady cutting; rest: from standstill")
       ->check(CLI::IsMember({"steady", "rest"}))

@@ -27,13 +27,13 @@ struct CommonOptions {
   double duration = 1.0;                    ///< --duration, s
   unsigned long long seed = 1;              ///< --seed
   double output_rate = 20000;               ///< --output-rate, Hz
-  double step = IntegratorSettings{}.step;  ///< --step, s (fixed integrator step)
-  std::string integrator = "rk3";           ///< --integrator rk3|rkm|rk2
-  std::string start = "steady";             ///< --start steady|rest
-  std::string mesh_form = "generalized";    ///< --mesh-form generalized|spatial
-  std::string drive = "model";              ///< --drive model|ideal
-  bool progress = true;                     ///< --no-progress turns it off
-  bool figures = true;                      ///< --no-figures turns them off
+  double step = IntegratorSettings{}.step;  ///< --step, s (fixed integrator step, 20 us)
+  std::string integrator = IntegratorSettings{}.method;  ///< --integrator rk3|rk4|rkm|rk2
+  std::string start = "steady";                          ///< --start steady|rest
+  std::string mesh_form = "generalized";                 ///< --mesh-form generalized|spatial
+  std::string drive = "model";                           ///< --drive model|ideal
+  bool progress = true;                                  ///< --no-progress turns it off
+  bool figures = true;                                   ///< --no-figures turns them off
   /// --overspeed, r/min: motor speed that stops the run (0: 1.3 x the larger of the
   /// operating speed and the speed reference, see src/sim/guards.h).
   double overspeed_rpm = 0;

@@ -35,7 +35,7 @@ constexpr double kSimultaneousRel = 1e-6;
 constexpr double kStretchRel = 1.001;
 constexpr double kShrinkRel = 0.95;
 
-enum class Method { Rk3, Rkm, Rk2, SemiExplicitEuler };
+enum class Method { Rk3, Rk4, Rkm, Rk2, SemiExplicitEuler };
 
 /// Prefix of the method names run by Simbody's TimeStepper.
 const std::string kSimbodyPrefix = "simbody-";
@@ -45,11 +45,12 @@ Method parseMethod(const std::string& name) {
   const bool simbody = name.compare(0, kSimbodyPrefix.size(), kSimbodyPrefix) == 0;
   const std::string m = simbody ? name.substr(kSimbodyPrefix.size()) : name;
   if (m == "rk3") return Method::Rk3;
+  if (m == "rk4" && !simbody) return Method::Rk4;
   if (m == "rkm") return Method::Rkm;
   if (m == "rk2") return Method::Rk2;
   if (m == "se") return Method::SemiExplicitEuler;
   throw std::invalid_argument("unknown integrator '" + name +
-                              "' (rk3, rkm, rk2, se, or one of them after simbody-)");
+                              "' (rk3, rk4, rkm, rk2, se, or rk3, rkm, rk2, se after simbody-)");
 }
 
 bool usesSimbodyStepper(const std::string& name) {
@@ -63,6 +64,7 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::MultibodySystem& 
     case Method::Rk3:
       integ = std::make_unique<SimTK::RungeKutta3Integrator>(system);
       break;
+    case Method::Rk4:  // parseMethod() lets no simbody-rk4 through: Simbody has none
     case Method::Rkm:
       integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
       break;
@@ -251,6 +253,18 @@ class FixedStepLoop {
         for (int i = 0; i < ny_; ++i) y[i] = y0[i] + h * (2 * f1_[i] - f0[i]);
         const double* f2 = evaluate(t1, y);
         for (int i = 0; i < ny_; ++i) y[i] = y0[i] + (h / 6) * (f0[i] + 4 * f1_[i] + f2[i]);
+        break;
+      }
+      case Method::Rk4: {
+        // The classic fourth-order Runge-Kutta method.
+        for (int i = 0; i < ny_; ++i) y[i] = y0[i] + (h / 2) * f0[i];
+        copyTo(f1_, evaluate(t0 + h / 2, y));
+        for (int i = 0; i < ny_; ++i) y[i] = y0[i] + (h / 2) * f1_[i];
+        copyTo(f2_, evaluate(t0 + h / 2, y));
+        for (int i = 0; i < ny_; ++i) y[i] = y0[i] + h * f2_[i];
+        const double* f3 = evaluate(t1, y);
+        for (int i = 0; i < ny_; ++i)
+          y[i] = y0[i] + (h / 6) * (f0[i] + 2 * f1_[i] + 2 * f2_[i] + f3[i]);
         break;
       }
       case Method::Rkm: {

@@ -14,18 +14,21 @@ namespace shearer {
 /// Integrator choice. Fixed step: the 20 us DTC sample caps the step anyway, and a fixed
 /// step converges as the step is halved (tests check it).
 ///
-/// Default: "rk3" at 10 us, two steps per DTC sample, with the steps ending at the mesh
-/// stiffness switches (system/mesh_switch_stops.h). Measured on the 6 s scheme 1
-/// (bench/README.md): halving the step to 5 us changes the drum-load mean, the peak
-/// filtered RMS current and the sun-planet mesh-force RMS by under 0.01 % and the drum-shaft
-/// torque ripple by 0.03 %. At 20 us the first three still change by under 0.1 %, but the
-/// torque ripple after the speed rise changes by 11 %: at 1485 r/min mesh orders near 137
-/// excite the 5 kHz sun mode, which RK3 damps numerically by about (w h)^4 / 24 per step,
-/// 0.65 % at 20 us and 0.04 % at 10 us. tests/sim/test_integrator_convergence.cpp checks it.
+/// Default: classic "rk4" at 20 us, one step per DTC sample (the 20 kHz output rows add a
+/// step end every 50 us), with the steps ending at the mesh-stiffness switches
+/// (system/mesh_switch_stops.h). Measured on the 6 s scheme 1 (bench/README.md): against RK3
+/// at 5 us, and against itself at 10 us, the drum-load mean, the peak filtered RMS current,
+/// the sun-planet mesh-force RMS and the drum-shaft torque ripple agree to 0.001 %, at 20 %
+/// fewer force evaluations than RK3 at 10 us. RK3 at 20 us is not converged: the torque
+/// ripple after the speed rise changes by 11 % (at 1485 r/min mesh orders near 137 excite
+/// the 5 kHz sun mode, which RK3 damps numerically by about (w h)^4 / 24 per step, 0.65 % at
+/// 20 us; RK4's error there is of order (w h)^6 / 144, 4e-4 %).
+/// tests/sim/test_integrator_convergence.cpp checks the halving.
 ///
 /// Methods of the fixed-step loop in simulation.cpp, each over Simbody's realize() of the
 /// whole system (force evaluations per step):
 ///   "rk3"  Runge-Kutta 3 (Butcher's 3(2), Simbody's RungeKutta3 tableau), 3 evaluations;
+///   "rk4"  the classic Runge-Kutta 4, 4 evaluations (no Simbody counterpart);
 ///   "rkm"  Runge-Kutta-Merson 4, 5 evaluations;
 ///   "rk2"  explicit trapezoid (Heun), 2 evaluations;
 ///   "se"   semi-explicit Euler (u and z explicit, then q from the new u), 1 evaluation.
@@ -37,8 +40,8 @@ namespace shearer {
 /// RungeKutta2, SemiExplicitEuler), reports interpolated inside a step: the reference the
 /// benchmark measures the loop against.
 struct IntegratorSettings {
-  std::string method = "rk3";  ///< see above
-  double step = 1e-5;          ///< fixed step, s, > 0
+  std::string method = "rk4";  ///< see above
+  double step = 2e-5;          ///< fixed step, s, > 0
 };
 
 /// How a run ended.

@@ -46,13 +46,13 @@ TEST_CASE("Out-of-range flag values are rejected with a message naming the flag"
       {"--seed 1.5", "--seed", "not a whole number"},
       {"--overspeed 0", "--overspeed", "not in range"},
       {"--overspeed -1500", "--overspeed", "not in range"},
-      {"--integrator rk4", "--integrator", "rk4"},
+      {"--integrator rk5", "--integrator", "rk5"},
       {"--start moving", "--start", "moving"},
       {"--mesh-form lumped", "--mesh-form", "lumped"},
       {"--drive dtc", "--drive", "dtc"},
       {"--model /no/such/model.urdf", "--model", "/no/such/model.urdf"},
       // Combinations: rows closer than the step.
-      {"--output-rate 200000", "--output-rate", "expected at most 1 / --step = 100000 Hz"},
+      {"--output-rate 200000", "--output-rate", "expected at most 1 / --step = 50000 Hz"},
       {"--step 5e-5 --output-rate 40000", "--output-rate", "at most 1 / --step = 20000 Hz"},
   };
   for (const Case& c : cases) {

@@ -87,8 +87,9 @@ TEST_CASE("A run stopped by the overspeed guard keeps a valid CSV and says why",
 }
 
 TEST_CASE("A model that blows up stops on a guard with its data kept", "[reliability]") {
-  // A sun-planet mesh 1e5 times too stiff: its natural frequency times the 10 us step is
-  // about 30, far outside RK3's stability region, so the train diverges within a few steps.
+  // A sun-planet mesh 1e5 times too stiff: its natural frequency times the 20 us step is
+  // about 60, far outside RK4's stability region (2.8 on the imaginary axis), so the train
+  // diverges within a few steps.
   // The loader only warns (outside 1e7 .. 1e11 N/m).
   const std::string out = freshDir("blowup");
   std::string text = readFileText(modelPath("shearer.urdf"));
