@@ -447,6 +447,8 @@ const InvalidCase kInvalidCases[] = {
     {"malformed_xml", 8, "<mass>", "", "expected well-formed XML"},
     {"mesh_at_top_level", 180, "<shearer:mesh>", "", "inside shearer:planetary"},
     {"mesh_missing", 152, "<shearer:planetary>", "", "one sun_planet and one ring_planet"},
+    {"link_two_parents", 38, "<child>", "link",
+     "expected one parent joint per link (a tree rooted at 'housing')"},
     {"missing_attribute", 152, "<shearer:planetary>", "module", "a length in m, mm, um"},
     {"missing_axis", 60, "<axis>", "xyz", "an <axis> element is required"},
     {"missing_drum_link", 174, "<shearer:drum>", "link", "(nearest: 'drum')"},
