@@ -327,14 +327,14 @@ int runSweep(const Definition& d, const fs::path& out, int jobs) {
     writeAtomically(def_file, d.toJson().dump(2) + "\n");
   }
   std::map<std::size_t, json> records = readRecords(out / "runs.jsonl");
-  std::vector<std::size_t> todo;
+  std::vector<std::size_t> pending;
   const std::size_t n = d.runCount();
   for (std::size_t i = 0; i < n; ++i)
-    if (static_cast<int>(i % d.shards) == d.shard - 1 && !records.count(i)) todo.push_back(i);
+    if (static_cast<int>(i % d.shards) == d.shard - 1 && !records.count(i)) pending.push_back(i);
   const std::size_t mine = (n + d.shards - d.shard) / d.shards;
   std::cout << "sweep: " << d.scenario << ", " << n << " runs in the grid, " << mine
-            << " in this shard, " << (mine - todo.size()) << " already recorded, " << todo.size()
-            << " to run on " << jobs << " job" << (jobs > 1 ? "s" : "") << "\n";
+            << " in this shard, " << (mine - pending.size()) << " already recorded, "
+            << pending.size() << " to run on " << jobs << " job" << (jobs > 1 ? "s" : "") << "\n";
 
   // Without SA_RESTART, so that waitpid returns at once and the runs are told to stop.
   struct sigaction sa {};
@@ -347,9 +347,9 @@ int runSweep(const Definition& d, const fs::path& out, int jobs) {
   std::vector<Child> running;
   std::size_t next = 0, done = 0, failed = 0;
   double simulated = 0;
-  while ((next < todo.size() && !g_stop) || !running.empty()) {
-    while (!g_stop && next < todo.size() && static_cast<int>(running.size()) < jobs)
-      running.push_back(spawnRun(exe, d, todo[next++], out));
+  while ((next < pending.size() && !g_stop) || !running.empty()) {
+    while (!g_stop && next < pending.size() && static_cast<int>(running.size()) < jobs)
+      running.push_back(spawnRun(exe, d, pending[next++], out));
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, 0);
     if (pid < 0) {
@@ -385,7 +385,7 @@ int runSweep(const Definition& d, const fs::path& out, int jobs) {
     if (r["exit_code"].get<int>() != 0) ++failed;
     if (r["t_end_s"].is_number()) simulated += r["t_end_s"].get<double>();
     writeAtomically(out / "results.csv", resultsTable(d, records));
-    std::cout << "  " << runName(c.index) << " (" << done << "/" << todo.size()
+    std::cout << "  " << runName(c.index) << " (" << done << "/" << pending.size()
               << "): " << r["ended_by"].get<std::string>() << ", "
               << number(r["wall_s"].get<double>()) << " s wall\n"
               << std::flush;
