@@ -11,7 +11,7 @@ target_compile_definitions(shearer_tests PRIVATE
   SHEARER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SHEARER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_definitions(shearer_tests PRIVATE SHEARER_BIN_DIR="${PROJECT_BINARY_DIR}")
-# -w NoTests: a discovered name that matches nothing must fail, not pass (PITFALLS.md #8).
+# -w NoTests: a discovered name that matches nothing must fail, not pass (docs/pitfalls.md #8).
 catch_discover_tests(shearer_tests EXTRA_ARGS -w NoTests
   PROPERTIES TIMEOUT 600)
 
@@ -36,3 +36,6 @@ add_test(NAME sweep_grid_resume_shards
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep/test_sweep.py
     ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_test)
 set_tests_properties(sweep_grid_resume_shards PROPERTIES TIMEOUT 600)
+
+# Every document the tree cites exists, with the theory sections and pitfall numbers cited.
+add_test(NAME doc_references COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_references.py ${PROJECT_SOURCE_DIR})
