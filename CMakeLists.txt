@@ -13,7 +13,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Optimized CACHE STRING "Build type" FORCE)
 endif()
 # Debian's Simbody 3.7 was built without NDEBUG and its State layout depends on it
-# (PITFALLS.md #1): never define NDEBUG, whatever the build type.
+# (docs/pitfalls.md #1): never define NDEBUG, whatever the build type.
 set(CMAKE_CXX_FLAGS_OPTIMIZED "-O2 -g" CACHE STRING "Optimized, NDEBUG off" FORCE)
 foreach(cfg RELEASE RELWITHDEBINFO MINSIZEREL)
   string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${cfg} "${CMAKE_CXX_FLAGS_${cfg}}")

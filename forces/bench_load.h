@@ -1,4 +1,4 @@
-// A speed-dependent load torque for a motor bench (PRODUCT.md, motor_bench): constant,
+// A speed-dependent load torque for a motor bench (README.md, motor_bench): constant,
 // linear or quadratic in speed, always resisting the rotation. The law is a plain function;
 // the Simbody adapter applies it to one Pin mobility.
 #pragma once

@@ -1,6 +1,6 @@
-// Direct torque control of an induction machine fed by a two-level inverter (MODEL.md 6), as
-// plain functions over a parameter struct and a small state struct. No Simbody here: the
-// adapter that runs it at its own period is dtc_induction_motor.h.
+// Direct torque control of an induction machine fed by a two-level inverter
+// (docs/theory.md section 6), as plain functions over a parameter struct and a small state struct.
+// No Simbody here: the adapter that runs it at its own period is dtc_induction_motor.h.
 //
 // One controller sample, at t_k = k T_s, reads the stator current i_s(t_k) and the rotor speed
 // w_m(t_k), and holds its switch outputs until t_(k+1) (zero-order hold, no computation delay):
@@ -25,7 +25,8 @@
 
 namespace shearer {
 
-/// Parameters of the DTC drive. Defaults are those MODEL.md 6 fixes; the others must be set.
+/// Parameters of the DTC drive. Defaults are those docs/theory.md section 6 fixes; the
+/// others must be set.
 struct DtcParams {
   double V_dc = 0;          ///< DC-link voltage, V, > 0
   double T_s = 20e-6;       ///< controller sample period, s, > 0

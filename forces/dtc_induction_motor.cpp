@@ -428,7 +428,7 @@ double DtcInductionMotor::getTorqueReference(const SimTK::State& s) const {
 void DtcInductionMotor::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                                   SimTK::Vector_<SimTK::Vec3>&,
                                   SimTK::Vector& mobilityForces) const {
-  // T_e depends on z only; computed here from the state (no Dynamics cache, PITFALLS #2).
+  // T_e depends on z only; computed here from the state (no Dynamics cache, docs/pitfalls.md #2).
   motor_.applyOneMobilityForce(s, 0, calcTorque(s), mobilityForces);
 }
 

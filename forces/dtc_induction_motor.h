@@ -1,5 +1,5 @@
-// Simbody adapter of the induction motor (MODEL.md 5) with its supply: the DTC inverter of
-// MODEL.md 6 or the grid, direct on line.
+// Simbody adapter of the induction motor (docs/theory.md section 5) with its supply: the DTC
+// inverter of docs/theory.md section 6 or the grid, direct on line.
 #pragma once
 
 #include <Simbody.h>
@@ -13,9 +13,9 @@ namespace shearer {
 /// How the three windings are connected to the supply lines.
 enum class WindingConnection { Star, Delta };
 
-/// Direct-on-line grid supply (MODEL.md 5): line voltages v_a = sqrt(2) V_ph cos(theta),
-/// v_b, v_c lagging by 120 and 240 degrees, theta = 2 pi f (t - t_on) + phase_on, applied
-/// from t_on; before t_on the stator terminals are shorted (v_s = 0), which with the
+/// Direct-on-line grid supply (docs/theory.md section 5): line voltages v_a = sqrt(2) V_ph
+/// cos(theta), v_b, v_c lagging by 120 and 240 degrees, theta = 2 pi f (t - t_on) + phase_on,
+/// applied from t_on; before t_on the stator terminals are shorted (v_s = 0), which with the
 /// usual zero initial flux is the same as open.
 /// Star: each winding sees its phase voltage V_ph = V_line / sqrt(3), space vector
 ///   v_s = sqrt(2) V_ph e^{j theta}.
@@ -41,9 +41,9 @@ struct GridSupply {
 
 /// Induction motor driving one Pin mobilizer, as a Force::Custom.
 ///
-/// State: z = (psi_s_alpha, psi_s_beta, psi_r_alpha, psi_r_beta) in Wb (MODEL.md 5), plus the
-/// integrated electrical input energy E_in and copper-loss energy E_cu in J, all allocated in
-/// the force subsystem. Equations, with w_m = u of the motor body (rad/s, counter-clockwise
+/// State: z = (psi_s_alpha, psi_s_beta, psi_r_alpha, psi_r_beta) in Wb (docs/theory.md section 5),
+/// plus the integrated electrical input energy E_in and copper-loss energy E_cu in J, all allocated
+/// in the force subsystem. Equations, with w_m = u of the motor body (rad/s, counter-clockwise
 /// about +z positive):
 ///   d psi_s/dt = v_s - R_s i_s,   d psi_r/dt = -R_r i_r + j p w_m psi_r,
 ///   psi_s = L_s i_s + L_m i_r,    psi_r = L_m i_s + L_r i_r,
@@ -112,7 +112,7 @@ class DtcInductionMotor : public SimTK::Force::Custom::Implementation {
   void resetSwitchingCounters(SimTK::State& s) const;
   /// Takes one controller sample now (inverter) or one meter sample (grid). The event
   /// handler calls this; with Sampling::External call it yourself at t = k T_s, between
-  /// Integrator::stepTo() calls, on Integrator::updAdvancedState() (PITFALLS #12, #13).
+  /// Integrator::stepTo() calls, on Integrator::updAdvancedState() (docs/pitfalls.md #12, #13).
   void sampleController(SimTK::State& s) const;
 
   // ---- signals (read a State; no realization needed beyond Model) -------------------

@@ -56,9 +56,11 @@ double deflectionRate(const GearMeshLaw& law, const GearMeshGeometry& g, double 
 void GearMeshLaw::validate() const {
   requirePositive(k_single, "k_single (N/m)");
   requirePositive(k_double, "k_double (N/m)");
-  if (!(eps >= 1.0) || !std::isfinite(eps))
-    throw std::invalid_argument("gear mesh: contact ratio eps must be >= 1, got " +
-                                std::to_string(eps));
+  if (!(eps >= 1.0 && eps < kMaxRectangularContactRatio))
+    throw std::invalid_argument(
+        "gear mesh: contact ratio eps must be >= 1 and below 2 (the rectangular law alternates "
+        "one and two tooth pairs), got " +
+        std::to_string(eps));
   requireNonNegative(c, "damping c (N s/m)");
   requireNonNegative(e_a, "profile error e_a (m)");
   requireNonNegative(backlash, "backlash (m)");

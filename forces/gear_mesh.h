@@ -1,10 +1,14 @@
 // Gear mesh as a spring-damper along its line of action with a position-dependent
-// stiffness (MODEL.md 3.1-3.2).
+// stiffness (docs/theory.md sections 3.1-3.2).
 #pragma once
 
 #include <Simbody.h>
 
 namespace shearer {
+
+/// The rectangular law alternates one and two tooth pairs in contact, so it holds for
+/// contact ratios 1 <= eps < 2; from 2 on, two and three pairs alternate.
+constexpr double kMaxRectangularContactRatio = 2.0;
 
 /// The mesh law along the line of action.
 ///
@@ -17,7 +21,7 @@ namespace shearer {
 struct GearMeshLaw {
   double k_single = 0;  ///< single-pair stiffness, N/m, > 0
   double k_double = 0;  ///< double-pair stiffness, N/m, > 0
-  double eps = 1.5;     ///< contact ratio, -, >= 1
+  double eps = 1.5;     ///< contact ratio, -, 1 <= eps < kMaxRectangularContactRatio
   double c = 0;         ///< mesh damping, N s/m, >= 0
   double e_a = 0;       ///< profile error amplitude, m, >= 0
   double e_phase = 0;   ///< profile error phase, rad

@@ -17,8 +17,16 @@ void GoktanParams::validate() const {
   if (m_l < 1) fail("picks per line m_l must be >= 1", m_l);
   if (!(alpha_a > 0 && alpha_a < 0.5 * M_PI)) fail("attack angle must be in (0, 90) deg", alpha_a);
   if (!(psi >= 0 && psi < 0.5 * M_PI)) fail("friction angle must be in [0, 90) deg", psi);
-  if (rear && !(H > 0.5 * D && H < 1.5 * D))
-    fail("rear drum needs D/2 < seam height H < 3D/2 (m)", H);
+  if (rear) {
+    const std::string why = rearSeamHeightProblem(D, H);
+    if (!why.empty()) fail(why, H);
+  }
+}
+
+std::string rearSeamHeightProblem(double D, double H) {
+  if (H > D && H <= 2.0 * D) return {};
+  return "a rear drum needs D < seam height H <= 2 D (D = " + std::to_string(D) +
+         " m): arccos((3D/2 - H) / (D/2)) is then defined and above 0";
 }
 
 double goktanAngle(double alpha_a, double psi) {
@@ -33,7 +41,9 @@ double goktanPickForce(double sigma_t, double h, double alpha_a, double psi) {
 
 double engagementAngle(const GoktanParams& p) {
   if (!p.rear) return M_PI;
-  return std::acos((1.5 * p.D - p.H) / (0.5 * p.D));
+  // D < H <= 2 D (validate()) puts the argument in [-1, 1); round-off at H = 2 D can push it
+  // a few ulps below -1, where acos is NaN.
+  return std::acos(std::max(-1.0, (1.5 * p.D - p.H) / (0.5 * p.D)));
 }
 
 double meanChipDepth(double phi_u, double advance) {

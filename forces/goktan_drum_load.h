@@ -1,11 +1,12 @@
-// Goktan cutting torque on the drum (MODEL.md 4, the paper's Eqs. 6-8), with the chip depth
-// taken from the drum's rotation over the last pick interval.
+// Goktan cutting torque on the drum (docs/theory.md section 4, the paper's Eqs. 6-8), with the chip
+// depth taken from the drum's rotation over the last pick interval.
 #pragma once
 
 #include <Simbody.h>
 
 #include <cstdint>
 #include <deque>
+#include <string>
 #include <vector>
 
 #include "forces/linear_ramp.h"
@@ -20,11 +21,17 @@ struct GoktanParams {
   double alpha_a = 0;  ///< attack angle, rad, in (0, pi/2)
   double psi = 0;      ///< pick-coal friction angle, rad, in [0, pi/2)
   bool rear = false;   ///< rear drum: partial engagement phi_u < pi
-  double H = 0;        ///< seam height, m (rear drum only; D/2 < H < 3D/2... see phi_u)
+  double H = 0;        ///< seam height, m (rear drum only; D < H <= 2 D, rearSeamHeightProblem)
 
   /// Throws std::invalid_argument naming the parameter when out of range.
   void validate() const;
 };
+
+/// Why seam height H (m) cannot serve a rear drum of pick-tip diameter D (m), or "" when it
+/// can. The engagement angle arccos((3D/2 - H) / (D/2)) needs D <= H <= 2 D, and H = D gives
+/// phi_u = 0, a drum that does not reach the coal (0/0 in the mean chip depth): so D < H <= 2 D.
+/// The loader and GoktanParams::validate() both use it.
+std::string rearSeamHeightProblem(double D, double H);
 
 /// Angle term x = 0.5 (pi/2 - alpha_a) + psi, rad.
 double goktanAngle(double alpha_a, double psi);

@@ -1,5 +1,5 @@
-// Squirrel-cage induction machine in the stationary alpha-beta frame (MODEL.md 5), as plain
-// functions over a parameter struct, plus the steady-state per-phase equivalent circuit.
+// Squirrel-cage induction machine in the stationary alpha-beta frame (docs/theory.md section 5), as
+// plain functions over a parameter struct, plus the steady-state per-phase equivalent circuit.
 // No Simbody here: the adapter is dtc_induction_motor.h.
 #pragma once
 

@@ -1,12 +1,12 @@
-// Torsional support of the ring gear to the housing (MODEL.md 2).
+// Torsional support of the ring gear to the housing (docs/theory.md section 2).
 #pragma once
 
 #include <Simbody.h>
 
 namespace shearer {
 
-/// Ring support (MODEL.md 2): the ring, or any body, held to the housing by a torsional
-/// spring-damper: torque -(k theta + c dtheta/dt).
+/// Ring support (docs/theory.md section 2): the ring, or any body, held to the housing by a
+/// torsional spring-damper: torque -(k theta + c dtheta/dt).
 class RingSupport : public SimTK::Force::Custom::Implementation {
  public:
   static const RingSupport& add(SimTK::GeneralForceSubsystem& forces,

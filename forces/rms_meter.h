@@ -1,5 +1,5 @@
-// The drive's measured current signal (MODEL.md 6): RMS of the a-phase current over a sliding
-// window of one period of the estimated stator frequency, then a second-order low-pass.
+// The drive's measured current signal (docs/theory.md section 6): RMS of the a-phase current over a
+// sliding window of one period of the estimated stator frequency, then a second-order low-pass.
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-// Torsional shaft coupling with a speed ratio between two Pin bodies (MODEL.md 2).
+// Torsional shaft coupling with a speed ratio between two Pin bodies (docs/theory.md section 2).
 #pragma once
 
 #include <Simbody.h>

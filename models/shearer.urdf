@@ -2,11 +2,11 @@
 <!--
   Full-scale cutting unit of a long-wall shearer: the default model.
 
-  Parameter set and provenance: shared/spec/PARAMETERS.md, "models/shearer.urdf" (each value
-  below repeats its provenance). Physics: MODEL.md. Tag reference: models/README.md.
+  Parameter set and provenance: docs/parameters.md, "models/shearer.urdf" (each value
+  below repeats its provenance). Physics: docs/theory.md. Tag reference: models/README.md.
 
-  Train (MODEL.md 1): DTC inverter -> induction motor (parallel stages lumped on the motor
-  axis) -> input shaft i_mp, k_mp, c_mp -> sun -> 4 planets on the carrier <-> ring (held by a
+  Train (docs/theory.md section 1): DTC inverter -> induction motor (parallel stages lumped on the
+  motor axis) -> input shaft i_mp, k_mp, c_mp -> sun -> 4 planets on the carrier <-> ring (held by a
   torsional support) -> carrier -> output shaft k_cd, c_cd -> drum <- cutting load.
 
   Operating point: motor 1350 r/min, drum 30.0 r/min (total ratio 45), haul 3 m/min, hard
@@ -23,7 +23,7 @@
 
   <link name="housing"/>
 
-  <!-- Motor rotor plus the lumped parallel-axis stages. J_m = 8.0 kg m^2 (PARAMETERS.md:
+  <!-- Motor rotor plus the lumped parallel-axis stages. J_m = 8.0 kg m^2 (docs/parameters.md:
        rotor about 5.8 plus stages). Mass 450 kg: representative for a 300 kW rotor with its
        stage gears (informative; only J enters the dynamics of a body on a fixed axis). The
        motor axis is placed 1.6 m along the ranging arm, for display only. -->
@@ -40,7 +40,7 @@
     <axis xyz="0 0 1"/>
   </joint>
 
-  <!-- Sun with its floating shaft: J_s = 0.06 kg m^2, 10 kg (PARAMETERS.md). -->
+  <!-- Sun with its floating shaft: J_s = 0.06 kg m^2, 10 kg (docs/parameters.md). -->
   <link name="sun">
     <inertial>
       <mass value="10"/>
@@ -54,7 +54,7 @@
     <axis xyz="0 0 1"/>
   </joint>
 
-  <!-- Carrier: J_c = 6.0 kg m^2 (PARAMETERS.md); the planets' mass enters through the planet
+  <!-- Carrier: J_c = 6.0 kg m^2 (docs/parameters.md); the planets' mass enters through the planet
        bodies (carrier row of the mass matrix J_c + N m_p r_c^2 + N J_p = 9.987 kg m^2).
        Mass 180 kg: representative (about 2 J_c / r^2 for a 0.26 m carrier), informative. -->
   <link name="carrier">
@@ -70,7 +70,7 @@
     <axis xyz="0 0 1"/>
   </joint>
 
-  <!-- The planet template: ONE planet's inertia, J_p = 0.15 kg m^2, 30 kg (PARAMETERS.md:
+  <!-- The planet template: ONE planet's inertia, J_p = 0.15 kg m^2, 30 kg (docs/parameters.md:
        solid disc 200 mm x 150 mm, bored). shearer:planetary sets how many planets there are
        and where; this joint origin is planet 1 at r_c = m (z_s + z_p) / 2 = 168 mm. -->
   <link name="planet">
@@ -86,7 +86,7 @@
     <axis xyz="0 0 1"/>
   </joint>
 
-  <!-- Ring: J_r = 12.0 kg m^2 (PARAMETERS.md). Mass 140 kg: representative (thin ring of
+  <!-- Ring: J_r = 12.0 kg m^2 (docs/parameters.md). Mass 140 kg: representative (thin ring of
        radius about 0.29 m), informative. -->
   <link name="ring">
     <inertial>
@@ -101,7 +101,7 @@
     <axis xyz="0 0 1"/>
   </joint>
 
-  <!-- Drum: J_d = 1500 kg m^2 (PARAMETERS.md: 1.8 m drum, a few tonnes). Mass 3500 kg:
+  <!-- Drum: J_d = 1500 kg m^2 (docs/parameters.md: 1.8 m drum, a few tonnes). Mass 3500 kg:
        representative for that inertia (J / r_g^2 with r_g about 0.65 m), informative. -->
   <link name="drum">
     <inertial>
@@ -116,7 +116,7 @@
     <axis xyz="0 0 1"/>
   </joint>
 
-  <!-- Operating point (PARAMETERS.md): motor 1350 r/min, haul 3 m/min, hard coal. -->
+  <!-- Operating point (docs/parameters.md): motor 1350 r/min, haul 3 m/min, hard coal. -->
   <shearer:operating_point
       motor_speed="1350 rpm"
       haul_speed="3 m/min"
@@ -141,7 +141,7 @@
       rated_frequency="50 Hz"
       rated_current="176 A"/>
 
-  <!-- DTC drive (PARAMETERS.md, MODEL.md 6):
+  <!-- DTC drive (docs/parameters.md, docs/theory.md section 6):
        V_dc 1600 V (a diode bridge on 1140 V gives about 1539 V);
        T_s 20 us and speed loop 100 us (the Simulink DTC drive's usual sampling);
        flux band +-0.03 Wb (about 1 % of rated flux), torque band +-40 N m (about 2 % of
@@ -149,7 +149,7 @@
        psi_ref 2.9 Wb (rated stator flux V_ph,peak / w_s = 2.96 Wb), base speed 1500 r/min;
        speed PI Kp 540 N m s/rad, Ki 6800 N m/rad (about 10 Hz speed bandwidth on
        8.6 kg m^2), T_max 3900 N m (2x rated torque);
-       ramp_max 1000 r/min/s (MODEL.md 6 default; a scenario's own ramps are slower).
+       ramp_max 1000 r/min/s (docs/theory.md section 6 default; a scenario's own ramps are slower).
        The ideal and direct-on-line values are used only when type is changed; they are
        written out so that a change of type needs no other edit. -->
   <shearer:drive
@@ -173,9 +173,9 @@
       connection="star"
       switch_on="0 s"/>
 
-  <!-- Input shaft, motor to sun (MODEL.md 2): i_mp 9.107 (total ratio
+  <!-- Input shaft, motor to sun (docs/theory.md section 2): i_mp 9.107 (total ratio
        i_mp (1 + 67 / 17) = 45 = 1350 / 30), k_mp 3.0e5 N m/rad and c_mp 30 N m s/rad
-       referred to the motor side (PARAMETERS.md). -->
+       referred to the motor side (docs/parameters.md). -->
   <shearer:shaft
       name="input"
       from="motor"
@@ -184,11 +184,11 @@
       stiffness="3.0e5 N*m/rad"
       damping="30 N*m*s/rad"/>
 
-  <!-- Planetary (PARAMETERS.md): 4-planet NGW stage as in shearer rocker arms,
+  <!-- Planetary (docs/parameters.md): 4-planet NGW stage as in shearer rocker arms,
        z_s / z_p / z_r = 17 / 25 / 67 ((17 + 67) / 4 = 21, ratio 1 + 67 / 17 = 4.941);
        module 8 mm, pressure angle 20 deg, face width 150 mm: contact ratios 1.56
        (sun-planet) and 1.95 (ring-planet). Planets equally spaced (0, 90, 180, 270 deg),
-       sun/ring phase 0 (MODEL.md 3.2 default). Ring bolted to the housing:
+       sun/ring phase 0 (docs/theory.md section 3.2 default). Ring bolted to the housing:
        k_r 1.0e9 N m/rad, c_r 1.0e3 N m s/rad. -->
   <shearer:planetary
       planets="4"
@@ -208,7 +208,7 @@
       ring_support_damping="1.0e3 N*m*s/rad">
     <!-- Sun-planet meshes: k_single 1.6e9 N/m, k_double 2.0e9 N/m (ISO 6336-style
          single-pair stiffness for a 150 mm face; double/single = 1.25). Damping ratio 0.07,
-         profile error 3 um, no backlash (PARAMETERS.md). -->
+         profile error 3 um, no backlash (docs/parameters.md). -->
     <shearer:mesh
         kind="sun_planet"
         k_single="1.6e9 N/m"
@@ -218,7 +218,8 @@
         profile_error_phase="0 deg"
         backlash="0 mm"
         shape="rectangular"/>
-    <!-- Ring-planet meshes: internal meshes are stiffer, 2.0e9 / 2.5e9 N/m (PARAMETERS.md). -->
+    <!-- Ring-planet meshes: internal meshes are stiffer, 2.0e9 / 2.5e9 N/m
+         (docs/parameters.md). -->
     <shearer:mesh
         kind="ring_planet"
         k_single="2.0e9 N/m"
@@ -231,7 +232,7 @@
   </shearer:planetary>
 
   <!-- Output shaft, carrier to drum: spline and drum hub, k_cd 5.0e7 N m/rad,
-       c_cd 5.0e3 N m s/rad (PARAMETERS.md). -->
+       c_cd 5.0e3 N m s/rad (docs/parameters.md). -->
   <shearer:shaft
       name="output"
       from="carrier"
@@ -240,8 +241,8 @@
       stiffness="5.0e7 N*m/rad"
       damping="5.0e3 N*m*s/rad"/>
 
-  <!-- Drum and Goktan load (PARAMETERS.md, MODEL.md 4): pick-tip diameter 1.8 m, 12
-       transversal lines (the paper's drum has 12) of 3 picks, attack angle 45 deg and
+  <!-- Drum and Goktan load (docs/parameters.md, docs/theory.md section 4): pick-tip diameter 1.8 m,
+       12 transversal lines (the paper's drum has 12) of 3 picks, attack angle 45 deg and
        friction angle 10 deg (typical conical picks). Front drum (phi_u = pi). Seam height
        2.5 m: representative for a 1.8 m drum (used only if position is changed to rear;
        it must lie between D and 2 D). Delayed chip depth (the default: the quasi-static
@@ -261,7 +262,7 @@
       fluctuation="0"
       fluctuation_bandwidth="50 Hz"/>
 
-  <!-- Coal tensile strengths, hard 3.0 MPa and soft 2.0 MPa (PARAMETERS.md: coal tensile
+  <!-- Coal tensile strengths, hard 3.0 MPa and soft 2.0 MPa (docs/parameters.md: coal tensile
        strength is about a tenth of its compressive strength). -->
   <shearer:coal
       sigma_t_hard="3.0 MPa"

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!--
-  The paper's scaled-down test rig (PARAMETERS.md, "models/test_rig.urdf"): DTC converter and
+  The paper's scaled-down test rig (docs/parameters.md, "models/test_rig.urdf"): DTC converter and
   motor, a two-stage parallel-axis reducer (here two EXPLICIT spur stages), a planetary
   reducer, and a dynamometer as the "drum" load, with transducers at the parallel-reducer
   input, the planetary input and the drum.
@@ -166,7 +166,7 @@
       haul_speed="3 m/min"
       seam="hard"/>
 
-  <!-- Motor: 15 kW, 400 V line-line, 50 Hz, p = 2 (PARAMETERS.md), the 200 hp preset scaled
+  <!-- Motor: 15 kW, 400 V line-line, 50 Hz, p = 2 (docs/parameters.md), the 200 hp preset scaled
        by 9.943 (see the header): R_s 0.01379 x 9.943 = 0.1371 ohm, R_r 0.007728 x 9.943
        = 0.07684 ohm, L_ls = L_lr 0.152 mH x 9.943 = 1.511 mH, L_m 7.69 mH x 9.943
        = 76.46 mH. Rated current: the full-scale 176 A at constant per-unit current,
@@ -185,7 +185,7 @@
       rated_frequency="50 Hz"
       rated_current="25.1 A"/>
 
-  <!-- DTC drive, chosen by the full-scale rules (PARAMETERS.md):
+  <!-- DTC drive, chosen by the full-scale rules (docs/parameters.md):
        V_dc 540 V: six-pulse diode bridge on 400 V, 3 sqrt(2) / pi x 400 = 540 V;
        T_s 20 us, speed loop 100 us: as full scale;
        flux_ref 1.02 Wb: 98 % of the rated stator flux sqrt(2/3) 400 V / (2 pi 50 Hz)
@@ -196,7 +196,7 @@
        J = 0.100 + 0.020 / 3.526^2 + (0.055 + 0.003) / 9.592^2
            + (0.15 + 3 x 3.95 x 0.09^2 + 3 x 0.0079 + 10) / 49.33^2 = 0.1065 kg m^2:
        Kp = J 2 pi 10 Hz = 6.7 N m s/rad; Ki = Kp x 12.6 rad/s = 84 N m/rad (the full-scale
-       Ki / Kp = 6800 / 540). ramp_max 1000 r/min/s (MODEL.md 6 default). -->
+       Ki / Kp = 6800 / 540). ramp_max 1000 r/min/s (docs/theory.md section 6 default). -->
   <shearer:drive
       type="dtc"
       V_dc="540 V"
@@ -280,7 +280,7 @@
       stiffness="3.4e6 N*m/rad"
       damping="340 N*m*s/rad"/>
 
-  <!-- Planetary (PARAMETERS.md): 14 / 22 / 58, 3 planets ((14 + 58) / 3 = 24), module 5 mm,
+  <!-- Planetary (docs/parameters.md): 14 / 22 / 58, 3 planets ((14 + 58) / 3 = 24), module 5 mm,
        20 deg; face width 50 mm (chosen: b / m = 10); contact ratios 1.52 (sun-planet) and
        1.97 (ring-planet). Ring support scaled from 1.0e9 N m/rad and 1.0e3 N m s/rad by
        (145 / 268)^3 = 0.158 (ring pitch radii): 1.6e8 N m/rad, 160 N m s/rad. -->
@@ -334,7 +334,8 @@
 
   <!-- Load law: the dynamometer emulates the full-scale drum's Goktan law (same geometry:
        1.8 m, 12 lines of 3 picks, 45 deg attack, 10 deg friction, front drum, delayed chip
-       depth), with sigma_t calibrated to the rig's 4300 N m. Calibration (MODEL.md 4):
+       depth), with sigma_t calibrated to the rig's 4300 N m. Calibration
+       (docs/theory.md section 4):
        w_d = 29.8 r/min = 3.1206 rad/s, v_q = 3 m/min = 0.05 m/s, front drum phi_u = pi:
        h_m = (2 / pi) 2 pi v_q / (w_d m_l) = 4 x 0.05 / (3.1206 x 3) = 21.363 mm;
        x = 0.5 (90 - 45) + 10 = 32.5 deg, sin^2 x / cos x = 0.34230;

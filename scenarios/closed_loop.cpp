@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 600.0))
       ->capture_default_str();
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
-  try {
+  return guardedMain("closed_loop", [&] {
     SchemeMetrics m;
     double w_op = 0, w_required = 0;
     nlohmann::json j = runScheme(
@@ -69,6 +69,10 @@ int main(int argc, char** argv) {
           return sc;
         },
         &m);
+    if (!j["run"]["completed"].get<bool>()) {
+      printMetrics("closed loop, scheme " + scheme, m);
+      return kExitStopped;
+    }
     const double rpm = 60 / (2 * M_PI);
     const double n_final = j["statistics"]["n_m_rpm"]["max"].get<double>();
     const double n_limit = j["scenario"]["definition"]["supervisor"]["n_max_rpm"].get<double>();
@@ -81,8 +85,9 @@ int main(int argc, char** argv) {
                         {"n_limit_rpm", n_limit},
                         {"overshoot_rpm", n_final - w_required * rpm},
                         {"runaway", runaway},
-                        {"i_rms_final_A", m.i_after},
-                        {"i_rms_final_below_allowable", m.i_after <= m.I_allow}};
+                        {"i_rms_final_A", m.i_after.has() ? nlohmann::json(*m.i_after) : nullptr},
+                        {"i_rms_final_below_allowable",
+                         m.i_after.has() ? nlohmann::json(*m.i_after <= m.I_allow) : nullptr}};
     writeSummary(j, o);
     printMetrics("closed loop, scheme " + scheme, m);
     std::printf(
@@ -91,9 +96,6 @@ int main(int argc, char** argv) {
     std::printf("  %s\n", runaway ? "RUNAWAY: the loop drove the speed to its limit"
                                   : "no runaway: the loop stopped short of the limit");
     std::cout << "results in " << o.out << "/\n";
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "closed_loop: " << e.what() << "\n";
-    return 2;
-  }
+    return kExitCompleted;
+  });
 }

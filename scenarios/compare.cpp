@@ -48,32 +48,41 @@ std::string table(const std::vector<SchemeColumn>& cols) {
     for (std::size_t i = 0; i < cols.size(); ++i) os << "|" << std::string(23, '-');
     os << "|\n";
   }
-  row("adjusting time (s)", [&](const auto& m) { return num(m.t_adjust, "%.2f"); });
-  row("i_rms before (A)", [&](const auto& m) { return num(m.i_before, "%.1f"); });
-  row("i_rms after (A)", [&](const auto& m) { return num(m.i_after, "%.1f"); });
-  row("i_rms peak during the change (A)", [&](const auto& m) { return num(m.i_peak, "%.1f"); });
+  using shearer::formatMetric;
+  using shearer::WindowedValue;
+  auto one = [](const WindowedValue& w, int digits, double scale = 1.0) {
+    return formatMetric(w, digits, scale, false);
+  };
+  auto pair = [&](const WindowedValue& a, const WindowedValue& b, int digits, double scale) {
+    return one(a, digits, scale) + " / " + one(b, digits, scale);
+  };
+  auto diff = [&](const WindowedValue& a, const WindowedValue& b) {
+    WindowedValue d = a.has() && b.has() ? WindowedValue{*a - *b, ""} : WindowedValue{};
+    return d.has() ? num(*d, "%+.1f") : std::string("n/a");
+  };
+  row("adjusting time (s)", [&](const auto& m) { return one(m.t_adjust, 2); });
+  row("i_rms before (A)", [&](const auto& m) { return one(m.i_before, 1); });
+  row("i_rms after (A)", [&](const auto& m) { return one(m.i_after, 1); });
+  row("i_rms peak during the change (A)", [&](const auto& m) { return one(m.i_peak, 1); });
   row("i_rms peak / allowable (%)",
-      [&](const auto& m) { return num(100 * m.i_peak / m.I_allow, "%.1f"); });
-  row("i_rms peak - i_rms before (A)",
-      [&](const auto& m) { return num(m.i_peak - m.i_before, "%+.1f"); });
+      [&](const auto& m) { return one(m.i_peak, 1, m.I_allow > 0 ? 100 / m.I_allow : NAN); });
+  row("i_rms peak - i_rms before (A)", [&](const auto& m) { return diff(m.i_peak, m.i_before); });
   row("time above allowable after start (s)",
-      [&](const auto& m) { return num(m.time_above_allow, "%.2f"); });
-  row("drum load M_d before (kN m)", [&](const auto& m) { return num(m.M_before / 1e3, "%.1f"); });
-  row("drum load M_d after (kN m)", [&](const auto& m) { return num(m.M_after / 1e3, "%.1f"); });
+      [&](const auto& m) { return one(m.time_above_allow, 2); });
+  row("drum load M_d before (kN m)", [&](const auto& m) { return one(m.M_before, 1, 1e-3); });
+  row("drum load M_d after (kN m)", [&](const auto& m) { return one(m.M_after, 1, 1e-3); });
   row("drum load ratio (Goktan prediction)", [&](const auto& m) {
-    return num(m.M_after / m.M_before, "%.3f") + " (" + num(m.load_ratio_predicted, "%.3f") + ")";
+    return one(m.load_ratio, 3) + " (" + one(m.load_ratio_predicted, 3) + ")";
   });
-  row("drum shaft T_cd RMS fluct before/after (kN m)", [&](const auto& m) {
-    return num(m.Tcd_rms_before / 1e3, "%.3f") + " / " + num(m.Tcd_rms_after / 1e3, "%.3f");
+  row("drum shaft T_cd RMS fluct before/after (kN m)",
+      [&](const auto& m) { return pair(m.Tcd_rms_before, m.Tcd_rms_after, 3, 1e-3); });
+  row("mesh force F_sp1 mean before/after (kN)",
+      [&](const auto& m) { return pair(m.F_before, m.F_after, 1, 1e-3); });
+  row("mesh force F_sp1 RMS fluct before/after (kN)",
+      [&](const auto& m) { return pair(m.F_rms_before, m.F_rms_after, 2, 1e-3); });
+  row("stable under current feedback", [&](const auto& m) {
+    return std::string(!m.stable ? "no verdict" : *m.stable ? "yes" : "NO");
   });
-  row("mesh force F_sp1 mean before/after (kN)", [&](const auto& m) {
-    return num(m.F_before / 1e3, "%.1f") + " / " + num(m.F_after / 1e3, "%.1f");
-  });
-  row("mesh force F_sp1 RMS fluct before/after (kN)", [&](const auto& m) {
-    return num(m.F_rms_before / 1e3, "%.2f") + " / " + num(m.F_rms_after / 1e3, "%.2f");
-  });
-  row("stable under current feedback",
-      [&](const auto& m) { return std::string(m.stable ? "yes" : "NO"); });
   return os.str();
 }
 
@@ -98,13 +107,15 @@ int main(int argc, char** argv) {
       })
       ->capture_default_str();
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
-  try {
+  return guardedMain("compare", [&] {
     std::vector<SchemeColumn> cols;
+    bool stopped = false;
     std::stringstream ss(schemes);
     std::string item;
     while (std::getline(ss, item, ',')) {
       CommonOptions oi = o;
       SchemeColumn c;
+      nlohmann::json sj;
 #ifdef SHEARER_HAVE_VIZ
       // One video (and snapshot) per scheme: FILE.mp4 becomes FILE_scheme1.mp4 and so on.
       const std::string tag = item == "1" ? "scheme1" : item == "2" ? "scheme2" : "coordinated";
@@ -122,7 +133,7 @@ int main(int argc, char** argv) {
       if (item == "1") {
         c.title = "scheme 1";
         oi.out = o.out + "/scheme1";
-        runScheme(
+        sj = runScheme(
             oi, f,
             [&](const DriveTrain& t, double) {
               return makeScheme1(t.model(), f.rise_pct / 100, f.t_change, f.ramp_s, o.duration);
@@ -131,7 +142,7 @@ int main(int argc, char** argv) {
       } else if (item == "2") {
         c.title = "scheme 2";
         oi.out = o.out + "/scheme2";
-        runScheme(
+        sj = runScheme(
             oi, f,
             [&](const DriveTrain& t, double) {
               const double low = f.haul_low > 0 ? f.haul_low / 60 / t.model().op.v_q : 2.0 / 3.0;
@@ -142,7 +153,7 @@ int main(int argc, char** argv) {
       } else {
         c.title = "coordinated";
         oi.out = o.out + "/coordinated";
-        runScheme(
+        sj = runScheme(
             oi, f,
             [&](const DriveTrain& t, double I_allow) {
               const double rate = f.rise_pct / 100 * t.model().op.w_m / f.ramp_s;
@@ -153,6 +164,13 @@ int main(int argc, char** argv) {
       }
       c.dir = oi.out;
       cols.push_back(c);
+      // A scheme that stopped early ends the comparison: its table column holds only what
+      // its windows allow, and no scheme after it runs.
+      if (!sj["run"]["completed"].get<bool>()) {
+        stopped = true;
+        std::cerr << "compare: " << c.title << " stopped early; the comparison ends here\n";
+        break;
+      }
     }
     const std::string tab = table(cols);
     std::cout << "\n" << tab << "\n";
@@ -164,14 +182,11 @@ int main(int argc, char** argv) {
     for (const auto& c : cols)
       j["schemes"][c.title] = {{"results", c.dir}, {"metrics", toJson(c.m)}};
     std::ofstream(o.out + "/compare.json") << j.dump(2) << "\n";
-    if (o.figures && cols.size() >= 2) {
+    if (o.figures && cols.size() >= 2 && !stopped) {
       runFigureScript("compare_figures.py", cols[0].dir + " " + cols[1].dir + " " + o.out);
     }
     std::cout << "\ntable: " << o.out << "/compare.md, " << o.out << "/compare.json\n";
     for (const auto& c : cols) std::cout << c.title << " figures: " << c.dir << "/fig_*.png\n";
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "compare: " << e.what() << "\n";
-    return 2;
-  }
+    return stopped ? kExitStopped : kExitCompleted;
+  });
 }

@@ -20,9 +20,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 5000.0))
       ->capture_default_str();
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
-  try {
+  return guardedMain("coordinated", [&] {
     SchemeMetrics m;
-    runScheme(
+    const nlohmann::json j = runScheme(
         o, f,
         [&](const DriveTrain& t, double I_allow) {
           const double w0 = t.model().op.w_m;
@@ -34,9 +34,6 @@ int main(int argc, char** argv) {
         &m);
     printMetrics("coordinated", m);
     std::cout << "results in " << o.out << "/\n";
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "coordinated: " << e.what() << "\n";
-    return 2;
-  }
+    return j["run"]["completed"].get<bool>() ? kExitCompleted : kExitStopped;
+  });
 }

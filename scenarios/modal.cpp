@@ -1,6 +1,6 @@
 // modal: natural frequencies and mode shapes of the drive train per meshing condition (the
 // paper's Table 2), the Campbell diagram of the planetary mesh-frequency orders against them,
-// and modes.json (MODEL.md 7).
+// and modes.json (docs/theory.md section 7).
 #include "analysis/modal.h"
 
 #include <algorithm>
@@ -135,10 +135,10 @@ int main(int argc, char** argv) {
   if (o.video.enabled()) {
     std::cerr << "modal: --video and --snapshot need a run in time; modal solves the "
                  "eigenproblems of the train and has none (use steady_cut or a scheme)\n";
-    return 2;
+    return kExitBadInput;
   }
 #endif
-  try {
+  return guardedMain("modal", [&] {
     const auto t0 = std::chrono::steady_clock::now();
     const auto [s_lo, s_hi] = parseRange("--speed-range", speed_range);
     if (s_lo <= 0) throw CLI::ValidationError("--speed-range", "LOW must be > 0");
@@ -278,16 +278,11 @@ int main(int argc, char** argv) {
                               "/campbell.png\"";
       if (std::system(cmd.c_str()) != 0) {
         std::cerr << "modal: campbell.py failed (" << cmd << ")\n";
-        return 4;
+        return kExitInternal;
       }
     }
     std::cout << "results in " << o.out << "/ (modes.json, table.txt"
               << (o.figures ? ", campbell.png" : "") << ")\n";
-    return 0;
-  } catch (const CLI::Error& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::cerr << "modal: " << e.what() << "\n";
-    return 2;
-  }
+    return kExitCompleted;
+  });
 }

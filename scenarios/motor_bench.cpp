@@ -1,4 +1,4 @@
-// motor_bench: the induction motor of a model file alone on a load (PRODUCT.md), for checking
+// motor_bench: the induction motor of a model file alone on a load (README.md), for checking
 // a motor parameter set: a direct-on-line start or a DTC run, the load constant, linear or
 // quadratic in speed, extra inertia on the rotor.
 //
@@ -15,7 +15,8 @@
 //     i_line_a_A, i_line_b_A, i_line_c_A (LINE currents: equal to the winding currents in
 //       star and under the inverter; winding a minus winding c etc. in delta),
 //     i_s_peak_A (stator current space-vector magnitude = winding current peak),
-//     i_rms_A (filtered RMS of winding current a, MODEL.md 6), psi_s_Wb (true stator flux),
+//     i_rms_A (filtered RMS of winding current a, docs/theory.md section 6),
+//     psi_s_Wb (true stator flux),
 //     P_in_W (electrical input), P_cu_W (copper loss), P_mech_W (T_e w_m),
 //     and with the DTC: psi_est_Wb (estimator), T_est_Nm, T_ref_Nm, sector (1..6),
 //     S_a, S_b, S_c (held switch states), n_ref_rpm (rate-limited speed reference),
@@ -59,7 +60,7 @@ constexpr double kPi = 3.141592653589793;
 constexpr double kRpm = 2 * kPi / 60;  // rad/s per r/min
 
 /// Largest integrator step under the DTC, s: two RK3 steps per 20 us sample, the step the
-/// drive-train scenarios use (PITFALLS.md #11). The step is T_s divided into equal parts.
+/// drive-train scenarios use (docs/pitfalls.md #11). The step is T_s divided into equal parts.
 constexpr double kDtcMaxStep = 10e-6;
 /// Integrator steps per supply period direct on line (20 us at 50 Hz): RK3's relative
 /// error per period is then of order (2 pi / 1000)^3 = 2.5e-7, far below what a parameter
@@ -498,7 +499,7 @@ int main(int argc, char** argv) {
   GivenFlags g{};
   addFlags(app, f, g);
   if (const int rc = shearer::parseOrExplain(app, argc, argv); rc >= 0) return rc;
-  try {
+  return guardedMain("motor_bench", [&] {
     std::vector<std::string> warnings;
     const Model model = loadModel(f.model_path, &warnings);
     for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
@@ -655,9 +656,6 @@ int main(int argc, char** argv) {
     std::printf("  %-30s %12.3g of E_in\n", "energy balance residual",
                 E_in != 0 ? residual / std::abs(E_in) : 0.0);
     std::printf("results in %s/ (timeseries.csv, summary.json)\n", f.out.c_str());
-    return res.completed ? 0 : 3;
-  } catch (const std::exception& e) {
-    std::cerr << "motor_bench: " << e.what() << "\n";
-    return 2;
-  }
+    return res.completed ? kExitCompleted : kExitStopped;
+  });
 }

@@ -96,6 +96,7 @@ CLI::Validator wholeNumber() {
 
 void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
                     double default_duration) {
+  o.scenario = name;
   o.model_path = std::string(SHEARER_SOURCE_DIR) + "/models/shearer.urdf";
   o.out = "results/" + name;
   o.duration = default_duration;
@@ -207,13 +208,36 @@ std::string unknownFlagMessage(const CLI::App& app, const std::vector<std::strin
 int parseOrExplain(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ExtrasError& e) {
+  } catch (const CLI::ExtrasError&) {
     std::cerr << app.get_name() << ": " << unknownFlagMessage(app, app.remaining()) << "\n";
-    return e.get_exit_code();
+    return kExitBadInput;
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" of CLI11 with exit code 0.
+    const int cli = app.exit(e);
+    return cli == 0 ? kExitCompleted : kExitBadInput;
   }
   return -1;
+}
+
+int guardedMain(const std::string& name, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const CLI::Error& e) {
+    std::cerr << name << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const ModelError& e) {
+    std::cerr << name << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const InputError& e) {
+    std::cerr << name << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << name << ": " << oneLine(e.what()) << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << name << ": internal error: " << oneLine(e.what()) << "\n";
+    return kExitInternal;
+  }
 }
 
 ScenarioRun prepareRun(const CommonOptions& o, const std::function<void(DriveTrain&)>& attach) {
@@ -290,9 +314,18 @@ const ColumnStats& RecordedRun::at(const std::string& window, const std::string&
 }
 
 RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_from,
-                         const std::vector<StatsWindow>& windows, bool keep_traces) {
+                         const std::vector<StatsWindow>& windows, bool keep_traces,
+                         const std::vector<double>& ramp_ends) {
   std::filesystem::create_directories(o.out);
   RecordedRun rec;
+  // Until the scenario writes its summary, the folder says the run is going on: a run
+  // killed outright leaves this, and a reader can tell it from a finished one.
+  {
+    nlohmann::json running = summaryBase(o.scenario, o, run, rec);
+    running["run"]["ended_by"] = "running";
+    for (const char* k : {"statistics", "drive"}) running.erase(k);
+    writeSummary(running, o);
+  }
   rec.windows = windows;
   rec.csv_path = o.out + "/timeseries.csv";
   CsvRecorder csv(rec.csv_path, standardColumns(*run.train));
@@ -302,6 +335,13 @@ RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_
   const int c_alpha = csv.find("alpha_d_rad_s2"), c_irms = csv.find("i_rms_A");
   const int c_nref = csv.find("n_ref_rpm"), c_nm = csv.find("n_m_rpm");
   SimTK::MultibodySystem& sys = run.train->system();
+  const DtcInductionMotor* dtc = run.train->inductionMotor();
+  if (dtc && dtc->getSupply() != DtcInductionMotor::Supply::Inverter) dtc = nullptr;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  DriveFollowParams follow_params;
+  follow_params.t_from = stats_from;
+  DriveFollowMonitor follow(ramp_ends, dtc ? dtc->getDtcParams().d_T : nan,
+                            dtc ? dtc->getDtcParams().T_max : nan, follow_params);
   RunHooks hooks;
   hooks.output_period = 1.0 / o.output_rate;
   hooks.progress = o.progress;
@@ -315,6 +355,12 @@ RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_
     for (std::size_t w = 0; w < windows.size(); ++w)
       if (t >= windows[w].t0 && t <= windows[w].t1)
         for (std::size_t i = 0; i < row.size(); ++i) wacc[w][i].add(t, row[i]);
+    if (dtc) {
+      const DtcState& st = dtc->getDtcState(s);
+      follow.add(t, row[c_nref], row[c_nm], st.T_ref, st.T_est);
+    } else {
+      follow.add(t, row[c_nref], row[c_nm], nan, nan);
+    }
     if (!keep_traces) return;
     rec.t.push_back(t);
     rec.alpha_d.push_back(row[c_alpha]);
@@ -393,6 +439,12 @@ RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_
 #endif
   if (!rec.result.completed)
     std::cerr << "run stopped at t = " << rec.result.t_end << " s: " << rec.result.ended_by << "\n";
+  rec.drive = follow.finish(rec.result.t_end, rec.result.completed);
+  if (!rec.drive.followed) {
+    std::istringstream lines(rec.drive.warning);
+    for (std::string line; std::getline(lines, line);)
+      std::cerr << "warning: the drive did not follow: " << line << "\n";
+  }
   for (std::size_t i = 0; i < acc.size(); ++i) {
     rec.names.push_back(csv.columns()[i].name);
     rec.stats.push_back(acc[i].get());
@@ -437,7 +489,25 @@ nlohmann::json summaryBase(const std::string& scenario, const CommonOptions& o,
   }
   j["statistics"] = st;
   if (!rec.video.is_null()) j["video"] = rec.video;
+  nlohmann::json checks = nlohmann::json::array();
+  for (const SpeedCheck& c : rec.drive.checks)
+    checks.push_back({{"t_s", c.t_s},
+                      {"what", c.what},
+                      {"n_ref_rpm", c.n_ref_rpm},
+                      {"n_m_rpm", c.n_m_rpm},
+                      {"lag_rel", c.lag_rel},
+                      {"ok", c.ok}});
+  j["drive"] = {{"followed_reference", rec.drive.followed},
+                {"speed_checks", checks},
+                {"torque_deficit_s", rec.drive.torque_deficit_s},
+                {"torque_deficit_max_Nm", rec.drive.torque_deficit_max_Nm},
+                {"torque_limit_s", rec.drive.torque_limit_s},
+                {"warning", rec.drive.warning}};
   return j;
+}
+
+int exitCodeOf(const RecordedRun& rec) {
+  return rec.result.completed ? kExitCompleted : kExitStopped;
 }
 
 void writeResolvedModel(const ScenarioRun& run, const CommonOptions& o) {
@@ -446,7 +516,13 @@ void writeResolvedModel(const ScenarioRun& run, const CommonOptions& o) {
 }
 
 void writeSummary(const nlohmann::json& j, const CommonOptions& o) {
-  std::ofstream(o.out + "/summary.json") << j.dump(2) << "\n";
+  const std::string path = o.out + "/summary.json", tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << j.dump(2) << "\n";
+    if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace shearer

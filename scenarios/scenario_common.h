@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/drive_follow.h"
 #include "model/model.h"
 #include "sim/recorder.h"
 #include "sim/simulation.h"
@@ -20,8 +21,30 @@
 
 namespace shearer {
 
+/// The exit codes of every executable (README.md, "Exit codes"). One contract, applied by
+/// parseOrExplain(), guardedMain() and exitCodeOf().
+enum ExitCode : int {
+  kExitCompleted = 0,  ///< the run completed (or --help)
+  kExitBadInput = 2,   ///< bad flag or model: nothing was simulated
+  kExitStopped = 3,    ///< the run stopped early (guard, signal, failed integration)
+  kExitInternal = 4,   ///< an internal error (a bug, or a file that cannot be written)
+};
+
+/// Bad input found after the flags were parsed (a combination of values, a duration too
+/// short for what the scenario computes). guardedMain() maps it to kExitBadInput.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Runs a scenario's body and maps what escapes it to the exit-code contract: ModelError,
+/// InputError, std::invalid_argument and CLI errors are bad input (kExitBadInput); any other
+/// exception is an internal error (kExitInternal, "<name>: internal error: ..."). The
+/// body's own return value passes through.
+int guardedMain(const std::string& name, const std::function<int()>& body);
+
 /// Flags every scenario takes.
 struct CommonOptions {
+  std::string scenario;                     ///< the executable's name (summary.json)
   std::string model_path;                   ///< --model FILE
   std::string out;                          ///< --out DIR
   double duration = 1.0;                    ///< --duration, s
@@ -71,8 +94,8 @@ std::string unknownFlagMessage(const CLI::App& app, const std::vector<std::strin
 
 /// Parses the command line like CLI11_PARSE, and explains an unknown flag with the nearest
 /// valid one. Returns -1 when the scenario should run, else the exit code to return from
-/// main (0 after --help). In main: if (int rc = parseOrExplain(app, argc, argv); rc >= 0)
-/// return rc;
+/// main (kExitCompleted after --help, kExitBadInput for any bad flag). In main:
+/// if (int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
 int parseOrExplain(CLI::App& app, int argc, char** argv);
 
 /// A loaded model, its built drive train and an initialized state.
@@ -115,6 +138,8 @@ struct RecordedRun {
   std::vector<double> n_m;      ///< motor speed at every row, r/min
   /// The video's cost and files (summary.json "video"), null when none was made.
   nlohmann::json video;
+  /// Whether the drive followed its speed reference (summary.json "drive").
+  DriveFollowReport drive;
   /// Statistics of column `name` over window `window` (throws if either is unknown).
   const ColumnStats& at(const std::string& window, const std::string& name) const;
 };
@@ -122,16 +147,25 @@ struct RecordedRun {
 /// t >= stats_from and over `windows`. With `keep_traces` the run also keeps the time, drum
 /// acceleration, i_rms, speed reference and motor speed of every row in memory (the scheme
 /// metrics and time-frequency maps need them: 40 bytes per row, 0.8 MB per simulated second
-/// at 20 kHz); without, memory stays flat however long the run.
+/// at 20 kHz); without, memory stays flat however long the run. summary.json is written
+/// first as {"run": {"completed": false, "ended_by": "running"}} (a killed run leaves that);
+/// the scenario replaces it at the end (writeSummary). `ramp_ends` (s): times at which the
+/// speed should have caught up with a ramped reference, checked by the drive-follow check
+/// (src/analysis/drive_follow.h) together with the end of the run; its warning is printed.
 RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_from,
-                         const std::vector<StatsWindow>& windows = {}, bool keep_traces = true);
+                         const std::vector<StatsWindow>& windows = {}, bool keep_traces = true,
+                         const std::vector<double>& ramp_ends = {});
+
+/// The exit code of a recorded run: kExitCompleted, or kExitStopped when it ended early.
+int exitCodeOf(const RecordedRun& rec);
 
 /// summary.json skeleton: software version, model, scenario flags, how the run ended.
 nlohmann::json summaryBase(const std::string& scenario, const CommonOptions& o,
                            const ScenarioRun& run, const RecordedRun& rec);
 /// Writes the resolved model next to the results (model_resolved.urdf).
 void writeResolvedModel(const ScenarioRun& run, const CommonOptions& o);
-/// Writes `j` to o.out/summary.json.
+/// Writes `j` to o.out/summary.json atomically (a temporary file, then a rename): a reader
+/// sees the old summary or the new one, never half of one.
 void writeSummary(const nlohmann::json& j, const CommonOptions& o);
 
 }  // namespace shearer

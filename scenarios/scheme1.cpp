@@ -12,9 +12,9 @@ int main(int argc, char** argv) {
   addCommonFlags(app, o, "scheme1", 6.0);
   addSchemeFlags(app, f);
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
-  try {
+  return guardedMain("scheme1", [&] {
     SchemeMetrics m;
-    runScheme(
+    const nlohmann::json j = runScheme(
         o, f,
         [&](const DriveTrain& t, double) {
           return makeScheme1(t.model(), f.rise_pct / 100, f.t_change, f.ramp_s, o.duration);
@@ -22,9 +22,6 @@ int main(int argc, char** argv) {
         &m);
     printMetrics("scheme 1", m);
     std::cout << "results in " << o.out << "/\n";
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "scheme1: " << e.what() << "\n";
-    return 2;
-  }
+    return j["run"]["completed"].get<bool>() ? kExitCompleted : kExitStopped;
+  });
 }

@@ -12,9 +12,9 @@ int main(int argc, char** argv) {
   addCommonFlags(app, o, "scheme2", 6.0);
   addSchemeFlags(app, f);
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
-  try {
+  return guardedMain("scheme2", [&] {
     SchemeMetrics m;
-    runScheme(
+    const nlohmann::json j = runScheme(
         o, f,
         [&](const DriveTrain& t, double) {
           return makeScheme2(t.model(), f.rise_pct / 100,
@@ -24,9 +24,6 @@ int main(int argc, char** argv) {
         &m);
     printMetrics("scheme 2", m);
     std::cout << "results in " << o.out << "/\n";
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "scheme2: " << e.what() << "\n";
-    return 2;
-  }
+    return j["run"]["completed"].get<bool>() ? kExitCompleted : kExitStopped;
+  });
 }

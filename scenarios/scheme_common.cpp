@@ -21,6 +21,8 @@ constexpr double kRiseBand = 0.005;
 /// A ridge within 2 % of a natural frequency is that mode (the bands between single- and
 /// double-tooth contact are 4-7 % wide; the 8 kHz map's bins are 50 Hz, 1 % at 5 kHz).
 constexpr double kModeMatchRel = 0.02;
+/// Window of the 0-600 Hz map, s (5 Hz bins: the mesh frequency is 33.5 Hz).
+constexpr double kStft600WindowS = 0.2;
 
 }  // namespace
 
@@ -59,41 +61,106 @@ int runFigureScript(const std::string& script, const std::string& args) {
   return std::system(cmd.c_str());
 }
 
+namespace {
+
+std::string fixed(double v, int digits) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+/// Why a window ending at t_needed (s) is not inside a run that ended at t_end (s).
+std::string missingWhy(const RunResult& r, double t_end_requested, double t_needed) {
+  const std::string ends = r.completed ? "the run ends at " + fixed(t_end_requested, 2) + " s"
+                                       : "the run stopped at " + fixed(r.t_end, 3) + " s";
+  return ends + "; this window needs " + fixed(t_needed, 2) + " s";
+}
+
+/// A window's figure: the value when the window is inside the run, else the reason.
+WindowedValue windowed(bool inside, double v, const std::string& why) {
+  WindowedValue w;
+  if (inside)
+    w.value = v;
+  else
+    w.why = why;
+  return w;
+}
+
+nlohmann::json jsonOf(const WindowedValue& w) {
+  return w.has() ? nlohmann::json(*w) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+std::string formatMetric(const WindowedValue& w, int digits, double scale, bool with_reason) {
+  if (w.has()) return fixed(*w * scale, digits);
+  return with_reason ? "n/a (" + w.why + ")" : "n/a";
+}
+
+double minimumSchemeDuration(const Scenario& sc) {
+  return sc.t_change_end + kAfterSettleS + kMinAfterWindowS;
+}
+
 nlohmann::json toJson(const SchemeMetrics& m) {
-  return {{"adjusting_time_s", m.t_adjust},
-          {"i_rms_before_A", m.i_before},
-          {"i_rms_after_A", m.i_after},
-          {"i_rms_peak_A", m.i_peak},
-          {"i_rms_peak_time_s", m.t_i_peak},
-          {"i_rms_peak_over_allowable", m.I_allow > 0 ? m.i_peak / m.I_allow : 0.0},
-          {"allowable_current_A", m.I_allow},
-          {"time_above_allowable_s", m.time_above_allow},
-          {"M_d_before_Nm", m.M_before},
-          {"M_d_after_Nm", m.M_after},
-          {"T_cd_before_Nm", m.Tcd_before},
-          {"T_cd_after_Nm", m.Tcd_after},
-          {"T_cd_rms_fluct_before_Nm", m.Tcd_rms_before},
-          {"T_cd_rms_fluct_after_Nm", m.Tcd_rms_after},
-          {"F_sp1_before_N", m.F_before},
-          {"F_sp1_after_N", m.F_after},
-          {"F_sp1_rms_fluct_before_N", m.F_rms_before},
-          {"F_sp1_rms_fluct_after_N", m.F_rms_after},
-          {"load_ratio", m.M_before > 0 ? m.M_after / m.M_before : 0.0},
-          {"load_ratio_goktan", m.load_ratio_predicted},
-          {"stable_under_current_feedback", m.stable},
-          {"verdict", m.verdict}};
+  const std::pair<const char*, const WindowedValue*> fields[] = {
+      {"adjusting_time_s", &m.t_adjust},
+      {"i_rms_before_A", &m.i_before},
+      {"i_rms_after_A", &m.i_after},
+      {"i_rms_peak_A", &m.i_peak},
+      {"i_rms_peak_time_s", &m.t_i_peak},
+      {"time_above_allowable_s", &m.time_above_allow},
+      {"M_d_before_Nm", &m.M_before},
+      {"M_d_after_Nm", &m.M_after},
+      {"T_cd_before_Nm", &m.Tcd_before},
+      {"T_cd_after_Nm", &m.Tcd_after},
+      {"T_cd_rms_fluct_before_Nm", &m.Tcd_rms_before},
+      {"T_cd_rms_fluct_after_Nm", &m.Tcd_rms_after},
+      {"F_sp1_before_N", &m.F_before},
+      {"F_sp1_after_N", &m.F_after},
+      {"F_sp1_rms_fluct_before_N", &m.F_rms_before},
+      {"F_sp1_rms_fluct_after_N", &m.F_rms_after},
+      {"load_ratio", &m.load_ratio},
+      {"load_ratio_goktan", &m.load_ratio_predicted}};
+  nlohmann::json j, missing = nlohmann::json::object();
+  for (const auto& [key, w] : fields) {
+    j[key] = jsonOf(*w);
+    if (!w->has()) missing[key] = w->why;
+  }
+  j["allowable_current_A"] = m.I_allow;
+  j["i_rms_peak_over_allowable"] =
+      m.i_peak.has() && m.I_allow > 0 ? nlohmann::json(*m.i_peak / m.I_allow) : nullptr;
+  j["stable_under_current_feedback"] = m.stable ? nlohmann::json(*m.stable) : nullptr;
+  j["verdict"] = m.verdict;
+  j["missing"] = missing;
+  return j;
 }
 
 void printMetrics(const std::string& title, const SchemeMetrics& m) {
+  // One figure a line: "n/a (why)" stands where a window was not inside the run.
+  auto line = [](const char* name, const WindowedValue& w, int digits, const char* unit,
+                 double scale = 1.0) {
+    const std::string v = formatMetric(w, digits, scale);
+    std::printf("  %-28s %s%s%s\n", name, v.c_str(), w.has() ? " " : "", w.has() ? unit : "");
+  };
   std::printf("%s\n", title.c_str());
-  std::printf("  adjusting time            %8.3f s\n", m.t_adjust);
-  std::printf("  i_rms before / after      %8.1f / %.1f A\n", m.i_before, m.i_after);
-  std::printf("  i_rms peak (from change)  %8.1f A at %.3f s (%.1f %% of allowable %.0f A)\n",
-              m.i_peak, m.t_i_peak, m.I_allow > 0 ? 100 * m.i_peak / m.I_allow : 0.0, m.I_allow);
-  std::printf("  drum load M_d before/after %7.1f / %.1f kN m (ratio %.3f, Goktan %.3f)\n",
-              m.M_before / 1e3, m.M_after / 1e3, m.M_after / m.M_before, m.load_ratio_predicted);
-  std::printf("  mesh force F_sp1 mean     %8.1f / %.1f kN, RMS fluct %.2f / %.2f kN\n",
-              m.F_before / 1e3, m.F_after / 1e3, m.F_rms_before / 1e3, m.F_rms_after / 1e3);
+  line("adjusting time", m.t_adjust, 3, "s");
+  line("i_rms before", m.i_before, 1, "A");
+  line("i_rms after", m.i_after, 1, "A");
+  if (m.i_peak.has())
+    std::printf("  %-28s %.1f A at %.3f s (%.1f %% of allowable %.0f A)\n",
+                "i_rms peak (from change)", *m.i_peak, *m.t_i_peak,
+                m.I_allow > 0 ? 100 * *m.i_peak / m.I_allow : 0.0, m.I_allow);
+  else
+    line("i_rms peak (from change)", m.i_peak, 1, "A");
+  line("time above allowable", m.time_above_allow, 3, "s");
+  line("drum load M_d before", m.M_before, 1, "kN m", 1e-3);
+  line("drum load M_d after", m.M_after, 1, "kN m", 1e-3);
+  line("drum load ratio", m.load_ratio, 3, "");
+  line("  Goktan prediction", m.load_ratio_predicted, 3, "");
+  line("mesh force F_sp1 before", m.F_before, 1, "kN", 1e-3);
+  line("mesh force F_sp1 after", m.F_after, 1, "kN", 1e-3);
+  line("  RMS fluctuation before", m.F_rms_before, 2, "kN", 1e-3);
+  line("  RMS fluctuation after", m.F_rms_after, 2, "kN", 1e-3);
   std::printf("  verdict: %s\n", m.verdict.c_str());
 }
 
@@ -108,6 +175,21 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
     sc.duration = o.duration;
     log = &attachScenario(t, sc);
   });
+  // A run that ends before the scheme starts shows nothing of it, and a change inside the
+  // start-up transient has no steady "before": refuse both now.
+  const double t_min = minimumSchemeDuration(sc);
+  if (!(sc.t_change > sc.t_settle))
+    throw InputError("--t-change " + fixed(sc.t_change, 3) +
+                     " s lies inside the start-up transient, which ends at " +
+                     fixed(sc.t_settle, 2) + " s; give a later --t-change");
+  if (!(o.duration > sc.t_change))
+    throw InputError("--duration " + fixed(o.duration, 3) + " s ends before the scheme starts at " +
+                     fixed(sc.t_change, 2) + " s (--t-change); give more than " +
+                     fixed(sc.t_change, 2) + " s, and at least " + fixed(t_min, 2) +
+                     " s for every metric");
+  if (o.duration < t_min)
+    std::cerr << "note: --duration " << o.duration << " s is shorter than the " << fixed(t_min, 2)
+              << " s the after-change figures need; they are reported as n/a\n";
   writeResolvedModel(run, o);
   run.allowable_A = I_allow;
   run.phase_at = [&sc](double t) {
@@ -115,66 +197,119 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
       if (t >= p.t0 && t < p.t1) return p.name;
     return std::string();
   };
-  const double t_after0 = std::max(sc.t_change_end + 0.5, o.duration - 1.0);
+  const double t_after0 = std::max(sc.t_change_end + kAfterSettleS, o.duration - 1.0);
   std::vector<StatsWindow> windows = {{"before", sc.t_settle, sc.t_change},
                                       {"after", t_after0, o.duration}};
+  std::vector<double> ramp_ends;
+  for (const RampEvent& r : sc.speed) ramp_ends.push_back(r.t1 + kAfterSettleS);
   std::cout << sc.name << ": " << sc.description << " (model " << run.model.name << ", "
             << o.duration << " s)\n";
-  RecordedRun rec = runAndRecord(run, o, sc.t_settle, windows);
+  RecordedRun rec = runAndRecord(run, o, sc.t_settle, windows, true, ramp_ends);
+  const RunResult& res = rec.result;
+
+  // Which windows lie inside the run.
+  const bool before_in = res.completed || res.t_end >= sc.t_change;
+  const bool change_in = res.completed && o.duration >= sc.t_change_end + kAfterSettleS;
+  const bool after_in = res.completed && o.duration >= t_min;
+  const std::string why_before = missingWhy(res, o.duration, sc.t_change);
+  const std::string why_change = missingWhy(res, o.duration, sc.t_change_end + kAfterSettleS);
+  const std::string why_after = missingWhy(res, o.duration, t_min);
 
   SchemeMetrics m;
   m.I_allow = I_allow;
   const bool have_i = run.train->inductionMotor() != nullptr;
-  m.i_before = have_i ? rec.at("before", "i_rms_A").mean : 0;
-  m.i_after = have_i ? rec.at("after", "i_rms_A").mean : 0;
-  m.M_before = rec.at("before", "M_d_Nm").mean;
-  m.M_after = rec.at("after", "M_d_Nm").mean;
-  m.Tcd_before = rec.at("before", "T_cd_Nm").mean;
-  m.Tcd_after = rec.at("after", "T_cd_Nm").mean;
-  m.Tcd_rms_before = rec.at("before", "T_cd_Nm").rms_fluct;
-  m.Tcd_rms_after = rec.at("after", "T_cd_Nm").rms_fluct;
-  m.F_before = rec.at("before", "F_sp1_N").mean;
-  m.F_after = rec.at("after", "F_sp1_N").mean;
-  m.F_rms_before = rec.at("before", "F_sp1_N").rms_fluct;
-  m.F_rms_after = rec.at("after", "F_sp1_N").rms_fluct;
-  const double n0 = rec.at("before", "n_m_rpm").mean, n1 = rec.at("after", "n_m_rpm").mean;
-  const double v0 = rec.at("before", "v_q_m_min").mean, v1 = rec.at("after", "v_q_m_min").mean;
-  m.load_ratio_predicted = std::pow(n0 * v1 / (n1 * v0), 2);
-  // Peak, time above allowable and settling from the recorded current (or motor speed).
-  const std::vector<double>& sig = have_i ? rec.i_rms : rec.n_m;
-  const double final_v = have_i ? m.i_after : n1;
-  double t_last_out = sc.t_change;
-  for (std::size_t k = 0; k < rec.t.size(); ++k) {
-    const double t = rec.t[k];
-    if (t < sc.t_change) continue;
-    if (have_i && sig[k] > m.i_peak) {
-      m.i_peak = sig[k];
-      m.t_i_peak = t;
+  const std::string why_no_i = "no stator current with the ideal drive";
+  auto before = [&](const char* col, bool fluct = false) {
+    const ColumnStats& c = rec.at("before", col);
+    return windowed(before_in && c.count > 0, fluct ? c.rms_fluct : c.mean, why_before);
+  };
+  auto after = [&](const char* col, bool fluct = false) {
+    const ColumnStats& c = rec.at("after", col);
+    return windowed(after_in && c.count > 0, fluct ? c.rms_fluct : c.mean, why_after);
+  };
+  m.i_before = have_i ? before("i_rms_A") : windowed(false, 0, why_no_i);
+  m.i_after = have_i ? after("i_rms_A") : windowed(false, 0, why_no_i);
+  m.M_before = before("M_d_Nm");
+  m.M_after = after("M_d_Nm");
+  m.Tcd_before = before("T_cd_Nm");
+  m.Tcd_after = after("T_cd_Nm");
+  m.Tcd_rms_before = before("T_cd_Nm", true);
+  m.Tcd_rms_after = after("T_cd_Nm", true);
+  m.F_before = before("F_sp1_N");
+  m.F_after = after("F_sp1_N");
+  m.F_rms_before = before("F_sp1_N", true);
+  m.F_rms_after = after("F_sp1_N", true);
+  const WindowedValue n0 = before("n_m_rpm"), n1 = after("n_m_rpm");
+  const WindowedValue v0 = before("v_q_m_min"), v1 = after("v_q_m_min");
+  const bool both = n0.has() && n1.has();
+  m.load_ratio = windowed(both && m.M_before.has() && *m.M_before > 0,
+                          both ? *m.M_after / *m.M_before : 0, n1.has() ? n0.why : n1.why);
+  m.load_ratio_predicted =
+      windowed(both, both ? std::pow(*n0 * *v1 / (*n1 * *v0), 2) : 0, n1.has() ? n0.why : n1.why);
+
+  // Peak, time above allowable and settling from the recorded current (or motor speed),
+  // over the change window [t_change, end of the run].
+  if (change_in) {
+    const std::vector<double>& sig = have_i ? rec.i_rms : rec.n_m;
+    const double final_v = have_i ? (m.i_after.has() ? *m.i_after : NAN) : (n1.has() ? *n1 : NAN);
+    double peak = -HUGE_VAL, t_peak = 0, above = 0, t_last_out = sc.t_change;
+    for (std::size_t k = 0; k < rec.t.size(); ++k) {
+      const double t = rec.t[k];
+      if (t < sc.t_change) continue;
+      if (sig[k] > peak) {
+        peak = sig[k];
+        t_peak = t;
+      }
+      if (have_i && sig[k] > I_allow && k > 0) above += t - rec.t[k - 1];
+      if (std::isfinite(final_v) && std::abs(sig[k] - final_v) > kSettleBand * std::abs(final_v))
+        t_last_out = t;
     }
-    if (have_i && sig[k] > I_allow && k > 0) m.time_above_allow += t - rec.t[k - 1];
-    if (std::abs(sig[k] - final_v) > kSettleBand * std::abs(final_v)) t_last_out = t;
+    if (have_i) {
+      m.i_peak = windowed(true, peak, "");
+      m.t_i_peak = windowed(true, t_peak, "");
+      m.time_above_allow = windowed(true, above, "");
+    } else {
+      m.i_peak = m.t_i_peak = m.time_above_allow = windowed(false, 0, why_no_i);
+    }
+    const double t_from = log && log->t_trigger >= 0 ? log->t_trigger : sc.t_change;
+    m.t_adjust = windowed(after_in && std::isfinite(final_v),
+                          std::max(t_last_out, sc.t_change_end) - t_from, why_after);
+  } else {
+    m.i_peak = m.t_i_peak = m.time_above_allow = windowed(false, 0, why_change);
+    m.t_adjust = windowed(false, 0, why_after);
   }
-  m.t_adjust = std::max(t_last_out, sc.t_change_end) - sc.t_change;
-  if (log && log->t_trigger >= 0)
-    m.t_adjust = std::max(t_last_out, sc.t_change_end) - log->t_trigger;
-  const double rise = m.i_peak - m.i_before;
-  m.stable = have_i && rise <= kRiseBand * m.i_before;
-  char buf[400];
-  if (!have_i)
-    std::snprintf(buf, sizeof buf, "no stator current with the ideal drive: no verdict");
-  else if (m.stable)
-    std::snprintf(buf, sizeof buf,
-                  "stable under current feedback: i_rms never rose above its %.1f A start "
-                  "(peak %.1f A); it ends at %.1f A (%s the allowable %.0f A)",
-                  m.i_before, m.i_peak, m.i_after, m.i_after <= I_allow ? "below" : "above",
-                  I_allow);
-  else
-    std::snprintf(buf, sizeof buf,
-                  "unstable under current feedback: i_rms rose %.1f A above its %.1f A start "
-                  "at %.2f s; a loop that reads the current as load would raise the speed "
-                  "again",
-                  rise, m.i_before, m.t_i_peak);
-  m.verdict = buf;
+
+  // The verdict, only for a run that did what the scheme asked.
+  if (!res.completed)
+    m.verdict =
+        "no verdict: the run stopped at t = " + fixed(res.t_end, 3) + " s (" + res.ended_by + ")";
+  else if (!rec.drive.followed)
+    m.verdict =
+        "no verdict: the drive did not follow its speed reference, so the change "
+        "did not happen as scheduled (" +
+        rec.drive.warning.substr(0, rec.drive.warning.find('\n')) + ")";
+  else if (!have_i)
+    m.verdict = "no verdict: no stator current with the ideal drive";
+  else if (!(m.i_before.has() && m.i_after.has() && m.i_peak.has()))
+    m.verdict = "no verdict: " + why_after;
+  else {
+    const double rise = *m.i_peak - *m.i_before;
+    m.stable = rise <= kRiseBand * *m.i_before;
+    char buf[400];
+    if (*m.stable)
+      std::snprintf(buf, sizeof buf,
+                    "stable under current feedback: i_rms never rose above its %.1f A start "
+                    "(peak %.1f A); it ends at %.1f A (%s the allowable %.0f A)",
+                    *m.i_before, *m.i_peak, *m.i_after, *m.i_after <= I_allow ? "below" : "above",
+                    I_allow);
+    else
+      std::snprintf(buf, sizeof buf,
+                    "unstable under current feedback: i_rms rose %.1f A above its %.1f A start "
+                    "at %.2f s; a loop that reads the current as load would raise the speed "
+                    "again",
+                    rise, *m.i_before, *m.t_i_peak);
+    m.verdict = buf;
+  }
 
   nlohmann::json j = summaryBase(sc.name, o, run, rec);
   j["scenario"]["definition"] = toJson(sc);
@@ -191,22 +326,30 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
         {"scheme2_cycles", log->cycles}};
   }
 
-  // Time-frequency maps of the drum angular acceleration (the paper's Figs. 21-22).
-  if (rec.t.size() > 16) {
-    const double fs = 1.0 / (rec.t[2] - rec.t[1]);
-    StftOptions s8;
-    s8.window_s = f.stft_window;
-    s8.f_max = std::min(8000.0, 0.5 * fs);
-    s8.remove_mean = true;
+  // Time-frequency maps of the drum angular acceleration (the paper's Figs. 21-22), when
+  // the run holds at least one window of each.
+  const double fs = rec.t.size() > 2 ? 1.0 / (rec.t[2] - rec.t[1]) : 0.0;
+  StftOptions s8;
+  s8.window_s = f.stft_window;
+  s8.f_max = std::min(8000.0, 0.5 * fs);
+  s8.remove_mean = true;
+  StftOptions s6 = s8;
+  s6.window_s = kStft600WindowS;
+  s6.f_max = std::min(600.0, 0.5 * fs);
+  const double span = rec.t.size() > 1 ? rec.t.back() - rec.t.front() : 0.0;
+  nlohmann::json skipped = nlohmann::json::object();
+  for (const auto& [name, opt] : {std::pair<std::string, const StftOptions*>{"8k", &s8},
+                                  std::pair<std::string, const StftOptions*>{"600", &s6}}) {
+    if (span >= opt->window_s && fs > 0) continue;
+    skipped[name] = "the run holds " + fixed(span, 3) + " s of rows; the map needs one " +
+                    fixed(opt->window_s, 3) + " s window";
+    std::cerr << "note: time-frequency map " << name
+              << " skipped: " << skipped[name].get<std::string>() << "\n";
+  }
+  if (!skipped.contains("8k")) {
     Stft map8 = computeStft(rec.alpha_d, fs, rec.t.front(), s8);
     map8.signal = "alpha_d_rad_s2";
     writeStftBinary(map8, o.out + "/stft_alpha_d_8k.stft");
-    StftOptions s6 = s8;
-    s6.window_s = 0.2;
-    s6.f_max = std::min(600.0, 0.5 * fs);
-    Stft map6 = computeStft(rec.alpha_d, fs, rec.t.front(), s6);
-    map6.signal = "alpha_d_rad_s2";
-    writeStftBinary(map6, o.out + "/stft_alpha_d_600.stft");
     // Each ridge against the natural frequencies of every meshing condition (modal
     // analysis of the same model) and the mesh order that excites it at its time.
     const ModalResult modes = analyzeModes(run.model);
@@ -228,6 +371,12 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
                                   {"mode_relative_error", mt.relative_error}});
     }
   }
+  if (!skipped.contains("600")) {
+    Stft map6 = computeStft(rec.alpha_d, fs, rec.t.front(), s6);
+    map6.signal = "alpha_d_rad_s2";
+    writeStftBinary(map6, o.out + "/stft_alpha_d_600.stft");
+  }
+  if (!skipped.empty()) j["stft_skipped"] = skipped;
   writeSummary(j, o);
   if (o.figures) runFigureScript("figures.py", o.out + " --stft-scale db");
   if (metrics_out) *metrics_out = m;

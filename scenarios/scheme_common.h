@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "scenario/scenario.h"
@@ -24,38 +25,73 @@ struct SchemeFlags {
 /// Registers the scheme flags.
 void addSchemeFlags(CLI::App& app, SchemeFlags& f);
 
-/// The figures of the paper's comparison, from one scheme run.
-struct SchemeMetrics {
-  double t_adjust = 0;               ///< adjusting time from the scheme's start, s
-  double i_before = 0;               ///< steady filtered RMS current before the change, A
-  double i_after = 0;                ///< steady filtered RMS current after the change, A
-  double i_peak = 0;                 ///< highest filtered RMS current from the change on, A
-  double t_i_peak = 0;               ///< its time, s
-  double I_allow = 0;                ///< allowable current, A
-  double time_above_allow = 0;       ///< time with i_rms above I_allow after the scheme's start, s
-  double M_before = 0, M_after = 0;  ///< cutting torque M_d, N m
-  double Tcd_before = 0, Tcd_after = 0;          ///< drum shaft torque mean, N m
-  double Tcd_rms_before = 0, Tcd_rms_after = 0;  ///< its fluctuation (RMS about the mean), N m
-  double F_before = 0, F_after = 0;              ///< sun-planet 1 mesh force mean, N
-  double F_rms_before = 0, F_rms_after = 0;      ///< its fluctuation, N
-  double load_ratio_predicted = 0;               ///< Goktan: (w0 v1 / (w1 v0))^2
-  bool stable = false;                           ///< the current never rose above its start value
-  std::string verdict;                           ///< one sentence
+/// A figure of a scheme run that is only defined when its time window lies inside the run:
+/// `value` when it does, otherwise `why` says what is missing ("the run ends at 2.0 s; this
+/// window needs 2.7 s").
+struct WindowedValue {
+  std::optional<double> value;
+  std::string why;
+  bool has() const { return value.has_value(); }
+  double operator*() const { return *value; }
+  /// The value; throws std::bad_optional_access when the window was not inside the run, so
+  /// no computation can take a missing figure for a number.
+  operator double() const { return value.value(); }
 };
+
+/// The figures of the paper's comparison, from one scheme run. Windows: "before" is
+/// [t_settle, t_change], "change" is [t_change, end of the run] and needs the run to reach
+/// the end of the change plus its settling time, "after" is the last second (or what is
+/// left after the settling time) and needs at least kMinAfterWindowS of it.
+struct SchemeMetrics {
+  WindowedValue t_adjust;               ///< adjusting time from the scheme's start, s
+  WindowedValue i_before;               ///< steady filtered RMS current before the change, A
+  WindowedValue i_after;                ///< steady filtered RMS current after the change, A
+  WindowedValue i_peak;                 ///< highest filtered RMS current from the change on, A
+  WindowedValue t_i_peak;               ///< its time, s
+  double I_allow = 0;                   ///< allowable current, A
+  WindowedValue time_above_allow;       ///< time with i_rms above I_allow from the change on, s
+  WindowedValue M_before, M_after;      ///< cutting torque M_d, N m
+  WindowedValue Tcd_before, Tcd_after;  ///< drum shaft torque mean, N m
+  WindowedValue Tcd_rms_before, Tcd_rms_after;  ///< its fluctuation (RMS about the mean), N m
+  WindowedValue F_before, F_after;              ///< sun-planet 1 mesh force mean, N
+  WindowedValue F_rms_before, F_rms_after;      ///< its fluctuation, N
+  WindowedValue load_ratio;                     ///< M_after / M_before, -
+  WindowedValue load_ratio_predicted;           ///< Goktan: (w0 v1 / (w1 v0))^2, -
+  /// The current never rose above its start value; absent when there is no verdict.
+  std::optional<bool> stable;
+  std::string verdict;  ///< one sentence (also when there is no verdict: it says why)
+};
+
+/// The settling time after the end of a scheme's change before its "after" window, s.
+constexpr double kAfterSettleS = 0.5;
+/// The shortest "after" window a steady figure is taken over, s (ten 50 Hz periods, four
+/// time constants of the 20 Hz current filter).
+constexpr double kMinAfterWindowS = 0.2;
+
+/// The shortest --duration (s) at which every metric of scenario `sc` is defined.
+double minimumSchemeDuration(const Scenario& sc);
 
 /// Builds the scenario from the loaded model.
 using ScenarioFactory = std::function<Scenario(const DriveTrain&, double I_allow)>;
 
 /// Runs one scheme: prepares the model, attaches the scenario, runs with progress, writes
 /// timeseries.csv, the STFT maps, summary.json and (unless --no-figures) the figures.
-/// Returns the summary (also written) and fills *metrics.
+/// Returns the summary (also written) and fills *metrics. Throws InputError before
+/// simulating when --duration does not reach the scheme's start. A run that stopped early
+/// gets no verdict (summary.json "metrics" holds only what its windows allow).
 nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
                          const ScenarioFactory& factory, SchemeMetrics* metrics = nullptr);
+
+/// A metric as text with `digits` decimals after multiplying by `scale`; "n/a (why)", or
+/// just "n/a" without `with_reason`, when its window is not inside the run.
+std::string formatMetric(const WindowedValue& w, int digits, double scale = 1.0,
+                         bool with_reason = true);
 
 /// Prints a metrics block for one scheme.
 void printMetrics(const std::string& title, const SchemeMetrics& m);
 
-/// The metrics as JSON with units in the keys.
+/// The metrics as JSON with units in the keys; a value whose window is not inside the run
+/// is null, and "missing" maps its key to the reason.
 nlohmann::json toJson(const SchemeMetrics& m);
 
 /// Runs /usr/bin/python3 viz/<script> with `args`; returns its exit code (prints a note

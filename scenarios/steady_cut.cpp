@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 600.0))
       ->capture_default_str();
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
-  try {
+  return guardedMain("steady_cut", [&] {
     ScenarioRun run = prepareRun(o);
     writeResolvedModel(run, o);
     RecordedRun rec =
@@ -35,9 +35,6 @@ int main(int argc, char** argv) {
         std::cout << "  " << k << ": mean " << st[k]["mean"].get<double>() << ", rms fluct "
                   << st[k]["rms_fluct"].get<double>() << "\n";
     std::cout << "results in " << o.out << "/ (timeseries.csv, summary.json)\n";
-    return rec.result.completed ? 0 : 3;
-  } catch (const std::exception& e) {
-    std::cerr << "steady_cut: " << e.what() << "\n";
-    return 2;
-  }
+    return exitCodeOf(rec);
+  });
 }

@@ -43,10 +43,11 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-/// Exit code of a sweep in which some run did not complete.
-constexpr int kSomeRunFailed = 3;
+/// Exit code of a sweep in which some run did not complete, or of a merge with runs missing:
+/// the result is incomplete (the contract's "stopped early").
+constexpr int kSomeRunFailed = shearer::kExitStopped;
 /// Exit code of a sweep stopped by SIGINT/SIGTERM (its finished runs are recorded).
-constexpr int kInterrupted = 130;
+constexpr int kInterrupted = shearer::kExitStopped;
 
 std::atomic<bool> g_stop{false};
 void onSignal(int) {
@@ -184,18 +185,21 @@ std::string lastLine(const fs::path& p) {
   return last;
 }
 
-/// Reads the records of a folder's runs.jsonl, by run index. A line cut short by a crash of
-/// the sweep is ignored (that run runs again).
+/// Reads the records of a folder's runs.jsonl, by run index. A line that is not a record (cut
+/// short by a crash of the sweep, or edited by hand) is reported on stderr with its file and
+/// line, and that run runs again; nothing is dropped without a word.
 std::map<std::size_t, json> readRecords(const fs::path& file) {
   std::map<std::size_t, json> r;
   std::ifstream in(file);
   std::string line;
-  while (std::getline(in, line)) {
+  for (int number = 1; std::getline(in, line); ++number) {
     if (line.empty()) continue;
     try {
       json j = json::parse(line);
       r[j.at("run").get<std::size_t>()] = j;
-    } catch (const json::exception&) {
+    } catch (const json::exception& e) {
+      std::cerr << "sweep: " << file.string() << ":" << number
+                << ": unreadable record, its run will run again (" << e.what() << ")\n";
     }
   }
   return r;
@@ -303,11 +307,15 @@ json recordOf(const Definition& d, const Child& c, int status) {
   if (fs::exists(summary)) {
     try {
       const json s = readJsonFile(summary);
-      r["ended_by"] = s["run"]["ended_by"];
-      r["t_end_s"] = s["run"]["t_end_s"];
+      r["ended_by"] = s.at("run").at("ended_by");
+      r["t_end_s"] = s.at("run").at("t_end_s");
       r["metrics"] = metricsOf(s);
       return r;
-    } catch (const std::exception&) {
+    } catch (const std::exception& e) {
+      // The record says so, and so does the terminal: the run counts as not completed.
+      std::cerr << "sweep: " << summary.string() << ": unreadable summary (" << e.what() << ")\n";
+      r["ended_by"] = "unreadable summary: " + std::string(e.what());
+      return r;
     }
   }
   r["ended_by"] = "no summary: " + lastLine(c.dir / "log.txt");
@@ -462,7 +470,7 @@ int main(int argc, char** argv) {
   mrg->add_option("--out", merge_out, "folder of the joined table")->required();
   mrg->add_option("shards", merge_in, "shard folders")->required();
   if (const int rc = shearer::parseOrExplain(app, argc, argv); rc >= 0) return rc;
-  try {
+  return shearer::guardedMain("sweep", [&] {
     if (mrg->parsed()) return merge(merge_out, merge_in);
     if (d.scenario.empty()) throw std::invalid_argument("--scenario is required");
     if (out.empty()) throw std::invalid_argument("--out is required");
@@ -485,8 +493,5 @@ int main(int argc, char** argv) {
     if (d.shards < 1 || d.shard < 1 || d.shard > d.shards)
       throw std::invalid_argument("--shard '" + shard + "': expected 1 <= K <= N");
     return runSweep(d, out, jobs);
-  } catch (const std::exception& e) {
-    std::cerr << "sweep: " << e.what() << "\n";
-    return 2;
-  }
+  });
 }

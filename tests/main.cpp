@@ -1,4 +1,4 @@
-// Our own Catch2 main: Debian's Catch2WithMain does not enable BENCHMARK (PITFALLS.md #8).
+// Our own Catch2 main: Debian's Catch2WithMain does not enable BENCHMARK (docs/pitfalls.md #8).
 #define CATCH_CONFIG_RUNNER
 #define CATCH_CONFIG_ENABLE_BENCHMARKING
 #include <catch2/catch.hpp>

@@ -1,4 +1,5 @@
-# Smoke tests of motor_bench (PRODUCT.md: each scenario runs as a short ctest so none rots).
+# Smoke tests of motor_bench (docs/architecture.md: each scenario runs as a short ctest so
+# none rots).
 # Included from tests/CMakeLists.txt after shearer_add_scenario_test is defined.
 
 # Direct-on-line start of the default motor, no load: 0.3 s covers the inrush and most of

@@ -29,7 +29,7 @@ add_library(shearer_viz STATIC
   video.cpp
   video_flags.cpp)
 target_include_directories(shearer_viz PUBLIC ${PROJECT_SOURCE_DIR})
-# OSMesa alone carries the GL entry points (PITFALLS.md #9): no libGL.
+# OSMesa alone carries the GL entry points (docs/pitfalls.md #9): no libGL.
 target_link_libraries(shearer_viz
   PUBLIC shearer CLI11::CLI11
   PRIVATE PkgConfig::OSMESA Freetype::Freetype PNG::PNG Threads::Threads)
@@ -54,7 +54,7 @@ if(SHEARER_BUILD_TESTS)
   target_compile_definitions(shearer_viz_tests PRIVATE
     SHEARER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     SHEARER_BIN_DIR="${PROJECT_BINARY_DIR}")
-  # -w NoTests: a discovered name that matches nothing must fail, not pass (PITFALLS.md #8).
+  # -w NoTests: a discovered name that matches nothing must fail, not pass (docs/pitfalls.md #8).
   catch_discover_tests(shearer_viz_tests EXTRA_ARGS -w NoTests
     PROPERTIES TIMEOUT 600)
 endif()

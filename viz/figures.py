@@ -25,7 +25,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
 from matplotlib.transforms import blended_transform_factory  # noqa: E402
 
-# Columns every scenario writes and the figures need (PRODUCT.md, Outputs).
+# Columns every scenario writes and the figures need (README.md, Outputs).
 REQUIRED_COLUMNS = ("time_s", "n_m_rpm", "n_d_rpm", "M_d_Nm", "T_cd_Nm", "F_sp1_N",
                     "alpha_d_rad_s2")
 # A dense signal is drawn as a min/max envelope of this many buckets (about one per pixel

@@ -17,7 +17,7 @@
 namespace shearer::viz {
 namespace {
 
-/// Output times drift by round-off (PITFALLS.md #13): a state this close before a frame time
+/// Output times drift by round-off (docs/pitfalls.md #13): a state this close before a frame time
 /// counts as at it, s.
 constexpr double kTimeTol = 1e-9;
 /// Frames captured but not yet drawn; beyond this the run waits for the worker.

@@ -1,5 +1,5 @@
-// Modal analysis of the drive train (MODEL.md 7): natural frequencies and mode shapes per
-// meshing condition, K phi = w^2 M phi, with M from Simbody's mass matrix of the same system
+// Modal analysis of the drive train (docs/theory.md section 7): natural frequencies and mode shapes
+// per meshing condition, K phi = w^2 M phi, with M from Simbody's mass matrix of the same system
 // the simulations use and K from its force elements; the Campbell diagram's crossings; and
 // the match of spectrogram ridges against the modes.
 //

@@ -1,4 +1,4 @@
-// Short-time Fourier transform of a recorded signal and its ridges (MODEL.md section 7,
+// Short-time Fourier transform of a recorded signal and its ridges (docs/theory.md section 7,
 // the paper's Figs. 21-22): amplitude maps of the drum angular acceleration over 0-8000 Hz
 // and 0-600 Hz, and the strongest time-frequency ridges in them.
 #pragma once

@@ -26,12 +26,20 @@ double contactRatioInternal(double module, int z_p, int z_r, double alpha, doubl
   const double rp = pitchRadius(module, z_p), rr = pitchRadius(module, z_r);
   const double rbp = rp * std::cos(alpha), rbr = rr * std::cos(alpha);
   const double rap = rp + addendum * module;
-  const double rar = rr - addendum * module;  // internal teeth point inwards
+  const double rar = ringTipRadius(module, z_r, addendum);
+  if (ringTipInsideBase(module, z_r, alpha, addendum)) return std::nan("");
   const double a = rr - rp;
-  const double under = rar * rar - rbr * rbr;
   const double path =
-      std::sqrt(rap * rap - rbp * rbp) - std::sqrt(under > 0 ? under : 0.0) + a * std::sin(alpha);
+      std::sqrt(rap * rap - rbp * rbp) - std::sqrt(rar * rar - rbr * rbr) + a * std::sin(alpha);
   return path / (M_PI * module * std::cos(alpha));
+}
+
+double ringTipRadius(double module, int z_r, double addendum) {
+  return pitchRadius(module, z_r) - addendum * module;
+}
+
+bool ringTipInsideBase(double module, int z_r, double alpha, double addendum) {
+  return ringTipRadius(module, z_r, addendum) < baseRadius(module, z_r, alpha);
 }
 
 double frac(double x) {

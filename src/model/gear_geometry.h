@@ -1,5 +1,5 @@
-// Gear geometry derived from tooth numbers, module and pressure angle (MODEL.md 3.3), and
-// the quantities every user of a model needs: base radii, contact ratios, planet phasing,
+// Gear geometry derived from tooth numbers, module and pressure angle (docs/theory.md section 3.3),
+// and the quantities every user of a model needs: base radii, contact ratios, planet phasing,
 // mesh damping. Plain functions over the model structs; no Simbody.
 #pragma once
 
@@ -14,8 +14,14 @@ double baseRadius(double module, int z, double alpha);
 
 /// Contact ratio of an external pair from the addendum circles, -.
 double contactRatioExternal(double module, int z1, int z2, double alpha, double addendum);
-/// Contact ratio of an internal pair (pinion z_p inside ring z_r), -.
+/// Contact ratio of an internal pair (pinion z_p inside ring z_r), -. NaN when the ring's
+/// tip circle lies inside its base circle (ringTipInsideBase): such a ring has no involute
+/// flank to mesh with, and no contact ratio.
 double contactRatioInternal(double module, int z_p, int z_r, double alpha, double addendum);
+/// Tip radius of a ring (internal teeth point inwards): r_r - addendum * module, m.
+double ringTipRadius(double module, int z_r, double addendum);
+/// True when the ring's tip circle lies inside its base circle (r_tip < r_r cos(alpha)).
+bool ringTipInsideBase(double module, int z_r, double alpha, double addendum);
 
 /// Derived quantities of a planetary stage.
 struct PlanetaryGeometry {

@@ -25,10 +25,10 @@ struct BodyParams {
   SourceRef where;
 };
 
-/// Shape of the mesh-stiffness wave over one mesh cycle (MODEL.md 3.2).
+/// Shape of the mesh-stiffness wave over one mesh cycle (docs/theory.md section 3.2).
 enum class StiffnessShape { Rectangular };
 
-/// Stiffness, damping, error and backlash of one gear mesh (MODEL.md 3.1-3.2).
+/// Stiffness, damping, error and backlash of one gear mesh (docs/theory.md sections 3.1-3.2).
 struct MeshParams {
   double k_single = 0;  ///< single-tooth-pair stiffness, N/m, > 0
   double k_double = 0;  ///< double-tooth-pair stiffness, N/m, >= k_single
@@ -40,7 +40,7 @@ struct MeshParams {
   SourceRef where;
 };
 
-/// Torsional shaft coupling between two bodies with a ratio (MODEL.md 2):
+/// Torsional shaft coupling between two bodies with a ratio (docs/theory.md section 2):
 /// e = theta_from - ratio * theta_to, T = k e + c de/dt; torque on "from" -T, on "to" +ratio T.
 struct ShaftParams {
   std::string from;  ///< driving body (link name)
@@ -71,7 +71,7 @@ struct PlanetaryParams {
   SourceRef where;
 };
 
-/// One explicit parallel-axis external spur pair (MODEL.md 3.4).
+/// One explicit parallel-axis external spur pair (docs/theory.md section 3.4).
 struct SpurStageParams {
   std::string name;
   std::string driver;     ///< link name of the driving gear's body
@@ -92,7 +92,7 @@ enum class DrumPosition { Front, Rear };
 /// Chip depth from the rotation over the last pick interval (default) or the instant speed.
 enum class ChipDepthMode { Delayed, QuasiStatic };
 
-/// Cutting drum and its Goktan load law (MODEL.md 4).
+/// Cutting drum and its Goktan load law (docs/theory.md section 4).
 struct DrumParams {
   BodyParams body;
   double D = 0;        ///< pick-tip diameter, m
@@ -123,7 +123,7 @@ struct OperatingPoint {
   SourceRef where;
 };
 
-/// Squirrel-cage induction machine (MODEL.md 5), rotor referred to the stator.
+/// Squirrel-cage induction machine (docs/theory.md section 5), rotor referred to the stator.
 struct MotorParams {
   BodyParams body;      ///< rotor (and lumped parallel stages when no explicit stages)
   double R_s = 0;       ///< stator resistance, ohm, > 0
@@ -150,7 +150,7 @@ struct DriveParams {
   // Ideal drive: T = Kp (w_ref - w) + Ki * integral(w_ref - w), clamped to +-T_max.
   double ideal_Kp = 0;  ///< N m s/rad
   double ideal_Ki = 0;  ///< N m/rad
-  // DTC (MODEL.md 6).
+  // DTC (docs/theory.md section 6).
   double V_dc = 0;          ///< DC link voltage, V
   double T_s = 20e-6;       ///< DTC sampling period, s
   double T_speed = 100e-6;  ///< speed loop period, s

@@ -8,6 +8,7 @@
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -27,6 +28,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kAxisTol = 1e-9;  // -: a joint axis counts as +z if within this of (0, 0, 1)
+// -: the triangle inequality I1 + I2 >= I3 of the principal moments may miss by this fraction
+// of I3 (a thin disc has I1 + I2 = I3 exactly; its file values carry decimal round-off).
+constexpr double kTriangleRel = 1e-9;
 
 std::string whatText(const SourceRef& where, const std::string& attribute,
                      const std::string& problem, const std::string& expected) {
@@ -914,6 +918,39 @@ class Loader {
     return links;
   }
 
+  // A URDF inertia tensor that no body can have is a typo, even where only izz enters the
+  // dynamics: every moment of inertia > 0, and the principal moments obey the triangle
+  // inequality I1 + I2 >= I3.
+  void checkInertiaTensor(const urdf::Inertial& in, int line, const std::string& link) const {
+    const std::pair<const char*, double> diagonal[] = {
+        {"ixx", in.ixx}, {"iyy", in.iyy}, {"izz", in.izz}};
+    for (const auto& [name, v] : diagonal)
+      if (!(std::isfinite(v) && v > 0))
+        fail(line, "inertia", name,
+             std::string(name) + " = " + formatNumber(v) + " kg m^2 of link " + quoted(link) +
+                 " is not a moment of inertia",
+             "a finite value > 0 (kg m^2)");
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+    // The diagonal element standing for the largest principal moment, for the message.
+    const char* largest = in.ixx >= in.iyy && in.ixx >= in.izz ? "ixx"
+                          : in.iyy >= in.izz                   ? "iyy"
+                                                               : "izz";
+    if (!(p[0] > 0))
+      fail(line, "inertia", largest,
+           "the inertia tensor of link " + quoted(link) + " has a principal moment " +
+               formatNumber(p[0]) + " kg m^2 (the products of inertia are too large)",
+           "a positive definite tensor (all principal moments > 0)");
+    if (p[0] + p[1] < p[2] * (1.0 - kTriangleRel))
+      fail(line, "inertia", largest,
+           "principal moments " + formatNumber(p[0]) + ", " + formatNumber(p[1]) + ", " +
+               formatNumber(p[2]) + " kg m^2 of link " + quoted(link) +
+               " break the triangle inequality (" + formatNumber(p[0]) + " + " +
+               formatNumber(p[1]) + " < " + formatNumber(p[2]) + ")",
+           "I1 + I2 >= I3 for the principal moments (a thin disc has ixx = iyy = izz / 2)");
+  }
+
   int childLine(const tinyxml2::XMLElement* e, const char* child) const {
     const auto* c = e ? e->FirstChildElement(child) : nullptr;
     return c ? c->GetLineNum() : (e ? e->GetLineNum() : robot_->GetLineNum());
@@ -949,6 +986,7 @@ class Loader {
       fail(childLine(ie, "mass"), "mass", "value",
            "mass " + formatNumber(in.mass) + " kg of link " + quoted(link),
            "a finite mass > 0 (kg)");
+    checkInertiaTensor(in, childLine(ie, "inertia"), link);
     double J = in.izz;
     const urdf::Pose& o = in.origin;
     if (!isIdentity(o.rotation) || o.position.x != 0 || o.position.y != 0) {

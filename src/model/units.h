@@ -1,5 +1,5 @@
 // Units a model file may use, per quantity, and the parser that turns "8 mm" into 0.008.
-// Conversion to SI happens once, here, at load time (MODEL.md: SI everywhere in the code).
+// Conversion to SI happens once, here, at load time (docs/theory.md: SI everywhere in the code).
 #pragma once
 
 #include <string>

@@ -7,6 +7,8 @@
 #include <map>
 #include <sstream>
 
+#include "forces/gear_mesh.h"
+#include "forces/goktan_drum_load.h"
 #include "model/gear_geometry.h"
 #include "model/model_io.h"
 
@@ -22,7 +24,6 @@ constexpr double kDeg = kPi / 180.0;
 // Warning thresholds (models/README.md, "Warnings").
 constexpr double kMeshStiffnessLow = 1e7;  // N/m: below, a mesh is softer than any steel spur mesh
 constexpr double kMeshStiffnessHigh = 1e11;  // N/m: above, stiffer than any steel spur mesh
-constexpr double kContactRatioHigh = 2.5;    // -: above, three pairs in contact most of the time
 constexpr double kDtcPeriodHigh = 200e-6;    // s: above, the DTC torque ripple grows large
 
 // Real planetary stages carry 3 to 12 planets; the cap keeps the pairwise layout checks, the
@@ -135,7 +136,7 @@ std::vector<AttributeSpec> meshAttributes() {
       required("k_double", Quantity::LinearStiffness, positive(),
                "mesh stiffness with two tooth pairs in contact; >= k_single"),
       optional("damping_ratio", Quantity::Dimensionless, "0.07", nonNegative(),
-               "mesh damping ratio zeta; c = 2 zeta sqrt(k_mean m_e) (MODEL.md 3.2)"),
+               "mesh damping ratio zeta; c = 2 zeta sqrt(k_mean m_e) (docs/theory.md section 3.2)"),
       optional("profile_error", Quantity::Length, "3 um", nonNegative(),
                "amplitude e_a of the profile error e = e_a sin(2 pi xi + phase)"),
       optional("profile_error_phase", Quantity::Angle, "0 rad", anyValue(),
@@ -169,9 +170,9 @@ std::vector<ElementSpec> buildSchema() {
       {"shearer:motor",
        "robot",
        "exactly one",
-       "Squirrel-cage induction motor (MODEL.md 5), rotor quantities referred to the stator. "
-       "The rotor's inertia is the URDF link named by `link` (with no explicit stages it "
-       "includes the lumped parallel stages).",
+       "Squirrel-cage induction motor (docs/theory.md section 5), rotor quantities referred "
+       "to the stator. The rotor's inertia is the URDF link named by `link` (with no "
+       "explicit stages it includes the lumped parallel stages).",
        {
            text("link", "motor", "URDF link of the rotor"),
            required("R_s", Quantity::Resistance, positive(), "stator resistance"),
@@ -197,7 +198,8 @@ std::vector<ElementSpec> buildSchema() {
        "robot",
        "exactly one",
        "The supply of the motor: `ideal` (a PI torque source on the motor speed), `dtc` (the "
-       "DTC inverter of MODEL.md 6) or `dol` (the grid, direct on line, MODEL.md 5).",
+       "DTC inverter of docs/theory.md section 6) or `dol` (the grid, direct on line, "
+       "docs/theory.md section 5).",
        {
            choice("type", {"ideal", "dtc", "dol"}, "", "which supply drives the motor"),
            derived("V_dc", Quantity::Voltage,
@@ -256,8 +258,8 @@ std::vector<ElementSpec> buildSchema() {
                  "robot",
                  "exactly two: name=\"input\" and name=\"output\"",
                  "Torsional shaft coupling e = theta_from - ratio theta_to, T = k e + c de/dt "
-                 "(MODEL.md 2). `input`: motor (or last explicit stage) to sun; `output`: carrier "
-                 "to drum.",
+                 "(docs/theory.md section 2). `input`: motor (or last explicit stage) to sun; "
+                 "`output`: carrier to drum.",
                  {
                      choice("name", {"input", "output"}, "", "which shaft"),
                      from,
@@ -316,10 +318,10 @@ std::vector<ElementSpec> buildSchema() {
   s.push_back({"shearer:parallel_stage",
                "robot",
                "any number, in chain order",
-               "An explicit parallel-axis external spur pair (MODEL.md 3.4). Stages form a "
-               "chain: the first is driven by the motor link, each next one by the previous "
-               "one's driven link; the input shaft starts at the last driven link. Contains "
-               "one shearer:mesh.",
+               "An explicit parallel-axis external spur pair (docs/theory.md section 3.4). "
+               "Stages form a chain: the first is driven by the motor link, each next one by "
+               "the previous one's driven link; the input shaft starts at the last driven link. "
+               "Contains one shearer:mesh.",
                {
                    text("name", "", "unique name of the stage"),
                    text("driver", "", "URDF link of the driving gear's body"),
@@ -338,17 +340,18 @@ std::vector<ElementSpec> buildSchema() {
 
   s.push_back({"shearer:mesh", "shearer:planetary, shearer:parallel_stage",
                "one per kind in shearer:planetary; one in shearer:parallel_stage",
-               "Stiffness, damping, error and backlash of a gear mesh (MODEL.md 3.1-3.2).",
+               "Stiffness, damping, error and backlash of a gear mesh (docs/theory.md "
+               "sections 3.1-3.2).",
                meshAttributes()});
 
   {
     AttributeSpec seam = optional("seam_height", Quantity::Length, "0 m", nonNegative(),
                                   "seam height H (used by the rear drum)");
-    seam.default_doc = "0 m; required for position rear, with D <= H <= 2 D";
+    seam.default_doc = "0 m; required for position rear, with D < H <= 2 D";
     s.push_back({"shearer:drum",
                  "robot",
                  "exactly one",
-                 "The cutting drum and its Goktan load law (MODEL.md 4).",
+                 "The cutting drum and its Goktan load law (docs/theory.md section 4).",
                  {
                      text("link", "drum", "URDF link of the drum"),
                      required("diameter", Quantity::Length, positive(), "pick-tip diameter D"),
@@ -446,9 +449,14 @@ void checkContactRatio(const Checker& c, const SourceRef& where, double eps,
     c.fail(where, "addendum", what + " contact ratio " + num(eps, 3) + " is below 1",
            "a contact ratio of at least 1 (more teeth, a smaller pressure angle or a larger "
            "addendum)");
-  if (eps > kContactRatioHigh)
-    c.warn(where, "addendum",
-           what + " contact ratio " + num(eps, 3) + " is above " + num(kContactRatioHigh));
+  // The rectangular stiffness law alternates one and two pairs in contact; from a contact
+  // ratio of 2 on, two and three pairs alternate and that law would be a constant.
+  if (eps >= kMaxRectangularContactRatio)
+    c.fail(where, "addendum",
+           what + " contact ratio " + num(eps, 3) + " is 2 or more: two and three tooth pairs " +
+               "alternate, which the mesh stiffness law (one and two pairs) does not model",
+           "a contact ratio below 2 (fewer teeth, a larger pressure angle or a smaller "
+           "addendum)");
 }
 
 double angleBetween(double a, double b) {
@@ -533,6 +541,13 @@ void checkPlanetary(const Checker& c, const PlanetaryParams& p) {
              "planet centres more than " + mm(tip) + " apart");
     }
 
+  if (ringTipInsideBase(p.module, p.z_r, p.alpha, p.addendum))
+    c.fail(p.where, "addendum",
+           "the ring's tip circle (radius " + mm(ringTipRadius(p.module, p.z_r, p.addendum)) +
+               ") lies inside its base circle (radius " + mm(baseRadius(p.module, p.z_r, p.alpha)) +
+               "): the ring has no involute flank",
+           "a ring tip radius above its base radius (a larger pressure angle, more ring teeth "
+           "or a smaller addendum)");
   checkContactRatio(c, p.where, g.eps_sp, "sun-planet");
   checkContactRatio(c, p.where, g.eps_rp, "ring-planet");
   checkMesh(c, p.sun_planet, "sun-planet mesh");
@@ -654,15 +669,15 @@ void checkDrum(const Checker& c, const DrumParams& d) {
   if (!(x < 0.5 * kPi))
     c.fail(d.where, "friction_angle", "0.5 (90 deg - attack_angle) + friction_angle = " + deg(x),
            "less than 90 deg (the Goktan law divides by its cosine)");
-  if (d.position == DrumPosition::Rear && !(d.H >= d.D && d.H <= 2 * d.D))
-    c.fail(
-        d.where, "seam_height",
-        "seam height " + num(d.H) + " m for a rear drum of diameter " + num(d.D) + " m",
-        "D <= seam_height <= 2 D for the rear drum (" + num(d.D) + " .. " + num(2 * d.D) + " m)");
+  if (d.position == DrumPosition::Rear && !rearSeamHeightProblem(d.D, d.H).empty())
+    c.fail(d.where, "seam_height",
+           "seam height " + num(d.H) + " m for a rear drum of diameter " + num(d.D) + " m",
+           "D < seam_height <= 2 D for the rear drum (above " + num(d.D) + " m, at most " +
+               num(2 * d.D) + " m: at H = D the drum does not reach the coal)");
   if (d.chip_depth == ChipDepthMode::QuasiStatic)
     c.warn(d.where, "chip_depth",
            "the quasi-static chip depth is a negative damping of the drum mode and "
-           "destabilises it (MODEL.md 4); delayed is the default");
+           "destabilises it (docs/theory.md section 4); delayed is the default");
 }
 
 void checkRoles(const Checker& c, const Model& m) {

@@ -17,8 +17,8 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("shearer::reference::ReferenceModel: " + what);
 }
 
-/// Mesh force with the backlash dead band of MODEL.md 3.1, N. Writes the deflection past the
-/// dead band (m) and whether the flanks touch.
+/// Mesh force with the backlash dead band of docs/theory.md section 3.1, N. Writes the deflection
+/// past the dead band (m) and whether the flanks touch.
 inline double meshForce(double k, double c, double b, double d, double dd, double* d_eff,
                         bool* contact) {
   if (b > 0) {
@@ -39,8 +39,8 @@ inline double meshForce(double k, double c, double b, double d, double dd, doubl
   return k * *d_eff + c * dd;
 }
 
-/// Rectangular mesh stiffness (MODEL.md 3.2) at u = (fractional tooth count) + phase, u in
-/// [0, 2): k_double for frac(u) < duty = eps - 1, k_single otherwise. The same rule as
+/// Rectangular mesh stiffness (docs/theory.md section 3.2) at u = (fractional tooth count) + phase,
+/// u in [0, 2): k_double for frac(u) < duty = eps - 1, k_single otherwise. The same rule as
 /// meshStiffnessAt, inlined with one floor per mesh group instead of one per mesh.
 inline double rectangular(const MeshParams& m, double duty, double u) {
   if (u >= 1.0) u -= 1.0;
@@ -203,7 +203,7 @@ void ReferenceModel::evaluate(const StateVec& x, StateVec* dx, Eval* e) const {
   const double X = x[2 * n + 1];
   std::array<double, kMaxDof>& Q = e->Q;
 
-  // Couplings (MODEL.md 2).
+  // Couplings (docs/theory.md section 2).
   const double e_ms = th_m - i_mp_ * th_s, de_ms = w_m - i_mp_ * w_s;
   const double T_ms = k_mp_ * e_ms + c_mp_ * de_ms;
   const double e_cd = th_c - th_d, de_cd = w_c - w_d;
@@ -223,7 +223,7 @@ void ReferenceModel::evaluate(const StateVec& x, StateVec* dx, Eval* e) const {
     T_m = T;
   }
 
-  // Drum load (MODEL.md 4).
+  // Drum load (docs/theory.md section 4).
   double M_d = 0, h_chip = 0;
   if (opt_.load == Options::Load::Constant) {
     M_d = opt_.M_const;
@@ -246,8 +246,8 @@ void ReferenceModel::evaluate(const StateVec& x, StateVec* dx, Eval* e) const {
   double P_prof = 0;
   double V = 0.5 * (k_mp_ * e_ms * e_ms + k_cd_ * e_cd * e_cd + k_r_ * th_r * th_r);
 
-  // Gear meshes (MODEL.md 3) in the carrier frame. Tooth angles a = z (relative angle); the
-  // mesh-cycle coordinate is a / 2 pi plus the planet's phase.
+  // Gear meshes (docs/theory.md section 3) in the carrier frame. Tooth angles a = z (relative
+  // angle); the mesh-cycle coordinate is a / 2 pi plus the planet's phase.
   const double aE = z_s_ * (th_s - th_c), daE = z_s_ * (w_s - w_c);
   const double aI = z_r_ * (th_c - th_r), daI = z_r_ * (w_c - w_r);
   const double uE = frac(aE / kTwoPi), uI = frac(aI / kTwoPi);

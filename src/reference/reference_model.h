@@ -1,7 +1,7 @@
-// Independent reference integrator of the cutting drive's equations of motion (MODEL.md
+// Independent reference integrator of the cutting drive's equations of motion (docs/theory.md
 // sections 1-4): plain C++ and Eigen, fixed-step classical RK4, its own coordinates. It is
 // the oracle the Simbody model is tested against and the speed yardstick for benchmarks.
-// Written from MODEL.md alone: it uses neither Simbody nor the force elements of forces/,
+// Written from docs/theory.md alone: it uses neither Simbody nor the force elements of forces/,
 // only the model structs and the gear-geometry helpers of model/.
 //
 // Coordinates (indices into the generalized coordinate vector, see Coordinate):
@@ -10,7 +10,7 @@
 //   2 theta_c  carrier, absolute                    (rad)
 //   3 theta_r  ring, absolute                       (rad)
 //   4 theta_d  drum, absolute                       (rad)
-//   5+n theta_pn planet n = 0..N-1, relative to the carrier (rad), as MODEL.md 1.
+//   5+n theta_pn planet n = 0..N-1, relative to the carrier (rad), as docs/theory.md section 1.
 // The kinetic energy with the planets riding on the carrier at radius r_c is
 //   T = 1/2 [J_m w_m^2 + J_s w_s^2 + (J_c + N m_p r_c^2) w_c^2 + sum_n J_p (w_c + w_pn)^2
 //            + J_r w_r^2 + J_d w_d^2],
@@ -49,8 +49,8 @@ enum Coordinate : int { kMotor = 0, kSun = 1, kCarrier = 2, kRing = 3, kDrum = 4
 /// ReferenceModel::options() between steps; the others are read by the constructor.
 struct Options {
   double h = 5e-6;  ///< RK4 step, s, > 0
-  /// Drum load law: a constant torque, or the Goktan mean load of MODEL.md 4 (chip depth
-  /// delayed or quasi-static as model.drum.chip_depth says).
+  /// Drum load law: a constant torque, or the Goktan mean load of docs/theory.md section 4 (chip
+  /// depth delayed or quasi-static as model.drum.chip_depth says).
   enum class Load { Constant, Goktan } load = Load::Goktan;
   /// Constant drum torque when load == Constant, N m, resists positive drum rotation
   /// (settable).
@@ -157,7 +157,8 @@ class ReferenceModel {
   double k_sp(int n) const { return current().k_sp[n]; }
   /// Ring-planet mesh stiffness of planet n now, N/m.
   double k_rp(int n) const { return current().k_rp[n]; }
-  /// Sun-planet deflection along the line of action incl. profile error, m (MODEL.md 3.1).
+  /// Sun-planet deflection along the line of action incl. profile error, m
+  /// (docs/theory.md section 3.1).
   double delta_sp(int n) const { return current().d_sp[n]; }
   /// Ring-planet deflection along the line of action incl. profile error, m.
   double delta_rp(int n) const { return current().d_rp[n]; }

@@ -1,7 +1,12 @@
 #include "sim/recorder.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace shearer {
@@ -50,18 +55,22 @@ CsvRecorder::CsvRecorder(const std::string& path, std::vector<Column> columns, i
       row_(columns_.size()),
       buffer_(kBlockBytes + columns_.size() * (kNumberChars + 1) + 1),
       flush_rows_(flush_rows) {
-  file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw std::runtime_error("cannot write " + path);
-  for (std::size_t i = 0; i < columns_.size(); ++i)
-    std::fprintf(file_, "%s%s", i ? "," : "", columns_[i].name.c_str());
-  std::fputc('\n', file_);
-  std::fflush(file_);
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  std::string header;
+  for (std::size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i].name;
+  header += '\n';
+  writeAll(header.data(), header.size());
 }
 
 CsvRecorder::~CsvRecorder() {
-  if (!file_) return;
-  drain();
-  std::fclose(file_);
+  if (fd_ < 0) return;
+  try {
+    drain();
+  } catch (const std::exception&) {
+    // A destructor cannot report; flush() reports the same failure to a caller that asks.
+  }
+  ::close(fd_);
 }
 
 void CsvRecorder::write(const SimTK::State& s) {
@@ -86,14 +95,27 @@ void CsvRecorder::appendRow() {
   used_ = static_cast<std::size_t>(p - buffer_.data());
 }
 
+void CsvRecorder::writeAll(const char* data, std::size_t size) {
+  // One write() per block of whole rows: the kernel completes a write to a regular file
+  // even when the process is killed, so the file ends on a whole row whatever happens.
+  while (size > 0) {
+    const ssize_t n = ::write(fd_, data, size);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+    }
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+}
+
 void CsvRecorder::drain() {
-  if (used_ > 0) std::fwrite(buffer_.data(), 1, used_, file_);
+  if (used_ > 0) writeAll(buffer_.data(), used_);
   used_ = 0;
 }
 
 void CsvRecorder::flush() {
   drain();
-  std::fflush(file_);
 }
 
 int CsvRecorder::find(const std::string& name) const {

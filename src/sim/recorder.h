@@ -38,9 +38,10 @@ class RunningStats {
 };
 
 /// Writes one CSV row per call as the run goes, so a run that stops early keeps every row
-/// it produced. Rows are flushed to the OS every `flush_rows` rows and on close. Numbers are
-/// written as printf's %.9g would write them (std::to_chars, same text) into a buffer that
-/// goes to the file in blocks.
+/// it produced. Rows are handed to the OS every `flush_rows` rows, when the buffer fills and
+/// on close, always as whole rows in one write() each, so the file ends on a whole row even
+/// when the process is killed (SIGKILL). Numbers are written as printf's %.9g would write
+/// them (std::to_chars, same text).
 class CsvRecorder {
  public:
   CsvRecorder(const std::string& path, std::vector<Column> columns, int flush_rows = 2000);
@@ -65,13 +66,15 @@ class CsvRecorder {
   void appendRow();
   /// Writes buffer_ to the file and empties it.
   void drain();
+  /// Writes `size` bytes to the file, retrying short writes; throws on an error.
+  void writeAll(const char* data, std::size_t size);
 
   std::string path_;
   std::vector<Column> columns_;
   std::vector<double> row_;
   std::vector<char> buffer_;  ///< formatted rows not yet written
   std::size_t used_ = 0;      ///< bytes of buffer_ in use
-  std::FILE* file_ = nullptr;
+  int fd_ = -1;
   int flush_rows_;
   long rows_ = 0;
 };

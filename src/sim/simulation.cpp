@@ -413,6 +413,17 @@ RunResult simulate(SimTK::MultibodySystem& system, RunMonitor& monitor, SimTK::S
   result.t_end = state.getTime();
   result.completed =
       reason.empty() && !g_stop && !terminated && result.t_end >= t_end - 0.5 * settings.step;
+  // A run stopped between two output instants (a signal lands at any step) still writes
+  // the row of the state it stopped at, so its last row is at its end time.
+  if (!result.completed && hooks.output && hooks.output_period > 0 &&
+      state.getTime() > last_output) {
+    try {
+      system.realize(state, SimTK::Stage::Acceleration);
+      output(state);
+    } catch (const std::exception&) {
+      // A state that cannot be realized (the guard saw why) has no row to give.
+    }
+  }
   if (result.completed)
     result.ended_by = "completed";
   else if (!reason.empty())

@@ -64,7 +64,9 @@ struct RunHooks {
 };
 
 /// Advances `state` to t_end through `monitor` (part of the system since it was built).
-/// Stops early on SIGINT/SIGTERM or a guard, keeping the state reached. The state handed
+/// Stops early on SIGINT/SIGTERM or a guard, keeping the state reached; a run that stops
+/// between output instants calls hooks.output once more with that state, so the last row is
+/// at the stop time. The state handed
 /// to reporters (and so to the hooks) is realized through Velocity; scheduled reports at an
 /// instant see the state before that instant's events, as with Simbody's TimeStepper.
 /// Triggered events are handled at the end of the step in which their witness changed sign.

@@ -1,5 +1,5 @@
 // The system builder: a loaded Model becomes a Simbody MultibodySystem with Pin bodies
-// (MODEL.md 1), the couplings, meshes, ring support, drum load and the drive.
+// (docs/theory.md section 1), the couplings, meshes, ring support, drum load and the drive.
 #pragma once
 
 #include <Simbody.h>

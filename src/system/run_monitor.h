@@ -10,7 +10,7 @@
 namespace shearer {
 
 /// A reporter, not a handler: it cannot change the state, so the integrator does not
-/// restart at its events (PITFALLS.md #4). A stop request is a flag the run loop polls.
+/// restart at its events (docs/pitfalls.md #4). A stop request is a flag the run loop polls.
 class RunMonitor : public SimTK::PeriodicEventReporter {
  public:
   /// Return true from the callback to ask the run loop to stop.

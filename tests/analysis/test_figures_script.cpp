@@ -1,7 +1,7 @@
 // The figure script viz/figures.py on a small synthetic results folder: it exits with 0,
 // writes every figure as a real, non-blank PNG and prints its path; missing inputs give a
 // non-zero exit with a message naming them. Needs /usr/bin/python3 with matplotlib
-// (PITFALLS.md #10); without it the tests warn and pass.
+// (docs/pitfalls.md #10); without it the tests warn and pass.
 #include <stdlib.h>
 #include <sys/wait.h>
 

@@ -1,6 +1,6 @@
-// Modal analysis (MODEL.md 7): closed-form two-inertia systems, the planet modes of equally
-// spaced planets, analytic K against finite differences of Simbody's forces, independence of
-// the mesh force form, a free-vibration simulation, the default model's Table 2 and a
+// Modal analysis (docs/theory.md section 7): closed-form two-inertia systems, the planet modes of
+// equally spaced planets, analytic K against finite differences of Simbody's forces, independence
+// of the mesh force form, a free-vibration simulation, the default model's Table 2 and a
 // 3-planet layout, the meshing conditions of one mesh cycle, the Campbell crossings and
 // the ridge matches.
 #include <algorithm>
@@ -37,7 +37,7 @@ constexpr double kPlanetFindRel = 1e-7;
 // A coordinate that does not move in a planet mode: exact zero in exact arithmetic; the
 // eigenvectors of a triple eigenvalue carry round-off of order 1e-12.
 constexpr double kStillAbs = 1e-8;
-// PARAMETERS.md quotes the independent implementation's frequencies rounded ("about"),
+// docs/parameters.md quotes the independent implementation's frequencies rounded ("about"),
 // to 2-3 significant figures.
 constexpr double kParametersRel = 0.01;
 // The issue's bound on the free-vibration peak against the eigenfrequency.
@@ -274,7 +274,7 @@ TEST_CASE("The default model's table has both highest modes of single and double
   }
   const std::vector<ModeInfo>& single = modesOf(r, "single");
   const std::vector<ModeInfo>& dbl = modesOf(r, "double");
-  // PARAMETERS.md: about 27, 790, 1330, 2320 (x3), 2360 and 4820 Hz single, 5160 Hz double.
+  // docs/parameters.md: about 27, 790, 1330, 2320 (x3), 2360 and 4820 Hz single, 5160 Hz double.
   const std::vector<double> quoted{27, 790, 1330, 2320, 2320, 2320, 2360, 4820};
   for (std::size_t j = 0; j < quoted.size(); ++j) {
     INFO("mode " << j + 1);
@@ -374,7 +374,7 @@ TEST_CASE("Campbell crossings and ridge matches follow the mesh-frequency orders
   const Model& m = shearerModel();
   const ModalResult r = analyzeModes(m);
   const double w_op = m.op.w_m / totalRatio(m);
-  // PARAMETERS.md: the planetary mesh frequency at 30 r/min is 33.5 Hz (67 teeth, 0.5 r/s);
+  // docs/parameters.md: the planetary mesh frequency at 30 r/min is 33.5 Hz (67 teeth, 0.5 r/s);
   // the model's ratio 9.107 x 4.941 is 45 to four figures.
   CHECK_THAT(w_op / kRpm, WithinRel(30.0, kRatioRel));
   CHECK_THAT(meshFrequencyHz(m, w_op), WithinRel(33.5, kRatioRel));

@@ -17,7 +17,7 @@ constexpr double kPi = 3.141592653589793;
 constexpr double kDeg = kPi / 180;
 constexpr double kRpm = 2 * kPi / 60;
 
-// The drive of PARAMETERS.md.
+// The drive of docs/parameters.md.
 DtcParams defaultDrive() {
   DtcParams d;
   d.V_dc = 1600;
@@ -85,8 +85,8 @@ TEST_CASE("Sector boundaries lie at odd multiples of 30 degrees", "[motor]") {
 }
 
 TEST_CASE("Switching table for all 6 sectors and 6 comparator states", "[motor]") {
-  // Table of MODEL.md 6 and, independently, its physics: with the flux anywhere in sector k,
-  // the chosen active vector has a radial component of the sign of the flux command and a
+  // Table of docs/theory.md section 6 and, independently, its physics: with the flux anywhere in
+  // sector k, the chosen active vector has a radial component of the sign of the flux command and a
   // tangential (torque) component of the sign of the torque command.
   const InverterSwitches held = activeVector(1);
   for (int k = 1; k <= 6; ++k) {

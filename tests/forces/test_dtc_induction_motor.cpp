@@ -22,7 +22,7 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 constexpr double kRpm = 2 * kPi / 60;
-constexpr double kJm = 8.0;            // kg m^2, PARAMETERS.md motor axis
+constexpr double kJm = 8.0;            // kg m^2, docs/parameters.md motor axis
 constexpr double kRatedTorque = 1938;  // N m
 constexpr double kLineVoltage = 1140;  // V RMS, star
 constexpr double kFrequency = 50;      // Hz
@@ -97,7 +97,8 @@ struct Run {
   const SimTK::State& state() const { return integ->getState(); }
 };
 
-// DTC: RK3 with its step capped at T_s (PITFALLS #11); accuracy loose because the cap rules.
+// DTC: RK3 with its step capped at T_s (docs/pitfalls.md #11); accuracy loose because the
+// cap rules.
 Run startDtc(Bench& b, const SimTK::State& s0, double T_s) {
   Run r;
   r.integ = std::make_unique<SimTK::RungeKutta3Integrator>(b.system);
@@ -221,7 +222,7 @@ TEST_CASE("DOL start on J_m closes the energy balance", "[motor]") {
 TEST_CASE("Delta on the line-to-line voltage equals star on the phase voltage", "[motor]") {
   // Analytic: a delta winding on V_line sees V_line per winding, a star winding on
   // sqrt(3) V_line sees the same. Torque and winding current are equal, and the line
-  // current of the delta is sqrt(3) times its winding current (MODEL.md 5).
+  // current of the delta is sqrt(3) times its winding current (docs/theory.md section 5).
   constexpr double kTol = 0.005;  // the brief's 0.5 %
   constexpr double kSlip = 0.02;
   const InductionMachineParams m = defaultMotor();
@@ -425,7 +426,7 @@ TEST_CASE("DTC torque limit holds through a fast speed step", "[motor]") {
 }
 
 TEST_CASE("External sampling between steps equals the event handler", "[motor]") {
-  // Equivalence: PITFALLS #13, a hand-written loop that samples the controller between
+  // Equivalence: docs/pitfalls.md #13, a hand-written loop that samples the controller between
   // stepTo calls reproduces the PeriodicEventHandler run. Not bitwise: the TimeStepper run
   // takes a few extra round-off-sized steps where report and sample times meet.
   constexpr double kTol = 1e-9;  // relative
@@ -454,7 +455,7 @@ TEST_CASE("External sampling between steps equals the event handler", "[motor]")
       for (long k = 1; k < n; ++k) {
         const double t_k = k * d.T_s;
         do integ.stepTo(t_k, t_k);
-        while (integ.getTime() < t_k - 1e-3 * d.T_s);  // PITFALLS #12
+        while (integ.getTime() < t_k - 1e-3 * d.T_s);  // docs/pitfalls.md #12
         motor.sampleController(integ.updAdvancedState());
       }
       do integ.stepTo(kRun, kRun);

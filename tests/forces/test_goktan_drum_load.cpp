@@ -1,4 +1,4 @@
-// Goktan cutting load (MODEL.md 4): analytic values, scaling, the rear drum, and the
+// Goktan cutting load (docs/theory.md section 4): analytic values, scaling, the rear drum, and the
 // delayed chip depth against the quasi-static one.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -69,6 +69,34 @@ TEST_CASE("Rear drum engagement angle follows the seam height", "[goktan]") {
       M, WithinRel(12 * goktanPickForce(3e6, h, p.alpha_a, p.psi) * 1.8 * 0.5 / 2, kRoundOffRel));
   GoktanParams front = defaultDrum();
   CHECK(engagementAngle(front) == M_PI);
+}
+
+TEST_CASE("Rear drum seam heights outside D < H <= 2 D are refused by the law", "[goktan]") {
+  // arccos((3D/2 - H) / (D/2)) is defined for D <= H <= 2 D; at H = D it is 0 and the mean
+  // chip depth (1 - cos phi_u) / phi_u is 0/0. D = 1.8 m.
+  GoktanParams p = defaultDrum();
+  p.rear = true;
+  for (double H : {0.9, 1.2, 1.8, 3.6 + 1e-9, 4.0}) {
+    INFO("H = " << H);
+    p.H = H;
+    CHECK_THROWS_WITH(p.validate(), Catch::Matchers::Contains("D < seam height H <= 2 D"));
+    CHECK_FALSE(rearSeamHeightProblem(p.D, H).empty());
+  }
+  for (double H : {1.8 + 1e-6, 2.25, 3.6}) {
+    INFO("H = " << H);
+    p.H = H;
+    CHECK_NOTHROW(p.validate());
+    const double phi_u = engagementAngle(p);
+    CHECK(phi_u > 0);
+    CHECK(std::isfinite(meanChipDepth(phi_u, 0.01)));
+  }
+  // H = 2 D: the drum is engaged over half a turn, as the front drum. Near an argument of
+  // -1, acos turns a round-off delta of the argument into sqrt(2 delta): 2e-8 for 1e-16.
+  constexpr double kAcosEdgeRel = 1e-7;
+  p.H = 3.6;
+  CHECK_THAT(engagementAngle(p), WithinRel(M_PI, kAcosEdgeRel));
+  p.H = 2 * p.D;
+  CHECK_FALSE(std::isnan(engagementAngle(p)));
 }
 
 namespace {

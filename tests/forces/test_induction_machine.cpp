@@ -1,5 +1,5 @@
 // Induction-machine laws (forces/induction_machine.h) without Simbody: the equivalent circuit
-// against the dynamic equations integrated at fixed speed, the rated point of PARAMETERS.md,
+// against the dynamic equations integrated at fixed speed, the rated point of docs/parameters.md,
 // invariants of the equations and parameter contracts.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -16,7 +16,7 @@ namespace {
 constexpr double kPi = 3.141592653589793;
 constexpr double kRpm = 2 * kPi / 60;
 
-// The default cutting motor of PARAMETERS.md: 300 kW, 1140 V star, 50 Hz, p = 2.
+// The default cutting motor of docs/parameters.md: 300 kW, 1140 V star, 50 Hz, p = 2.
 InductionMachineParams defaultMotor() {
   InductionMachineParams m;
   m.R_s = 0.0557;
@@ -64,8 +64,8 @@ MachineFluxes integrateAtFixedSpeed(const InductionMachineParams& m, double w_m,
 
 }  // namespace
 
-TEST_CASE("Equivalent circuit reproduces the rated point of PARAMETERS.md", "[motor]") {
-  // PARAMETERS.md: "about 1488 r/min at 1938 N m, about 176 A RMS". Both figures are given
+TEST_CASE("Equivalent circuit reproduces the rated point of docs/parameters.md", "[motor]") {
+  // docs/parameters.md: "about 1488 r/min at 1938 N m, about 176 A RMS". Both figures are given
   // to the nearest unit, so half a unit is the tolerance.
   constexpr double kRatedTorque = 1938;    // N m
   constexpr double kRatedSpeedRpm = 1488;  // r/min
@@ -172,7 +172,8 @@ TEST_CASE("Currents invert the flux linkage equations", "[motor]") {
   CHECK(m.L_m * i.i_s.beta + m.L_r() * i.i_r.beta == Approx(psi.psi_r.beta).margin(kTol));
 }
 
-TEST_CASE("Power balance holds at every instant with the torque sign of MODEL.md", "[motor]") {
+TEST_CASE("Power balance holds at every instant with the torque sign of docs/theory.md",
+          "[motor]") {
   // Invariant: with W_mag = 0.75 (psi . i) and a symmetric inductance matrix,
   // dW_mag/dt = 1.5 (i_s . dpsi_s/dt + i_r . dpsi_r/dt), and the equations give
   //   P_in = P_cu + dW_mag/dt + T_e w_m.

@@ -32,7 +32,7 @@ using Signal = std::function<double(const SimTK::State&)>;
 /// The issue's speed-holding bound.
 constexpr double kSpeedTol = 0.005;
 /// The drive train's fixed step under the DTC: two RK3 steps per 20 us sample, the
-/// scenarios' default (PITFALLS.md #11).
+/// scenarios' default (docs/pitfalls.md #11).
 const IntegratorSettings kDtcSettings{"rk3", 10e-6};
 
 BuildOptions modelDrive() {
@@ -126,7 +126,7 @@ TEST_CASE("DOL start onto a quadratic load settles where the equivalent circuit 
   // with the load's integrated absorbed energy.
   constexpr double kJ = 8.0;           // kg m^2, the default motor axis
   constexpr double kLoad = 1938;       // N m at the load speed: rated torque
-  constexpr double kLoadSpeed = 1488;  // r/min: the rated point of PARAMETERS.md
+  constexpr double kLoadSpeed = 1488;  // r/min: the rated point of docs/parameters.md
   constexpr double kRun = 1.5;         // s: to speed in about 0.5 s, settled by 1.2 s
   constexpr double kSpeedRel = 2e-4;   // the speed oscillation after the start has decayed
   constexpr double kEnergyRel = 1e-6;  // RK-Merson at accuracy 1e-7: errors of 1e-8 per step
@@ -176,7 +176,7 @@ TEST_CASE("DOL start onto a quadratic load settles where the equivalent circuit 
 TEST_CASE("Drive train with the DTC motor holds 1350 rpm from the steady state", "[motor]") {
   // From the consistent steady state (setSteadyRolling: statics solved, the motor put at
   // its operating point with the solved torque) under the hard-seam Goktan load.
-  // Cross-checks against PARAMETERS.md's independent implementation of the same model:
+  // Cross-checks against docs/parameters.md's independent implementation of the same model:
   // - filtered RMS current "about 189.5 A", within 1 %: a hysteresis drive's current
   //   harmonics depend on where its samples fall, which no two integrators share, so the
   //   RMS agrees to a few tenths of a per cent (measured 190.0 A, 0.3 %); 1 % still tells it from

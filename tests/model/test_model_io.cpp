@@ -1,5 +1,5 @@
 // Contract tests of the model files: the shipped models load with the values of
-// shared/spec/PARAMETERS.md, write-then-read is identity, gear layouts follow edits of the file,
+// docs/parameters.md, write-then-read is identity, gear layouts follow edits of the file,
 // every kind of bad input gets a message naming file, line, element and what was expected,
 // unusual values give warnings, and models/README.md documents every element and attribute.
 #include <catch2/catch.hpp>
@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "forces/gear_mesh.h"
 #include "model/gear_geometry.h"
 #include "model/model_io.h"
 #include "model/units.h"
@@ -30,13 +31,13 @@ constexpr double kDeg = kPi / 180.0;
 // One unit conversion (value times factor) in double precision differs from the decimal
 // literal by at most a few ulps.
 constexpr double kUnitRel = 1e-12;
-// PARAMETERS.md prints the contact ratios to two decimals.
+// docs/parameters.md prints the contact ratios to two decimals.
 constexpr double kContactRatioAbs = 0.01;
 // i_mp = 9.107 is printed to four digits: 9.107 (1 + 67/17) = 44.9993, not exactly 45.
 constexpr double kRatioAbs = 1e-3;
-// PARAMETERS.md prints the carrier row of the mass matrix to four digits (9.987 kg m^2).
+// docs/parameters.md prints the carrier row of the mass matrix to four digits (9.987 kg m^2).
 constexpr double kCarrierRowAbs = 1e-3;
-// PARAMETERS.md prints h_m to 0.01 mm and M_d to 0.1 kN m.
+// docs/parameters.md prints h_m to 0.01 mm and M_d to 0.1 kN m.
 constexpr double kChipDepthAbs = 0.005e-3;
 constexpr double kDrumTorqueAbs = 50.0;
 // The rig's sigma_t is written to four significant digits (0.1352 MPa), so its load at the
@@ -47,8 +48,8 @@ constexpr double kScaledRel = 1e-3;
 // Drum speed of the rig at 1470 r/min: 29.8 r/min as the paper's, to the 0.01 r/min the
 // tooth numbers allow.
 constexpr double kDrumSpeedAbs = 0.01 * kRpm;
-// The loader's documented warning threshold for contact ratios (models/README.md).
-constexpr double kContactRatioWarning = 2.5;
+// From this contact ratio on, two and three tooth pairs alternate (forces/gear_mesh.h).
+constexpr double kContactRatioLimit = 2.0;
 // Planet angles computed as 2 pi (n - 1) / N against degrees converted: a few ulps of 2 pi.
 constexpr double kAngleAbs = 1e-12;
 
@@ -75,8 +76,8 @@ std::string replaceOnce(std::string text, const std::string& from, const std::st
   return text.replace(at, from.size(), to);
 }
 
-// Goktan mean load of the front drum (MODEL.md 4) at drum speed w_d, for the checks of the
-// shipped parameter sets: M_d = N_l (D / 2) (0.5 m_l) 4 pi sigma_t h^2 sin^2 x / cos x.
+// Goktan mean load of the front drum (docs/theory.md section 4) at drum speed w_d, for the checks
+// of the shipped parameter sets: M_d = N_l (D / 2) (0.5 m_l) 4 pi sigma_t h^2 sin^2 x / cos x.
 double chipDepthFront(const Model& m, double w_d) {
   return 4 * m.op.v_q / (w_d * m.drum.m_l);
 }
@@ -95,7 +96,7 @@ bool anyContains(const std::vector<std::string>& lines, const std::string& what)
 
 }  // namespace
 
-TEST_CASE("The full-scale model loads with the PARAMETERS.md values", "[model]") {
+TEST_CASE("The full-scale model loads with the docs/parameters.md values", "[model]") {
   std::vector<std::string> warnings;
   const Model m = loadModel(modelPath("shearer.urdf"), &warnings);
   CHECK(warnings.empty());
@@ -190,7 +191,7 @@ TEST_CASE("The full-scale model loads with the PARAMETERS.md values", "[model]")
     CHECK_THAT(g.eps_sp, WithinAbs(1.56, kContactRatioAbs));
     CHECK_THAT(g.eps_rp, WithinAbs(1.95, kContactRatioAbs));
     CHECK_THAT(g.r_c, WithinRel(0.168, kUnitRel));
-    // Carrier row of the mass matrix: J_c + N m_p r_c^2 + N J_p (PARAMETERS.md).
+    // Carrier row of the mass matrix: J_c + N m_p r_c^2 + N J_p (docs/parameters.md).
     CHECK_THAT(p.carrier.J + p.N * p.planet.mass * g.r_c * g.r_c + p.N * p.planet.J,
                WithinAbs(9.987, kCarrierRowAbs));
     // The planet template sits at r_c from the carrier axis.
@@ -210,7 +211,7 @@ TEST_CASE("The full-scale model loads with the PARAMETERS.md values", "[model]")
     CHECK_THAT(m.drum.fluct_bandwidth, WithinRel(50, kUnitRel));
     CHECK_THAT(m.coal.sigma_t_hard, WithinRel(3.0e6, kUnitRel));
     CHECK_THAT(m.coal.sigma_t_soft, WithinRel(2.0e6, kUnitRel));
-    // The independent implementation's figures at the operating point (PARAMETERS.md).
+    // The independent implementation's figures at the operating point (docs/parameters.md).
     const double w_d = m.op.w_m / 45.0;
     CHECK_THAT(chipDepthFront(m, w_d), WithinAbs(21.22e-3, kChipDepthAbs));
     CHECK_THAT(drumTorqueFront(m, m.coal.sigma_t_hard, w_d), WithinAbs(94.1e3, kDrumTorqueAbs));
@@ -471,7 +472,9 @@ const InvalidCase kInvalidCases[] = {
     {"negative_damping_ratio", 164, "<shearer:mesh>", "damping_ratio", "expected a value >= 0"},
     {"negative_haul_speed", 104, "<shearer:operating_point>", "haul_speed",
      "expected a value >= 0 (m/s)"},
-    {"negative_inertia", 93, "<inertia>", "izz", "expected a finite izz > 0"},
+    {"negative_inertia", 93, "<inertia>", "izz", "expected a finite value > 0 (kg m^2)"},
+    {"negative_ixx", 93, "<inertia>", "ixx", "expected a finite value > 0 (kg m^2)"},
+    {"inertia_triangle", 93, "<inertia>", "izz", "expected I1 + I2 >= I3"},
     {"negative_module", 130, "<shearer:parallel_stage>", "module", "expected a value > 0"},
     {"negative_resistance", 108, "<shearer:motor>", "R_r", "expected a value > 0"},
     {"negative_shaft_stiffness", 172, "<shearer:shaft>", "stiffness",
@@ -491,7 +494,9 @@ const InvalidCase kInvalidCases[] = {
     {"planets_not_assemblable", 153, "<shearer:planetary>", "planets",
      "a number of planets that divides 72"},
     {"planets_overlap", 153, "<shearer:planetary>", "planets", "expected at most 4 planets"},
-    {"rear_drum_seam", 181, "<shearer:drum>", "seam_height", "expected D <= seam_height <= 2 D"},
+    {"rear_drum_seam_at_diameter", 181, "<shearer:drum>", "seam_height",
+     "expected D < seam_height <= 2 D"},
+    {"rear_drum_seam", 181, "<shearer:drum>", "seam_height", "expected D < seam_height <= 2 D"},
     {"ring_phase_out_of_range", 154, "<shearer:planetary>", "ring_phase", "in [0, 1)"},
     {"ring_teeth_mismatch", 156, "<shearer:planetary>", "ring_teeth", "expected ring_teeth = 58"},
     {"root_not_housing", 5, "<link>", "name", "expected the root link 'housing'"},
@@ -566,6 +571,54 @@ TEST_CASE("Every invalid file is rejected naming file line element and expectati
   CHECK(present.size() >= kMinInvalidFiles);
 }
 
+TEST_CASE("A contact ratio of 2 or more is rejected with its own message", "[model]") {
+  // Addendum 1.3 on 25/67 teeth: ring-planet contact ratio 2.59 (planets still clear). The
+  // rectangular law would give a constant stiffness there, so the loader refuses it.
+  const std::string text =
+      replaceOnce(readText(modelPath("shearer.urdf")), "addendum=\"1\"", "addendum=\"1.3\"");
+  PlanetaryParams p;
+  p.module = 8e-3;
+  p.z_p = 25;
+  p.z_r = 67;
+  p.alpha = 20 * kPi / 180;
+  p.addendum = 1.3;
+  CHECK(contactRatioInternal(p.module, p.z_p, p.z_r, p.alpha, p.addendum) > kContactRatioLimit);
+  try {
+    loadModelFromString(text, "long_addendum.urdf", nullptr);
+    FAIL("loaded without error");
+  } catch (const ModelError& e) {
+    CHECK_THAT(e.what(), Contains("long_addendum.urdf:") &&
+                             Contains("<shearer:planetary> addendum: ring-planet contact ratio") &&
+                             Contains("is 2 or more") &&
+                             Contains("expected a contact ratio below 2"));
+    CHECK(e.attribute == "addendum");
+  }
+  // The force element refuses it too, whoever builds it.
+  GearMeshLaw law;
+  law.k_single = 1e9;
+  law.k_double = 1.2e9;
+  law.eps = 2.2;
+  CHECK_THROWS_WITH(law.validate(), Contains("below 2"));
+}
+
+TEST_CASE("A ring whose tip circle lies inside its base circle is rejected", "[model]") {
+  // 67 ring teeth, addendum 1: tip radius r (1 - 2/67) = 0.970 r, base radius r cos(alpha):
+  // below 14.0 deg the tip circle lies inside the base circle and the ring has no flank.
+  const std::string text = replaceOnce(readText(modelPath("shearer.urdf")),
+                                       "pressure_angle=\"20 deg\"", "pressure_angle=\"12 deg\"");
+  CHECK(ringTipInsideBase(8e-3, 67, 12 * kPi / 180, 1.0));
+  CHECK_FALSE(ringTipInsideBase(8e-3, 67, 20 * kPi / 180, 1.0));
+  CHECK(std::isnan(contactRatioInternal(8e-3, 25, 67, 12 * kPi / 180, 1.0)));
+  try {
+    loadModelFromString(text, "small_pressure_angle.urdf", nullptr);
+    FAIL("loaded without error");
+  } catch (const ModelError& e) {
+    CHECK_THAT(e.what(), Contains("<shearer:planetary> addendum: the ring's tip circle") &&
+                             Contains("lies inside its base circle") &&
+                             Contains("expected a ring tip radius above its base radius"));
+  }
+}
+
 TEST_CASE("A missing file is an error naming the path", "[model]") {
   CHECK_THROWS_WITH(loadModel(dataPath("no_such_model.urdf")),
                     Contains("no_such_model.urdf") && Contains("cannot open"));
@@ -581,16 +634,6 @@ TEST_CASE("Unusual but legal values give warnings and the model still loads", "[
     REQUIRE(warnings.size() == 1);
     CHECK_THAT(warnings[0], Contains("soft_mesh.urdf:133: <shearer:mesh> k_single: warning:"));
     CHECK_THAT(warnings[0], Contains("outside the usual range"));
-  }
-  SECTION("contact ratio above 2.5") {
-    // Addendum 1.3 on 25/67 teeth: ring-planet contact ratio 2.59 (planets still clear).
-    const std::string text =
-        replaceOnce(readText(modelPath("shearer.urdf")), "addendum=\"1\"", "addendum=\"1.3\"");
-    const Model m = loadModelFromString(text, "long_addendum.urdf", &warnings);
-    CHECK(planetaryGeometry(m.planetary).eps_rp > kContactRatioWarning);
-    REQUIRE(warnings.size() == 1);
-    CHECK_THAT(warnings[0],
-               Contains("<shearer:planetary> addendum: warning: ring-planet contact ratio"));
   }
   SECTION("DTC period above 200 us") {
     const std::string text = replaceOnce(base, "T_s=\"20 us\"", "T_s=\"300 us\"");

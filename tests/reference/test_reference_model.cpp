@@ -1,6 +1,6 @@
 // Tests of the independent reference integrator (src/reference) against the figures of
-// PARAMETERS.md and the physics of MODEL.md 1-4: Goktan load, mass matrix, natural
-// frequencies, statics, steady state, energy conservation and balance, step convergence.
+// docs/parameters.md and the physics of docs/theory.md sections 1-4: Goktan load, mass matrix,
+// natural frequencies, statics, steady state, energy conservation and balance, step convergence.
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -20,7 +20,7 @@ using namespace shearer::reference;
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kRpm = 2.0 * M_PI / 60.0;
 
-/// The full-scale default model of PARAMETERS.md in SI, built in code (the model loader is
+/// The full-scale default model of docs/parameters.md in SI, built in code (the model loader is
 /// written separately and is not used here).
 Model defaultModel() {
   Model m;
@@ -35,7 +35,7 @@ Model defaultModel() {
   m.motor.p = 2;
   m.motor.P_rated = 300e3;
   m.motor.V_rated = 1140;
-  // Ideal drive: PARAMETERS.md gives no separate ideal-drive gains; use the speed PI's.
+  // Ideal drive: docs/parameters.md gives no separate ideal-drive gains; use the speed PI's.
   m.drive.type = shearer::DriveType::Ideal;
   m.drive.ideal_Kp = 540;
   m.drive.ideal_Ki = 6800;
@@ -79,7 +79,7 @@ Model defaultModel() {
   m.drum.m_l = 3;
   m.drum.alpha_a = 45 * kDeg;
   m.drum.psi = 10 * kDeg;
-  m.drum.H = 2.5;  // seam height: not in PARAMETERS.md, only the rear drum uses it
+  m.drum.H = 2.5;  // seam height: not in docs/parameters.md, only the rear drum uses it
   m.coal.sigma_t_hard = 3.0e6;
   m.coal.sigma_t_soft = 2.0e6;
   m.op.w_m = 1350 * kRpm;
@@ -141,7 +141,7 @@ double meanMeshForce(double h, double t1, double t2) {
 }  // namespace
 
 TEST_CASE("Reference Goktan chip depth and drum torque at the operating point", "[reference]") {
-  // PARAMETERS.md prints h_m to 4 digits and M_d to 3: the brief asks for 0.5 %.
+  // docs/parameters.md prints h_m to 4 digits and M_d to 3: the brief asks for 0.5 %.
   constexpr double kTableTol = 0.005;
   // At constant speed the delayed and quasi-static depths are the same number; the history
   // interpolation is exact for a linear drum angle, leaving rounding only.
@@ -243,7 +243,7 @@ TEST_CASE("Reference delayed chip depth follows the haul advance over the last p
 }
 
 TEST_CASE("Reference mass matrix and mesh damping match the parameter table", "[reference]") {
-  // PARAMETERS.md prints the carrier row to 4 digits and the damping to 3.
+  // docs/parameters.md prints the carrier row to 4 digits and the damping to 3.
   constexpr double kCarrierRowTol = 1e-3;  // kg m^2, half a unit of the last printed digit
   constexpr double kDampingTol = 3e-3;     // relative, half a unit of the third digit
   // M a = Q and T = 1/2 u^T M u are identities up to rounding.
@@ -273,7 +273,7 @@ TEST_CASE("Reference mass matrix and mesh damping match the parameter table", "[
 }
 
 TEST_CASE("Reference natural frequencies match the parameter table", "[reference]") {
-  // PARAMETERS.md lists the undamped frequencies to 2-3 digits ("about"): each is checked to
+  // docs/parameters.md lists the undamped frequencies to 2-3 digits ("about"): each is checked to
   // half a unit of its last printed digit. The drive is off: one rigid-body mode at 0.
   constexpr double kRigidModeHz = 1e-3;
   struct Expect {
@@ -317,7 +317,7 @@ TEST_CASE("Reference loaded equilibrium is held under a constant drum torque", "
   // An exact equilibrium stays put: only rounding moves it.
   constexpr double kEquilibriumTol = 1e-9;
   constexpr double kMdrum = 94.1e3;          // N m, the operating-point load
-  constexpr double kExpectedForce = 74.5e3;  // N, PARAMETERS.md, 3 digits
+  constexpr double kExpectedForce = 74.5e3;  // N, docs/parameters.md, 3 digits
   constexpr double kTableTol = 1e-3;         // relative, half a unit of the last digit
 
   Model m = defaultModel();
@@ -345,7 +345,7 @@ TEST_CASE("Reference loaded equilibrium is held under a constant drum torque", "
   CHECK(r.T_ms() == Approx(kMdrum / shearer::totalRatio(m)).epsilon(kEquilibriumTol));
   CHECK(r.T_m() == Approx(r.T_ms()).epsilon(kEquilibriumTol));
   CHECK(r.w_m() / r.w_d() == Approx(shearer::totalRatio(m)).epsilon(kEquilibriumTol));
-  // Torques of the stage: sun + ring + carrier = 0 (MODEL.md 3.1).
+  // Torques of the stage: sun + ring + carrier = 0 (docs/theory.md section 3.1).
   const double T_sun = -m.planetary.N * F * g.r_bs, T_ring = -m.planetary.N * F * g.r_br;
   CHECK(T_sun + T_ring + r.T_cd() == Approx(0).margin(kEquilibriumTol * kMdrum));
 }
@@ -358,7 +358,7 @@ TEST_CASE("Reference steady state under a constant drum torque reaches the kinem
   constexpr double kSharingTol = 1e-9;       // identical planets share exactly
   constexpr double kForceBalanceTol = 1e-6;  // F_sp = F_rp at rest, residual transient
   constexpr double kMdrum = 94.1e3;          // N m
-  constexpr double kExpectedForce = 74.5e3;  // N, PARAMETERS.md, 3 digits
+  constexpr double kExpectedForce = 74.5e3;  // N, docs/parameters.md, 3 digits
   constexpr double kTableTol = 1e-3;         // relative, half a unit of the last digit
 
   const Model m = defaultModel();
@@ -388,10 +388,10 @@ TEST_CASE("Reference steady state with switching stiffness keeps the ratio over 
   // so the angle ratio is kinematic up to the decayed transient (measured ~1e-8).
   constexpr double kSettleTime = 1.0;  // s, from the loaded start
   constexpr double kRatioTol = 1e-6;   // the brief's figure
-  // Mean force per planet over a period: PARAMETERS.md says "load shared within 0.1 %".
+  // Mean force per planet over a period: docs/parameters.md says "load shared within 0.1 %".
   constexpr double kSharingTol = 1e-3;
   constexpr double kMdrum = 94.1e3;          // N m
-  constexpr double kExpectedForce = 74.5e3;  // N, PARAMETERS.md
+  constexpr double kExpectedForce = 74.5e3;  // N, docs/parameters.md
   constexpr double kMeanForceTol = 2e-3;     // relative: table rounding plus the phase-
                                              // dependent part of the period mean
 
@@ -412,8 +412,10 @@ TEST_CASE("Reference steady state with switching stiffness keeps the ratio over 
   }
 }
 
-TEST_CASE("Reference mesh stiffness and deflection follow MODEL.md 3.1-3.2 with planet phasing",
-          "[reference]") {
+TEST_CASE(
+    "Reference mesh stiffness and deflection follow docs/theory.md sections 3.1-3.2 "
+    "with planet phasing",
+    "[reference]") {
   // Recomputed here from the angles with the geometry helpers: the same numbers up to the
   // rounding of the fractional tooth count and of the deflection sums.
   constexpr double kDeflectionTol = 1e-15;  // m, rounding of sums of ~1 m terms

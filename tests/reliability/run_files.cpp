@@ -3,11 +3,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace shearer::test {
 namespace {
@@ -67,6 +70,53 @@ ProcessResult runProcess(const std::string& exe, const std::vector<std::string>&
   r.out = readBytes(out);
   r.err = readBytes(err);
   return r;
+}
+
+int startProcess(const std::string& exe, const std::vector<std::string>& args,
+                 const std::string& err_file) {
+  std::vector<std::string> storage = {exe};
+  storage.insert(storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : storage) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    std::FILE* err = std::freopen(err_file.c_str(), "w", stderr);
+    std::FILE* nul = std::freopen("/dev/null", "w", stdout);
+    if (err && nul) ::execv(exe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+bool waitForRows(int pid, const std::string& csv_path, double timeout_s, bool* ended) {
+  const auto start = std::chrono::steady_clock::now();
+  *ended = false;
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() <
+         timeout_s) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (checkCsv(csv_path).rows > 0) return true;
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      *ended = true;
+      return false;
+    }
+  }
+  return false;
+}
+
+int waitForExit(int pid, double timeout_s) {
+  const auto start = std::chrono::steady_clock::now();
+  int status = 0;
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() <
+         timeout_s) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) return status;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+  return -1;
 }
 
 CsvCheck checkCsv(const std::string& path) {

@@ -27,6 +27,19 @@ struct ProcessResult {
 ProcessResult runProcess(const std::string& exe, const std::vector<std::string>& args,
                          const std::string& dir);
 
+/// Starts `exe` with `args` in the background (fork and exec), stdout to /dev/null and
+/// stderr to `err_file`; returns its process id.
+int startProcess(const std::string& exe, const std::vector<std::string>& args,
+                 const std::string& err_file);
+
+/// Waits until the CSV at `csv_path` holds data rows, at most `timeout_s` seconds. Returns
+/// false when the time ran out or the process `pid` ended first (then *ended is set).
+bool waitForRows(int pid, const std::string& csv_path, double timeout_s, bool* ended);
+
+/// Waits for process `pid` to end, at most `timeout_s` seconds (then kills it with SIGKILL).
+/// Returns its wait status, or -1 when it had to be killed.
+int waitForExit(int pid, double timeout_s);
+
 /// What a timeseries.csv holds, as far as validity goes.
 struct CsvCheck {
   bool readable = false;

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <filesystem>
@@ -18,22 +19,24 @@
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
+using Catch::Matchers::WithinAbs;
 using namespace shearer::test;
 
 namespace {
 
-// Rows every 1 / 2000 s: the last row lies within one output period of the stop time (the
-// run loop stops at the next check after the guard or signal, then writes that row).
-constexpr double kOutputRate = 2000;            // Hz
-constexpr double kRowPeriod = 1 / kOutputRate;  // s
+// Rows every 1 / 2000 s; a run that stops writes the row of its stop time as its last.
+constexpr double kOutputRate = 2000;  // Hz
 // The CSV writes times with 9 significant digits (%.9g), summary.json with 17: below 10 s
 // they agree to 5e-9 s.
 constexpr double kCsvTimeAbs = 1e-8;  // s
 // steady_cut's exit code for a run that did not complete (scenarios/steady_cut.cpp).
 constexpr int kIncompleteExit = 3;
-// The SIGINT test waits at most this long for the first flushed rows, and for the exit.
-constexpr auto kWaitForRows = std::chrono::seconds(300);
-constexpr auto kWaitForExit = std::chrono::seconds(120);
+// The SIGINT test waits at most this long for the first flushed rows, and for the exit, s.
+constexpr double kWaitForRowsS = 300;
+constexpr double kWaitForExitS = 120;
+// The SIGKILL test kills this long after the first rows appeared, ms: the run is then
+// writing further blocks (2000 rows take about 0.4 s at 20 kHz).
+constexpr int kKillDelayMs = 700;
 // 2000 rows (the recorder's flush batch) at 20 kHz: 0.1 s simulated before rows appear.
 constexpr double kSigintOutputRate = 20000;  // Hz
 
@@ -53,8 +56,7 @@ void checkKeptData(const std::string& out, const nlohmann::json& summary) {
   CHECK(csv.bad_rows == 0);
   CHECK(csv.ends_with_newline);
   const double t_end = summary["run"]["t_end_s"].get<double>();
-  CHECK(csv.last_time <= t_end + kCsvTimeAbs);
-  CHECK(csv.last_time > t_end - kRowPeriod);
+  CHECK_THAT(csv.last_time, WithinAbs(t_end, kCsvTimeAbs));
   CHECK(summary["run"]["completed"].get<bool>() == false);
 }
 
@@ -117,47 +119,19 @@ TEST_CASE("A model that blows up stops on a guard with its data kept", "[reliabi
 
 TEST_CASE("A SIGINT stops the run with its data kept and a non-zero exit", "[reliability]") {
   const std::string out = freshDir("sigint");
-  const std::string exe = executable("steady_cut");
-  const std::vector<std::string> args = baseArgs(out + "/run", 10.0, kSigintOutputRate);
-  std::vector<char*> argv;
-  std::vector<std::string> storage = {exe};
-  storage.insert(storage.end(), args.begin(), args.end());
-  for (auto& a : storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
   const std::string log = out + "/stderr.txt";
-
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    std::FILE* err = std::freopen(log.c_str(), "w", stderr);
-    std::FILE* nul = std::freopen("/dev/null", "w", stdout);
-    if (err && nul) ::execv(exe.c_str(), argv.data());
-    ::_exit(127);
-  }
+  const int pid =
+      startProcess(executable("steady_cut"), baseArgs(out + "/run", 10.0, kSigintOutputRate), log);
   // Wait until the recorder has flushed rows, then interrupt.
   const std::string csv_path = out + "/run/timeseries.csv";
-  const auto start = std::chrono::steady_clock::now();
-  bool rows = false;
-  while (!rows && std::chrono::steady_clock::now() - start < kWaitForRows) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    rows = checkCsv(csv_path).rows > 0;
-    int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) FAIL("steady_cut ended before the signal");
-  }
+  bool ended = false;
+  const bool rows = waitForRows(pid, csv_path, kWaitForRowsS, &ended);
+  if (ended) FAIL("steady_cut ended before the signal");
   if (!rows) ::kill(pid, SIGKILL);
   REQUIRE(rows);
   REQUIRE(::kill(pid, SIGINT) == 0);
-  int status = 0;
-  pid_t done = 0;
-  const auto signalled = std::chrono::steady_clock::now();
-  while ((done = ::waitpid(pid, &status, WNOHANG)) == 0 &&
-         std::chrono::steady_clock::now() - signalled < kWaitForExit)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  if (done == 0) {
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, &status, 0);
-    FAIL("steady_cut did not stop after SIGINT");
-  }
+  const int status = waitForExit(pid, kWaitForExitS);
+  if (status == -1) FAIL("steady_cut did not stop after SIGINT");
   INFO(readBytes(log));
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == kIncompleteExit);
@@ -169,9 +143,48 @@ TEST_CASE("A SIGINT stops the run with its data kept and a non-zero exit", "[rel
   REQUIRE(csv.readable);
   CHECK(csv.bad_rows == 0);
   CHECK(csv.ends_with_newline);
+  // The row at the stop time is written whenever the signal lands: exact, not within a row.
   const double t_end = s["run"]["t_end_s"].get<double>();
-  CHECK(csv.last_time <= t_end + kCsvTimeAbs);
-  CHECK(csv.last_time > t_end - 1 / kSigintOutputRate);
+  CHECK_THAT(csv.last_time, WithinAbs(t_end, kCsvTimeAbs));
+}
+
+TEST_CASE("A run killed with SIGKILL leaves whole rows and a summary that says running",
+          "[reliability]") {
+  const std::string out = freshDir("sigkill");
+  const int pid = startProcess(executable("steady_cut"),
+                               baseArgs(out + "/run", 10.0, kSigintOutputRate), out + "/err.txt");
+  const std::string csv_path = out + "/run/timeseries.csv";
+  bool ended = false;
+  const bool rows = waitForRows(pid, csv_path, kWaitForRowsS, &ended);
+  if (ended) FAIL("steady_cut ended before the kill");
+  // Kill it in the middle of writing: a little after the first block reached the file.
+  std::this_thread::sleep_for(std::chrono::milliseconds(kKillDelayMs));
+  ::kill(pid, SIGKILL);
+  waitForExit(pid, kWaitForExitS);
+  REQUIRE(rows);
+  // Every line has the header's number of fields, and the file ends on a whole row.
+  const CsvCheck csv = checkCsv(csv_path);
+  REQUIRE(csv.readable);
+  CHECK(csv.rows > 0);
+  CHECK(csv.bad_rows == 0);
+  CHECK(csv.ends_with_newline);
+  const std::string text = readBytes(csv_path);
+  std::size_t lines = 0, fields_wrong = 0;
+  for (std::size_t b = 0, e; b < text.size(); b = e + 1) {
+    e = text.find('\n', b);
+    if (e == std::string::npos) e = text.size();
+    const std::string line = text.substr(b, e - b);
+    ++lines;
+    if (static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1 != csv.fields)
+      ++fields_wrong;
+  }
+  CHECK(lines == csv.rows + 1);
+  CHECK(fields_wrong == 0);
+  // The summary written at the start says the run never finished.
+  const nlohmann::json s = readJson(out + "/run/summary.json");
+  CHECK(s["run"]["completed"].get<bool>() == false);
+  CHECK(s["run"]["ended_by"].get<std::string>() == "running");
+  CHECK_FALSE(std::filesystem::exists(out + "/run/summary.json.tmp"));
 }
 
 TEST_CASE("One seed gives bitwise identical files and another seed differs", "[reliability]") {

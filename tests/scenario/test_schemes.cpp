@@ -1,4 +1,4 @@
-// The paper's findings on the default model (FINDINGS.md), through the same scheme runner
+// The paper's findings on the default model (docs/findings.md), through the same scheme runner
 // the executables use: scheme 1, scheme 2, closed loop, coordinated.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -85,7 +85,7 @@ TEST_CASE("Schemes 1 and 2 reproduce the paper findings on the default model", "
   CHECK(r1.m.t_i_peak < 2.0);
   // ...and after the change it settles below the 0.5-1 s value.
   CHECK(r1.m.i_after < r1.m.i_before - 2 * kRippleA);
-  CHECK_FALSE(r1.m.stable);
+  CHECK(r1.m.stable.value() == false);
   // Drum load, drum shaft torque and mesh force drop as the Goktan law predicts.
   CHECK_THAT(r1.m.M_after / r1.m.M_before, Catch::Matchers::WithinRel(kGoktanRatio, kLoadDropRel));
   CHECK_THAT(r1.m.Tcd_after / r1.m.Tcd_before,
@@ -95,13 +95,15 @@ TEST_CASE("Schemes 1 and 2 reproduce the paper findings on the default model", "
   // Scheme 2: never above the 0.5-1 s value during 1-4 s, and lower at the end.
   CHECK(r2.m.i_peak <= r2.m.i_before + kRippleA);
   CHECK(r2.m.i_after < r2.m.i_before - 2 * kRippleA);
-  CHECK(r2.m.stable);
+  CHECK(r2.m.stable.value() == true);
   CHECK_THAT(r2.m.M_after / r2.m.M_before, Catch::Matchers::WithinRel(kGoktanRatio, kLoadDropRel));
   // Its adjustment takes longer than scheme 1's.
   CHECK(r2.m.t_adjust > r1.m.t_adjust + 1.0);
 
-  // Both: the fluctuation of the drum shaft torque and of the mesh force falls with the load.
+  // Both: the drive followed its reference, and the fluctuation of the drum shaft torque
+  // and of the mesh force falls with the load.
   for (const Run* r : {&r1, &r2}) {
+    CHECK(r->summary["drive"]["followed_reference"].get<bool>());
     CHECK(r->m.Tcd_after < r->m.Tcd_before);
     CHECK(r->m.Tcd_rms_after < r->m.Tcd_rms_before);
     CHECK(r->m.F_rms_after < r->m.F_rms_before);
@@ -122,7 +124,7 @@ TEST_CASE("Closed loop: naive feedback with scheme 1 runs away to the speed limi
       },
       &m);
   const double n_limit = 1.1 * w_op / kRpm;
-  // The hard-seam load alone needs about 1409 r/min (PARAMETERS.md); the loop reaches the
+  // The hard-seam load alone needs about 1409 r/min (docs/parameters.md); the loop reaches the
   // 1485 r/min limit.
   CHECK(j["supervisor"]["t_trigger_s"].get<double>() > 1.0);
   CHECK(j["supervisor"]["t_limit_s"].get<double>() > 0);

@@ -5,7 +5,8 @@
 - the mean drum load rises with the haul speed and falls with the drum speed (the Goktan
   load grows with the chip depth, which is haul speed over drum speed);
 - run again on the same folder, nothing runs and the table is unchanged (resume); with one
-  record lost, only that run runs again and the table is the same;
+  record lost, only that run runs again and the table is the same; a record cut in half is
+  reported with its file and line, and its run runs again;
 - the same grid as 2 shards run by GNU parallel and joined by `sweep merge` gives the same
   table, byte for byte.
 
@@ -82,6 +83,18 @@ with open(jsonl, "w") as f:
 out = run(sweep_cmd(full, "--jobs", "2"))
 check("1 to run" in out, "a lost record runs again, alone")
 check(read(os.path.join(full, "results.csv")) == table, "and the table is the same")
+
+# A record cut in half (a crash while writing it) is reported with its file and line, and
+# its run runs again: nothing is dropped without a word.
+lines = read(jsonl).splitlines(keepends=True)
+cut = next(k for k, l in enumerate(lines) if '"run":1' in l)
+lines[cut] = lines[cut][: len(lines[cut]) // 2] + "\n"
+with open(jsonl, "w") as f:
+    f.writelines(lines)
+p = subprocess.run(sweep_cmd(full, "--jobs", "2"), capture_output=True, text=True)
+check(p.returncode == 0 and f"runs.jsonl:{cut + 1}: unreadable record" in p.stderr,
+      f"a cut record is reported with its line ({cut + 1}) and runs again")
+check("1 to run" in p.stdout, "only the run of the cut record runs again")
 
 if shutil.which("parallel") is None:
     sys.exit("FAIL: GNU parallel not found (Debian package parallel)")

@@ -1,5 +1,5 @@
 // The Simbody drive train against the independent reference integrator (plain C++ RK4 of
-// MODEL.md): same model, initial state and load, over 0.5 s, with both mesh-force forms.
+// docs/theory.md): same model, initial state and load, over 0.5 s, with both mesh-force forms.
 #include <catch2/catch.hpp>
 #include <cmath>
 

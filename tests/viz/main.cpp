@@ -1,4 +1,4 @@
-// Our own Catch2 main for shearer_viz_tests (PITFALLS.md #8). The top test glob also picks
+// Our own Catch2 main for shearer_viz_tests (docs/pitfalls.md #8). The top test glob also picks
 // this file up for shearer_tests, which does not link the renderer: there it is empty.
 #ifdef SHEARER_HAVE_VIZ
 #define CATCH_CONFIG_RUNNER

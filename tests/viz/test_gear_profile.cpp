@@ -144,8 +144,9 @@ TEST_CASE("Drawn planetary teeth face spaces at every pitch point", "[viz]") {
 
 TEST_CASE("Drawn sun planet and ring do not interpenetrate while rolling", "[viz]") {
   // Rigid rolling on the carrier (ring held): planet -z_s/z_p and ring +z_p/z_r times the
-  // planet's turn, the same kinematics as zero mesh deflection in the model (MODEL.md 3.1).
-  // Sample a square of +-2.5 modules around each pitch point over one tooth of sun turn.
+  // planet's turn, the same kinematics as zero mesh deflection in the model
+  // (docs/theory.md section 3.1). Sample a square of +-2.5 modules around each pitch point
+  // over one tooth of sun turn.
   const Model& m = test::shearerModel();
   DriveTrain train(m);
   const TrainScene scene(train);
