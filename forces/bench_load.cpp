@@ -121,4 +121,8 @@ void BenchLoad::realizeAcceleration(const SimTK::State& s) const {
   s.updZDot(forces_index_)[z_index_] = calcPower(s);
 }
 
+void BenchLoad::calcZDot(const SimTK::State& s, double* zdot) const {
+  zdot[s.getZStart(forces_index_) + z_index_] = calcPower(s);
+}
+
 }  // namespace shearer

@@ -7,6 +7,8 @@
 
 #include <string>
 
+#include "forces/z_derivatives.h"
+
 namespace shearer {
 
 /// How the load torque grows with speed: T_L (|n| / n_L)^k with k = 0, 1, 2.
@@ -49,7 +51,7 @@ double calcBenchLoadTorque(const BenchLoadParams& p, double w);
 ///   dW_load/dt = -T w (J, a continuous state z in the force subsystem, starting at 0),
 /// so a bench can close its energy balance exactly. Stores no potential energy.
 /// The implementation is owned by the Force::Custom (and so by the System).
-class BenchLoad : public SimTK::Force::Custom::Implementation {
+class BenchLoad : public SimTK::Force::Custom::Implementation, public ZDerivatives {
  public:
   /// Adds the load on `rotor` (one mobility). Validates `params`.
   static BenchLoad& add(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& rotor,
@@ -71,6 +73,8 @@ class BenchLoad : public SimTK::Force::Custom::Implementation {
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
   void realizeTopology(SimTK::State& s) const override;
   void realizeAcceleration(const SimTK::State& s) const override;
+  /// d(absorbed energy)/dt (ZDerivatives).
+  void calcZDot(const SimTK::State& s, double* zdot) const override;
 
  private:
   BenchLoad(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& rotor,

@@ -1,6 +1,7 @@
 #include "forces/dtc_induction_motor.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -12,7 +13,7 @@ namespace shearer {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
-constexpr int kNumZ = 6;  // psi_s_alpha, psi_s_beta, psi_r_alpha, psi_r_beta, E_in, E_cu
+constexpr int kNumZ = DtcInductionMotor::kZCount;  // psi_s, psi_r (alpha, beta), E_in, E_cu
 constexpr int kEnergyIn = 4;
 constexpr int kEnergyCu = 5;
 
@@ -432,18 +433,32 @@ void DtcInductionMotor::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::S
   motor_.applyOneMobilityForce(s, 0, calcTorque(s), mobilityForces);
 }
 
-void DtcInductionMotor::realizeAcceleration(const SimTK::State& s) const {
+std::array<double, DtcInductionMotor::kZCount> DtcInductionMotor::calcZRates(
+    const SimTK::State& s) const {
   const MachineFluxes psi = getFluxes(s);
   const MachineCurrents i = shearer::calcCurrents(machine_, psi);
   const AlphaBeta v = calcSupplyVoltage(s);
   const MachineFluxes d = calcFluxDerivatives(machine_, psi, i, v, getSpeed(s));
+  std::array<double, kNumZ> r{};
+  r[0] = d.psi_s.alpha;
+  r[1] = d.psi_s.beta;
+  r[2] = d.psi_r.alpha;
+  r[3] = d.psi_r.beta;
+  r[kEnergyIn] = shearer::calcInputPower(v, i.i_s);
+  r[kEnergyCu] = shearer::calcCopperLoss(machine_, i);
+  return r;
+}
+
+void DtcInductionMotor::calcZDot(const SimTK::State& s, double* zdot) const {
+  const std::array<double, kNumZ> r = calcZRates(s);
+  const int z0 = s.getZStart(forces_index_) + z_index_;
+  for (int k = 0; k < kNumZ; ++k) zdot[z0 + k] = r[k];
+}
+
+void DtcInductionMotor::realizeAcceleration(const SimTK::State& s) const {
+  const std::array<double, kNumZ> r = calcZRates(s);
   SimTK::Vector& zdot = s.updZDot(forces_index_);
-  zdot[z_index_ + 0] = d.psi_s.alpha;
-  zdot[z_index_ + 1] = d.psi_s.beta;
-  zdot[z_index_ + 2] = d.psi_r.alpha;
-  zdot[z_index_ + 3] = d.psi_r.beta;
-  zdot[z_index_ + kEnergyIn] = shearer::calcInputPower(v, i.i_s);
-  zdot[z_index_ + kEnergyCu] = shearer::calcCopperLoss(machine_, i);
+  for (int k = 0; k < kNumZ; ++k) zdot[z_index_ + k] = r[k];
 }
 
 }  // namespace shearer

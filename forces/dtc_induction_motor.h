@@ -4,9 +4,12 @@
 
 #include <Simbody.h>
 
+#include <array>
+
 #include "forces/dtc_controller.h"
 #include "forces/induction_machine.h"
 #include "forces/rms_meter.h"
+#include "forces/z_derivatives.h"
 
 namespace shearer {
 
@@ -67,7 +70,7 @@ struct GridSupply {
 /// reference add() returns for as long as the System lives. Currents are winding currents.
 /// Setters and getters need the State realized to Stage::Model (they read z, u and the
 /// discrete variables directly, never a cache entry).
-class DtcInductionMotor : public SimTK::Force::Custom::Implementation {
+class DtcInductionMotor : public SimTK::Force::Custom::Implementation, public ZDerivatives {
  public:
   enum class Supply { Inverter, Grid };
 
@@ -190,6 +193,11 @@ class DtcInductionMotor : public SimTK::Force::Custom::Implementation {
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
   void realizeTopology(SimTK::State& s) const override;
   void realizeAcceleration(const SimTK::State& s) const override;
+  /// dz/dt of the four fluxes and the two energies (ZDerivatives).
+  void calcZDot(const SimTK::State& s, double* zdot) const override;
+
+  /// Number of continuous state variables: psi_s, psi_r (alpha, beta), E_in, E_cu.
+  static constexpr int kZCount = 6;
 
  private:
   DtcInductionMotor(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& motor,
@@ -201,6 +209,9 @@ class DtcInductionMotor : public SimTK::Force::Custom::Implementation {
   DtcState& updDtcState(SimTK::State& s) const;
   RmsMeter& updMeter(SimTK::State& s) const;
   const RmsMeter* findMeter(const SimTK::State& s) const;
+
+  /// dz/dt of the z entries, in their order (from a State realized to Velocity).
+  std::array<double, kZCount> calcZRates(const SimTK::State& s) const;
 
   SimTK::SubsystemIndex forces_index_;
   SimTK::MobilizedBody motor_;

@@ -92,4 +92,10 @@ void IdealSpeedDrive::realizeDynamics(const SimTK::State& s) const {
   forces_->updZDot(s)[z_index_] = law_.integralRate(e, getIntegral(s));
 }
 
+void IdealSpeedDrive::calcZDot(const SimTK::State& s, double* zdot) const {
+  const double e = getSpeedReference(s) - motor_.getOneU(s, 0);
+  zdot[s.getZStart(forces_->getMySubsystemIndex()) + z_index_] =
+      law_.integralRate(e, getIntegral(s));
+}
+
 }  // namespace shearer

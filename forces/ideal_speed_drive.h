@@ -5,6 +5,7 @@
 #include <Simbody.h>
 
 #include "forces/linear_ramp.h"
+#include "forces/z_derivatives.h"
 
 namespace shearer {
 
@@ -27,7 +28,7 @@ struct IdealDriveLaw {
 };
 
 /// Simbody adapter of the ideal drive.
-class IdealSpeedDrive : public SimTK::Force::Custom::Implementation {
+class IdealSpeedDrive : public SimTK::Force::Custom::Implementation, public ZDerivatives {
  public:
   static IdealSpeedDrive& add(SimTK::GeneralForceSubsystem& forces,
                               const SimTK::MobilizedBody& motor, const IdealDriveLaw& law,
@@ -56,6 +57,8 @@ class IdealSpeedDrive : public SimTK::Force::Custom::Implementation {
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
   void realizeTopology(SimTK::State& s) const override;
   void realizeDynamics(const SimTK::State& s) const override;
+  /// d(integral)/dt (ZDerivatives).
+  void calcZDot(const SimTK::State& s, double* zdot) const override;
 
  private:
   const SimTK::GeneralForceSubsystem* forces_;

@@ -146,6 +146,11 @@ void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
                  "model: the drive the file declares; ideal: ideal speed source")
       ->check(CLI::IsMember({"model", "ideal"}))
       ->capture_default_str();
+  app.add_option("--rhs", o.rhs,
+                 "operator: derivatives from Simbody's operators after realize(Velocity); "
+                 "realize: from realize(Acceleration) (the same numbers, slower)")
+      ->check(CLI::IsMember({"operator", "realize"}))
+      ->capture_default_str();
   app.add_flag("!--no-progress", o.progress, "no progress lines");
   app.add_flag("!--no-figures", o.figures, "do not draw the PNG figures");
 #ifdef SHEARER_HAVE_VIZ
@@ -396,8 +401,10 @@ RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_
   installStopSignalHandlers();
   const auto wall_start = std::chrono::steady_clock::now();
   try {
+    std::unique_ptr<OperatorRhs> rhs;
+    if (o.rhs == "operator") rhs = std::make_unique<OperatorRhs>(sys, run.train->rhsParts());
     rec.result = simulate(sys, run.train->monitor(), run.state, o.duration,
-                          IntegratorSettings{o.integrator, o.step}, hooks);
+                          IntegratorSettings{o.integrator, o.step, rhs.get()}, hooks);
   } catch (const std::exception& e) {
     // The integrator gave up inside a step (a NaN in a realization, a failed step) before
     // a check could see it: the run ends there, at its last recorded row, like a guard.
@@ -467,6 +474,7 @@ nlohmann::json summaryBase(const std::string& scenario, const CommonOptions& o,
                    {"output_rate_Hz", o.output_rate},
                    {"step_s", o.step},
                    {"integrator", o.integrator},
+                   {"rhs", o.rhs},
                    {"start", o.start},
                    {"mesh_form", o.mesh_form}};
   j["model"] = {{"name", run.model.name},

@@ -55,8 +55,11 @@ struct CommonOptions {
   std::string start = "steady";                          ///< --start steady|rest
   std::string mesh_form = "generalized";                 ///< --mesh-form generalized|spatial
   std::string drive = "model";                           ///< --drive model|ideal
-  bool progress = true;                                  ///< --no-progress turns it off
-  bool figures = true;                                   ///< --no-figures turns them off
+  /// --rhs operator|realize: how the fixed-step loop evaluates the derivatives
+  /// (src/sim/simulation.h, IntegratorSettings::rhs).
+  std::string rhs = "operator";
+  bool progress = true;  ///< --no-progress turns it off
+  bool figures = true;   ///< --no-figures turns them off
   /// --overspeed, r/min: motor speed that stops the run (0: 1.3 x the larger of the
   /// operating speed and the speed reference, see src/sim/guards.h).
   double overspeed_rpm = 0;

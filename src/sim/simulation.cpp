@@ -113,13 +113,14 @@ class Progress {
 /// differ by round-off. The state is advanced in place.
 class FixedStepLoop {
  public:
-  FixedStepLoop(const SimTK::MultibodySystem& system, SimTK::State& s, Method method, double h)
-      : sys_(system), s_(s), method_(method), h_(h), tol_(kSimultaneousRel * h) {
+  FixedStepLoop(const SimTK::MultibodySystem& system, SimTK::State& s, Method method, double h,
+                const OperatorRhs* rhs)
+      : sys_(system), s_(s), method_(method), h_(h), tol_(kSimultaneousRel * h), rhs_(rhs) {
     sys_.realize(s_, SimTK::Stage::Instance);
     ny_ = s_.getNY();
     nq_ = s_.getNQ();
     nu_ = s_.getNU();
-    for (auto* v : {&y0_, &f0_, &f1_, &f2_, &f3_, &ysave_}) v->assign(ny_, 0.0);
+    for (auto* v : {&y0_, &f0_, &f1_, &f2_, &f3_, &ysave_, &fop_}) v->assign(ny_, 0.0);
     qdot_.resize(nq_);
     u_.resize(nu_);
     sys_.calcEventTriggerInfo(s_, trigger_info_);
@@ -218,6 +219,11 @@ class FixedStepLoop {
   /// Sets time and Y = y0 + h sum_j a_j f_j and realizes the derivatives.
   const double* evaluate(double t, const std::vector<double>& y) {
     setState(t, y);
+    if (rhs_) {
+      rhs_->calc(s_, fop_.data());
+      ++evaluations_;
+      return fop_.data();
+    }
     realizeCounted(SimTK::Stage::Acceleration);
     return s_.getYDot().getContiguousScalarData();
   }
@@ -229,10 +235,17 @@ class FixedStepLoop {
 
   /// The derivatives at the step's start (after its events) into f0_, y into y0_.
   void startStep() {
-    realizeCounted(SimTK::Stage::Acceleration);
-    if (!trigger_info_.empty()) witness0_ = s_.getEventTriggers();
+    const double* f = nullptr;
+    if (rhs_ && trigger_info_.empty()) {
+      rhs_->calc(s_, fop_.data());
+      ++evaluations_;
+      f = fop_.data();
+    } else {
+      realizeCounted(SimTK::Stage::Acceleration);
+      if (!trigger_info_.empty()) witness0_ = s_.getEventTriggers();
+      f = s_.getYDot().getContiguousScalarData();
+    }
     const double* y = s_.getY().getContiguousScalarData();
-    const double* f = s_.getYDot().getContiguousScalarData();
     std::copy(y, y + ny_, y0_.begin());
     std::copy(f, f + ny_, f0_.begin());
     s_.autoUpdateDiscreteVariables();
@@ -326,7 +339,8 @@ class FixedStepLoop {
   Method method_;
   double h_, tol_;
   int ny_ = 0, nq_ = 0, nu_ = 0;
-  std::vector<double> y0_, f0_, f1_, f2_, f3_, ysave_;
+  const OperatorRhs* rhs_;
+  std::vector<double> y0_, f0_, f1_, f2_, f3_, ysave_, fop_;
   SimTK::Vector u_, qdot_;
   SimTK::Array_<SimTK::EventTriggerInfo> trigger_info_;
   SimTK::Vector witness0_;
@@ -400,7 +414,7 @@ RunResult simulate(SimTK::MultibodySystem& system, RunMonitor& monitor, SimTK::S
     result.steps = integ->getNumStepsTaken();
     result.realizations = integ->getNumRealizations();
   } else {
-    FixedStepLoop loop(system, state, method, settings.step);
+    FixedStepLoop loop(system, state, method, settings.step, settings.rhs);
     if (hooks.output) {
       system.realize(state, SimTK::Stage::Acceleration);
       output(state);

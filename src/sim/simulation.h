@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 
+#include "system/operator_rhs.h"
 #include "system/run_monitor.h"
 
 namespace shearer {
@@ -42,6 +43,11 @@ namespace shearer {
 struct IntegratorSettings {
   std::string method = "rk4";  ///< see above
   double step = 2e-5;          ///< fixed step, s, > 0
+  /// The fixed-step loop evaluates the stage derivatives with this operator-form right-hand
+  /// side (system/operator_rhs.h) instead of realize(Acceleration); null: realize. Steps
+  /// that start where a triggered event is watched still realize Acceleration (its
+  /// witnesses need it), and so do reports and event handlers.
+  const OperatorRhs* rhs = nullptr;
 };
 
 /// How a run ended.

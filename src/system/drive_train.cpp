@@ -309,6 +309,28 @@ void DriveTrain::build() {
   }
 }
 
+RhsParts DriveTrain::rhsParts() const {
+  RhsParts p;
+  for (const auto* list : {&sp_, &rp_, &stage_meshes_})
+    for (const GearMesh* m : *list) p.custom.push_back(m);
+  p.custom.push_back(input_);
+  p.custom.push_back(output_);
+  p.custom.push_back(ring_support_);
+  if (load_) p.custom.push_back(load_);
+  if (ideal_) {
+    p.custom.push_back(ideal_);
+    p.z_sources.push_back(ideal_);
+  }
+  if (machine_) {
+    p.custom.push_back(machine_);
+    p.z_sources.push_back(machine_);
+  }
+  if (dtc_ramp_) p.custom.push_back(dtc_ramp_);
+  for (const SimTK::Force* f : {&static_torque_, &constant_load_})
+    if (!f->isEmptyHandle()) p.others.push_back(*f);
+  return p;
+}
+
 SimTK::State DriveTrain::makeState() {
   SimTK::State s = system_.realizeTopology();
   system_.realizeModel(s);

@@ -18,6 +18,7 @@
 #include "model/gear_geometry.h"
 #include "model/model.h"
 #include "system/mesh_switch_stops.h"
+#include "system/operator_rhs.h"
 #include "system/run_monitor.h"
 
 namespace shearer {
@@ -59,6 +60,7 @@ class DriveTrain {
   SimTK::MultibodySystem& system() { return system_; }
   const SimTK::MultibodySystem& system() const { return system_; }
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  const SimTK::GeneralForceSubsystem& forces() const { return forces_; }
   const Model& model() const { return model_; }
   const PlanetaryGeometry& geometry() const { return geom_; }
   int planets() const { return model_.planetary.N; }
@@ -102,6 +104,9 @@ class DriveTrain {
   DriveType driveType() const { return drive_type_; }
   /// The periodic hook a run loop uses (added at build time, before any state exists).
   RunMonitor& monitor() const { return *monitor_; }
+  /// Every force element of the built system and the elements that own z, for the
+  /// operator-form right-hand side (system/operator_rhs.h).
+  RhsParts rhsParts() const;
 
   // Controls, applied to a State (by scenario events).
   /// A constant motor speed reference from now on, rad/s.
