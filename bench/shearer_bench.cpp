@@ -105,7 +105,10 @@ struct Case {
   bool switch_stops = true;  ///< steps end at the mesh-stiffness switches (MeshSwitchStops)
   double duration = 1;       ///< s
   IntegratorSettings integ;
-  double output_rate = 20000;  ///< Hz
+  /// How the Simbody runs evaluate the derivatives: "operator" (system/operator_rhs.h) or
+  /// "realize" (realize(Acceleration)).
+  std::string rhs = "operator";
+  double output_rate = 25000;  ///< Hz
   std::string out;             ///< folder of the CSV
 };
 
@@ -146,6 +149,7 @@ Measure runScenario(const Case& c) {
   o.output_rate = c.output_rate;
   o.step = c.integ.step;
   o.integrator = c.integ.method;
+  o.rhs = c.rhs;
   o.progress = false;
   const StatsWindow w = keyWindow(c);
   // The i_rms peak from the scheme's start (steady: over the key window).
@@ -178,10 +182,16 @@ Measure runDynamics(const Case& c) {
   DriveTrain train(c.model, b);
   SimTK::State s = train.makeState();
   train.setSteadyRolling(s, c.model.op.w_m);
+  std::unique_ptr<OperatorRhs> rhs;
+  IntegratorSettings integ = c.integ;
+  if (c.rhs == "operator") {
+    rhs = std::make_unique<OperatorRhs>(train.system(), train.rhsParts());
+    integ.rhs = rhs.get();
+  }
   const double cpu1 = threadCpuSeconds(), wall1 = wallSeconds();
   RunHooks hooks;
   hooks.progress = false;
-  const RunResult r = simulate(train.system(), train.monitor(), s, c.duration, c.integ, hooks);
+  const RunResult r = simulate(train.system(), train.monitor(), s, c.duration, integ, hooks);
   m.cpu_s = threadCpuSeconds() - cpu1;
   m.wall_s = wallSeconds() - wall1;
   m.setup_cpu_s = cpu1 - cpu0;
@@ -445,7 +455,8 @@ int main(int argc, char** argv) {
   std::string scenario = "steady";
   double duration = 1.0;
   IntegratorSettings integ;  // the scenarios' defaults
-  double output_rate = 20000;
+  std::string rhs = "operator";
+  double output_rate = 25000;
   std::string out = (std::filesystem::temp_directory_path() / "shearer_bench").string();
   bool as_json = false;
   bool skip_stepper = false, skip_sweep = false, skip_memory = false, table_only = false;
@@ -473,6 +484,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--output-rate", output_rate, "output rows per simulated second, Hz")
       ->check(CLI::Range(1.0, 200000.0))
+      ->capture_default_str();
+  app.add_option("--rhs", rhs, "operator or realize: how the Simbody runs get dy/dt")
+      ->check(CLI::IsMember({"operator", "realize"}))
       ->capture_default_str();
   app.add_option("--times", times_text, "simulated times of the scaling runs, s (list)")
       ->capture_default_str();
@@ -516,11 +530,9 @@ int main(int argc, char** argv) {
     json j;
     j["machine"] = {{"cores", std::thread::hardware_concurrency()}};
     j["model"] = {{"file", model_path}, {"name", base.name}, {"planets", base.planetary.N}};
-    j["settings"] = {{"scenario", scenario},
-                     {"duration_s", duration},
-                     {"integrator", integ.method},
-                     {"step_s", integ.step},
-                     {"output_rate_Hz", output_rate}};
+    j["settings"] = {{"scenario", scenario},          {"duration_s", duration},
+                     {"integrator", integ.method},    {"step_s", integ.step},
+                     {"output_rate_Hz", output_rate}, {"rhs", rhs}};
 
     Case full;
     full.model = base;
@@ -529,6 +541,7 @@ int main(int argc, char** argv) {
     full.switch_stops = !no_switch_stops;
     full.duration = duration;
     full.integ = integ;
+    full.rhs = rhs;
     full.output_rate = output_rate;
     full.out = out + "/full";
 
@@ -565,8 +578,13 @@ int main(int argc, char** argv) {
     std::vector<std::pair<std::string, Case>> table;
     {
       Case c = full;
-      c.label = "(a) full model, " + integ.method;
+      c.label = "(a) full model, " + integ.method + ", " + rhs;
       table.push_back({"full", c});
+      // The other right-hand side on the same run, for the table of configurations.
+      Case other = full;
+      other.rhs = rhs == "operator" ? "realize" : "operator";
+      other.label = "(a) full model, " + integ.method + ", " + other.rhs;
+      table.push_back({"full_other_rhs", other});
       if (!skip_stepper) {
         // Simbody has no classic RK4: the loop against Simbody's TimeStepper is measured on
         // RK3 at half the step (the step RK3 needs for the same accuracy).
@@ -612,6 +630,7 @@ int main(int argc, char** argv) {
          ratio("ideal_dynamics", "reference", "cpu_per_sim_s")},
         {"ideal_over_reference_us_per_evaluation",
          ratio("ideal_dynamics", "reference", "us_per_evaluation")},
+        {"other_rhs_over_full_cpu_per_sim_s", ratio("full_other_rhs", "full", "cpu_per_sim_s")},
         {"real_time_factor_full_cpu", jt["full"]["cpu_per_sim_s"]},
         {"real_time_factor_full_wall", jt["full"]["wall_per_sim_s"]}};
     if (!skip_stepper)

@@ -105,7 +105,7 @@ struct BenchFlags {
   std::string out = "results/motor_bench";
   double duration = 2.0;               ///< s
   unsigned long long seed = 1;         ///< no random process on the bench; recorded for uniformity
-  double output_rate = 20000;          ///< Hz
+  double output_rate = 25000;          ///< Hz (a row every second 20 us step)
   double R_s = 0, R_r = 0;             ///< ohm
   double L_ls = 0, L_lr = 0, L_m = 0;  ///< H
   int poles = 0;                       ///< number of poles, 2 p

@@ -49,7 +49,9 @@ struct CommonOptions {
   std::string out;                          ///< --out DIR
   double duration = 1.0;                    ///< --duration, s
   unsigned long long seed = 1;              ///< --seed
-  double output_rate = 20000;               ///< --output-rate, Hz
+  /// --output-rate, Hz: 25 kHz puts a row every second 20 us step, so rows add no step
+  /// ends, and the 0-8000 Hz maps keep their range (Nyquist 12.5 kHz).
+  double output_rate = 25000;
   double step = IntegratorSettings{}.step;  ///< --step, s (fixed integrator step, 20 us)
   std::string integrator = IntegratorSettings{}.method;  ///< --integrator rk3|rk4|rkm|rk2
   std::string start = "steady";                          ///< --start steady|rest

@@ -15,8 +15,8 @@ namespace shearer {
 /// Integrator choice. Fixed step: the 20 us DTC sample caps the step anyway, and a fixed
 /// step converges as the step is halved (tests check it).
 ///
-/// Default: classic "rk4" at 20 us, one step per DTC sample (the 20 kHz output rows add a
-/// step end every 50 us), with the steps ending at the mesh-stiffness switches
+/// Default: classic "rk4" at 20 us, one step per DTC sample (the scenarios' 25 kHz output
+/// rows fall on every second step end), with the steps ending at the mesh-stiffness switches
 /// (system/mesh_switch_stops.h). Measured on the 6 s scheme 1 (bench/README.md): against RK3
 /// at 5 us, and against itself at 10 us, the drum-load mean, the peak filtered RMS current,
 /// the sun-planet mesh-force RMS and the drum-shaft torque ripple agree to 0.001 %, at 20 %

@@ -23,7 +23,7 @@ using Catch::Matchers::WithinRel;
 namespace {
 
 constexpr double kPi = 3.141592653589793;
-constexpr double kFs = 20000;             // Hz, the scenarios' output rate for the 0-8000 Hz maps
+constexpr double kFs = 20000;             // Hz, an output rate that carries the 0-8000 Hz maps
 constexpr double kWindow = 0.05;          // s: N = 1000 samples, bins every 20 Hz
 constexpr double kDf = kFs * 1.0 / 1000;  // Hz, bin spacing fs / N
 constexpr double kHop = 250 / kFs;        // s, hop at 75 % overlap

@@ -24,7 +24,8 @@ constexpr double kConvergenceRel = 0.005;
 constexpr double kAccelerationRel = 0.01;
 // Scheme 1 compressed: +10 % motor speed over [0.1, 0.3] s, statistics after the ramp.
 constexpr double kRampStart = 0.1, kRampTime = 0.2, kRun = 0.5, kStatsFrom = 0.35;
-// Output rows at the scenarios' 20 kHz.
+// Output rows at 20 kHz: a row period that is no multiple of the step, so the rows end steps
+// of their own (the harder case for convergence).
 constexpr double kOutputPeriod = 5e-5;
 
 struct KeyOutputs {
