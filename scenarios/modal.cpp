@@ -178,6 +178,23 @@ int main(int argc, char** argv) {
       }
     }
 
+    // Participation of each mode in the outputs (per J^0.5 of modal energy) and its modal
+    // damping ratio, for the two uniform conditions.
+    const ParticipationResult pr = analyzeParticipation(model);
+    for (const ConditionParticipation& cp : pr.conditions) {
+      if (cp.condition.name != "single" && cp.condition.name != "double") continue;
+      std::cout << "Participation, " << cp.condition.name
+                << "-tooth contact: output amplitude with 1 J in the mode (unit per J^0.5), "
+                   "modal damping ratio zeta:\n  mode        f, Hz   zeta";
+      for (const std::string& name : pr.outputs) std::printf(" %10s", name.c_str());
+      std::printf("\n");
+      for (std::size_t m = 1; m < cp.f_hz.size(); ++m) {
+        std::printf("  %4zu %12.1f %6.4f", m, cp.f_hz[m], cp.zeta[m]);
+        for (double v : cp.per_root_joule[m]) std::printf(" %10.3g", v);
+        std::printf("\n");
+      }
+    }
+
     // Campbell diagram.
     const double w_op = model.op.w_m / totalRatio(model);
     const double w_lo = s_lo * w_op, w_hi = s_hi * w_op;
@@ -244,6 +261,17 @@ int main(int argc, char** argv) {
       j["frequencies_hz"][r.conditions[c].name] = f;
       j["modes"][r.conditions[c].name] = ms;
     }
+    nlohmann::json jp = {{"outputs", pr.outputs},
+                         {"normalization",
+                          "output amplitude when the mode alone holds 1 J (peak kinetic "
+                          "energy), unit of the output per J^0.5"},
+                         {"conditions", nlohmann::json::object()}};
+    for (const ConditionParticipation& cp : pr.conditions)
+      jp["conditions"][cp.condition.name] = {{"f_hz", cp.f_hz},
+                                             {"zeta", cp.zeta},
+                                             {"zeta_coupling", cp.zeta_coupling},
+                                             {"per_root_joule", cp.per_root_joule}};
+    j["participation"] = jp;
     nlohmann::json jb = nlohmann::json::array(), jc = nlohmann::json::array();
     for (const Band& b : bands)
       jb.push_back({{"modes", b.modes},

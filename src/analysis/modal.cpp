@@ -17,6 +17,7 @@ constexpr double kBoundaryMerge = 1e-12;
 /// One linear spring of the torsional model: stored energy 0.5 k (g . q)^2.
 struct Spring {
   double k = 0;       ///< N/m or N m/rad
+  double c = 0;       ///< damping in parallel, N s/m or N m s/rad
   Eigen::VectorXd g;  ///< deflection gradient over the mobilities, m/rad or rad/rad
 };
 
@@ -84,6 +85,16 @@ void addMeshGradient(Eigen::VectorXd& g, const GearMeshGeometry& ge, int q1, int
   if (q_frame >= 0 && ge.gear2_absolute) g[q_frame] -= s2 * ge.r_b2;
 }
 
+/// The ring support's damping as built, N m s/rad: minus its torque at unit ring speed.
+double ringSupportDamping(const DriveTrain& t, const SimTK::State& s) {
+  SimTK::State st = s;
+  st.updQ() = 0;
+  st.updU() = 0;
+  t.ring().setOneU(st, 0, 1.0);
+  t.system().realize(st, SimTK::Stage::Velocity);
+  return -t.ringSupport().calcTorque(st);
+}
+
 std::vector<Spring> springs(const DriveTrain& t, const SimTK::State& s, const MeshCondition& c) {
   const Model& m = t.model();
   const int n_q = s.getNQ();
@@ -91,6 +102,7 @@ std::vector<Spring> springs(const DriveTrain& t, const SimTK::State& s, const Me
   auto shaft = [&](const ShaftCoupling& sc, const ShaftParams& p) {
     Spring sp;
     sp.k = sc.getLaw().k;
+    sp.c = sc.getLaw().c;
     sp.g = Eigen::VectorXd::Zero(n_q);
     sp.g[qIndex(bodyOf(t, p.from), s)] += 1.0;
     sp.g[qIndex(bodyOf(t, p.to), s)] -= sc.getLaw().ratio;
@@ -100,6 +112,7 @@ std::vector<Spring> springs(const DriveTrain& t, const SimTK::State& s, const Me
   shaft(t.outputShaft(), m.output_shaft);
   Spring ring;
   ring.k = m.planetary.k_r;
+  ring.c = ringSupportDamping(t, s);
   ring.g = Eigen::VectorXd::Zero(n_q);
   ring.g[qIndex(t.ring(), s)] = 1.0;
   out.push_back(ring);
@@ -112,6 +125,7 @@ std::vector<Spring> springs(const DriveTrain& t, const SimTK::State& s, const Me
       Spring sp;
       sp.k = contactStiffness(mesh.getLaw(),
                               planetaryContact(c, internal ? c.rp_double : c.sp_double, n));
+      sp.c = mesh.getLaw().c;
       sp.g = Eigen::VectorXd::Zero(n_q);
       addMeshGradient(sp.g, mesh.getGeometry(), qIndex(gear1, s), qp, qc);
       out.push_back(sp);
@@ -122,6 +136,7 @@ std::vector<Spring> springs(const DriveTrain& t, const SimTK::State& s, const Me
     const SpurStageParams& st = m.stages.at(j);
     Spring sp;
     sp.k = contactStiffness(mesh.getLaw(), stageContact(c));
+    sp.c = mesh.getLaw().c;
     sp.g = Eigen::VectorXd::Zero(n_q);
     addMeshGradient(sp.g, mesh.getGeometry(), qIndex(bodyOf(t, st.driver), s),
                     qIndex(bodyOf(t, st.driven), s), -1);
@@ -135,6 +150,16 @@ Eigen::MatrixXd stiffnessOf(const std::vector<Spring>& sp, int n) {
   for (const Spring& s : sp) K += s.k * s.g * s.g.transpose();
   return K;
 }
+
+Eigen::MatrixXd dampingOf(const std::vector<Spring>& sp, int n) {
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
+  for (const Spring& s : sp) C += s.c * s.g * s.g.transpose();
+  return C;
+}
+
+/// Index of the first spring of planet n in springs(): input shaft, output shaft and ring
+/// support come first, then sun-planet and ring-planet mesh of each planet.
+constexpr int kFirstMeshSpring = 3;
 
 /// Names of the coordinates, which of them are planets and which sit on the motor-sun shaft,
 /// in mobility order.
@@ -396,6 +421,117 @@ Eigen::MatrixXd calcStiffnessFD(const SimTK::MultibodySystem& system, const SimT
 Eigen::MatrixXd calcAnalyticStiffness(const DriveTrain& train, const SimTK::State& s,
                                       const MeshCondition& condition) {
   return stiffnessOf(springs(train, s, condition), s.getNQ());
+}
+
+Eigen::MatrixXd calcAnalyticDamping(const DriveTrain& train, const SimTK::State& s,
+                                    const MeshCondition& condition) {
+  return dampingOf(springs(train, s, condition), s.getNQ());
+}
+
+std::vector<LinearOutput> linearOutputs(const DriveTrain& t, const SimTK::State& s,
+                                        const MeshCondition& condition) {
+  const int n_q = s.getNQ();
+  const std::vector<Spring> sp = springs(t, s, condition);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n_q);
+  std::vector<LinearOutput> out;
+  auto acceleration = [&](const std::string& name, const SimTK::MobilizedBody& b) {
+    LinearOutput o{name, zero, zero, zero};
+    o.c_a[qIndex(b, s)] = 1.0;
+    out.push_back(o);
+  };
+  auto force = [&](const std::string& name, const Spring& spring, double scale) {
+    out.push_back({name, scale * spring.k * spring.g, scale * spring.c * spring.g, zero});
+  };
+  acceleration("alpha_d_rad_s2", t.drum());
+  acceleration("alpha_s_rad_s2", t.sun());
+  force("T_sun_Nm", sp[0], t.inputShaft().getLaw().ratio);
+  force("T_cd_Nm", sp[1], 1.0);
+  force("T_ring_Nm", sp[2], -1.0);
+  for (int n = 0; n < t.planets(); ++n)
+    force("F_sp" + std::to_string(n + 1) + "_N", sp[kFirstMeshSpring + 2 * n], 1.0);
+  for (int n = 0; n < t.planets(); ++n)
+    force("F_rp" + std::to_string(n + 1) + "_N", sp[kFirstMeshSpring + 2 * n + 1], 1.0);
+  return out;
+}
+
+std::vector<std::vector<double>> modalOutputAmplitudes(const EigenModes& e,
+                                                       const std::vector<LinearOutput>& outputs) {
+  std::vector<std::vector<double>> y(e.f_hz.size(), std::vector<double>(outputs.size()));
+  for (int j = 0; j < e.f_hz.size(); ++j) {
+    const double w2 = std::pow(2.0 * M_PI * e.f_hz[j], 2);
+    const Eigen::VectorXd phi = e.shapes.col(j);
+    for (std::size_t o = 0; o < outputs.size(); ++o) {
+      const double in_phase = outputs[o].c_q.dot(phi) - w2 * outputs[o].c_a.dot(phi);
+      const double quadrature = std::sqrt(w2) * outputs[o].c_v.dot(phi);
+      y[j][o] =
+          quadrature == 0.0 ? in_phase : std::copysign(std::hypot(in_phase, quadrature), in_phase);
+    }
+  }
+  return y;
+}
+
+ConditionParticipation modalParticipation(const EigenModes& e, const Eigen::MatrixXd& C,
+                                          const std::vector<LinearOutput>& outs,
+                                          const MeshCondition& condition, double rigid_hz) {
+  const Eigen::MatrixXd Cm = e.shapes.transpose() * C * e.shapes;
+  ConditionParticipation p;
+  p.condition = condition;
+  p.per_unit_coordinate = modalOutputAmplitudes(e, outs);
+  const int n = static_cast<int>(e.f_hz.size());
+  for (int j = 0; j < n; ++j) {
+    const double w = 2.0 * M_PI * e.f_hz[j];
+    const bool rigid = e.f_hz[j] < rigid_hz;
+    p.f_hz.push_back(e.f_hz[j]);
+    p.zeta.push_back(rigid ? 0.0 : Cm(j, j) / (2.0 * w));
+    double coupling = 0;
+    for (int i = 0; i < n; ++i) {
+      if (i == j || rigid || e.f_hz[i] < rigid_hz) continue;
+      const double wi = 2.0 * M_PI * e.f_hz[i];
+      coupling = std::max(coupling, std::abs(Cm(i, j)) / (2.0 * std::sqrt(w * wi)));
+    }
+    p.zeta_coupling.push_back(coupling);
+    std::vector<double> per_j(outs.size(), 0.0);
+    if (!rigid)
+      for (std::size_t o = 0; o < outs.size(); ++o)
+        per_j[o] = std::abs(p.per_unit_coordinate[j][o]) * std::sqrt(2.0) / w;
+    p.per_root_joule.push_back(per_j);
+  }
+  return p;
+}
+
+ParticipationResult analyzeParticipation(const Model& model, bool combinations) {
+  ParticipationResult r;
+  // Undamped train for M and K, as analyzeModes(); a damped twin for C.
+  DriveTrain base(model, modalBuildOptions(MeshForceForm::Generalized, true));
+  BuildOptions damped_options = modalBuildOptions(MeshForceForm::Generalized, true);
+  damped_options.damping = true;
+  DriveTrain damped(model, damped_options);
+  SimTK::State s = base.makeState();
+  base.system().realize(s, SimTK::Stage::Position);
+  SimTK::State sd = damped.makeState();
+  damped.system().realize(sd, SimTK::Stage::Position);
+  const Eigen::MatrixXd M = calcMassMatrix(base.matter(), s);
+  std::vector<bool> planet, drive_shaft;
+  coordinateNames(base, s, r.coordinates, planet, drive_shaft);
+  const double rigid_hz = ModalOptions{}.rigid_threshold_hz;
+  for (const MeshCondition& c : meshConditions(model, combinations)) {
+    const EigenModes e = solveModes(calcAnalyticStiffness(base, s, c), M);
+    const std::vector<LinearOutput> outs = linearOutputs(damped, sd, c);
+    if (r.outputs.empty())
+      for (const LinearOutput& o : outs) r.outputs.push_back(o.name);
+    r.conditions.push_back(
+        modalParticipation(e, calcAnalyticDamping(damped, sd, c), outs, c, rigid_hz));
+  }
+  return r;
+}
+
+double participationDb(const ConditionParticipation& c, int mode, int output) {
+  double top = 0;
+  for (std::size_t j = 0; j < c.per_root_joule.size(); ++j)
+    top = std::max(top, c.per_root_joule[j].at(output));
+  const double v = c.per_root_joule.at(mode).at(output);
+  if (!(top > 0) || !(v > 0)) return -INFINITY;
+  return 20.0 * std::log10(v / top);
 }
 
 EigenModes solveModes(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M) {

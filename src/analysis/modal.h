@@ -137,6 +137,83 @@ struct EigenModes {
 /// K symmetric. Throws std::runtime_error when the solver fails.
 EigenModes solveModes(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M);
 
+/// Analytic damping matrix C of `train` with its planetary meshes in `condition`, N m s/rad:
+/// sum of c g g^T over the same springs as calcAnalyticStiffness(), with c the damping of each
+/// force element as built (zero when the train was built without damping). Contact states
+/// do not change c.
+Eigen::MatrixXd calcAnalyticDamping(const DriveTrain& train, const SimTK::State& s,
+                                    const MeshCondition& condition);
+
+/// A linear output of the linearized train, y = c_q . q + c_v . qdot + c_a . qdd, in the unit
+/// of its name.
+struct LinearOutput {
+  std::string name;     ///< symbol_unit, as in timeseries.csv ("T_sun_Nm", "alpha_d_rad_s2")
+  Eigen::VectorXd c_q;  ///< coefficient per mobility angle, unit of y per rad
+  Eigen::VectorXd c_v;  ///< coefficient per mobility speed (a damper's term), per rad/s
+  Eigen::VectorXd c_a;  ///< coefficient per mobility acceleration, unit of y per rad/s^2
+};
+
+/// The outputs of `train` linearized as in analyzeModes() for `condition`, in this order:
+/// alpha_d_rad_s2 and alpha_s_rad_s2 (drum and sun angular accelerations), T_sun_Nm
+/// (i_mp (k_mp e_ms + c_mp de_ms/dt)), T_cd_Nm, T_ring_Nm (-(k_r theta_r + c_r w_r)), then
+/// F_sp<n>_N and F_rp<n>_N for each planet n (the stiffness of the condition times the
+/// deflection plus the mesh damping times its rate). The damper terms (c_v) are those of
+/// the train as built (zero when it was built without damping). Signs as the simulation's columns
+/// (docs/theory.md section 8).
+std::vector<LinearOutput> linearOutputs(const DriveTrain& train, const SimTK::State& s,
+                                        const MeshCondition& condition);
+
+/// Amplitude of each output in each undamped mode, column j of `shapes` a mass-normalized
+/// mode at w_j = 2 pi f_hz[j] (rad/s), when its modal coordinate vibrates as
+/// eta_j = cos(w_j t) (phi^T M phi = 1, so eta is in kg^0.5 m): the in-phase part
+/// y_j = c_q . phi_j - w_j^2 c_a . phi_j and the quadrature part w_j c_v . phi_j of the
+/// damper terms. Returns [j][output], the signed in-phase part when c_v . phi_j = 0, else
+/// the amplitude sqrt(in-phase^2 + quadrature^2) with the in-phase part's sign; unit of y
+/// per kg^0.5 m.
+std::vector<std::vector<double>> modalOutputAmplitudes(const EigenModes& modes,
+                                                       const std::vector<LinearOutput>& outputs);
+
+/// Participation of every mode of one meshing condition in every linear output.
+struct ConditionParticipation {
+  MeshCondition condition;
+  std::vector<double> f_hz;  ///< natural frequencies, ascending, Hz (index 0 the rigid mode)
+  /// Modal damping ratio phi^T C phi / (2 w) of each mode, - (the diagonal of the modal
+  /// damping matrix, C from calcAnalyticDamping(); 0 for the rigid mode).
+  std::vector<double> zeta;
+  /// Largest off-diagonal |phi_i^T C phi_j| / (2 sqrt(w_i w_j)) over j != i, -: how far the
+  /// damping is from proportional for mode i (small against zeta: the diagonal suffices).
+  std::vector<double> zeta_coupling;
+  /// per_unit_coordinate[j][o]: output o when mode j's mass-normalized coordinate is 1,
+  /// unit of the output per kg^0.5 m (signed).
+  std::vector<std::vector<double>> per_unit_coordinate;
+  /// per_root_joule[j][o]: amplitude of output o when mode j vibrates alone with 1 J of
+  /// energy (peak kinetic energy 0.5 w^2 eta^2 = 1 J), |y_j| sqrt(2) / w_j, unit of the
+  /// output per J^0.5; 0 for the rigid mode.
+  std::vector<std::vector<double>> per_root_joule;
+};
+
+/// Participation of the modes `modes` (mass-normalized) in `outputs`, with the modal
+/// damping of damping matrix C (N m s/rad, same coordinates); modes below rigid_hz (Hz) are
+/// rigid (zeta and per_root_joule 0). `condition` is copied into the result.
+ConditionParticipation modalParticipation(const EigenModes& modes, const Eigen::MatrixXd& C,
+                                          const std::vector<LinearOutput>& outputs,
+                                          const MeshCondition& condition, double rigid_hz);
+
+/// Modal participation of a model: the outputs of linearOutputs() (same order in
+/// `outputs`) for every mode of every condition of meshConditions(model, combinations),
+/// with the linearization of analyzeModes() (analytic K) and the modal damping from the
+/// model's mesh, shaft and ring-support damping.
+struct ParticipationResult {
+  std::vector<std::string> coordinates;  ///< as ModalResult::coordinates
+  std::vector<std::string> outputs;      ///< output names
+  std::vector<ConditionParticipation> conditions;
+};
+ParticipationResult analyzeParticipation(const Model& model, bool combinations = false);
+
+/// 20 log10 of per_root_joule[j][o] over its largest value among the non-rigid modes of the
+/// same condition, dB (0 for the mode in which output o shows most; -inf for a zero).
+double participationDb(const ConditionParticipation& c, int mode, int output);
+
 /// The table of natural frequencies (Hz) per meshing condition in the style of the paper's
 /// Table 2: one row per mode, one column per condition, then a legend of the mixed states.
 std::string formatFrequencyTable(const ModalResult& result);
