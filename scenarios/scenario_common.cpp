@@ -364,6 +364,7 @@ RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_
     if (!keep_traces) return;
     rec.t.push_back(t);
     rec.alpha_d.push_back(row[c_alpha]);
+    rec.alpha_s.push_back(run.train->sun().getOneUDot(s, 0));
     rec.i_rms.push_back(c_irms >= 0 ? row[c_irms] : std::nan(""));
     rec.n_ref.push_back(row[c_nref]);
     rec.n_m.push_back(row[c_nm]);

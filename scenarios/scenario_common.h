@@ -133,9 +133,12 @@ struct RecordedRun {
   std::string csv_path;
   std::vector<double> t;        ///< every output row's time, s (with keep_traces)
   std::vector<double> alpha_d;  ///< drum angular acceleration at every row, rad/s^2
-  std::vector<double> i_rms;    ///< filtered RMS current at every row, A (NaN: ideal drive)
-  std::vector<double> n_ref;    ///< motor speed reference at every row, r/min
-  std::vector<double> n_m;      ///< motor speed at every row, r/min
+  /// Sun angular acceleration at every row, rad/s^2 (not a CSV column: the signal the
+  /// highest modes show in most, docs/vibration.md).
+  std::vector<double> alpha_s;
+  std::vector<double> i_rms;  ///< filtered RMS current at every row, A (NaN: ideal drive)
+  std::vector<double> n_ref;  ///< motor speed reference at every row, r/min
+  std::vector<double> n_m;    ///< motor speed at every row, r/min
   /// The video's cost and files (summary.json "video"), null when none was made.
   nlohmann::json video;
   /// Whether the drive followed its speed reference (summary.json "drive").
@@ -145,9 +148,9 @@ struct RecordedRun {
 };
 /// Runs `run` to o.duration, streaming timeseries.csv, with the statistics over
 /// t >= stats_from and over `windows`. With `keep_traces` the run also keeps the time, drum
-/// acceleration, i_rms, speed reference and motor speed of every row in memory (the scheme
-/// metrics and time-frequency maps need them: 40 bytes per row, 0.8 MB per simulated second
-/// at 20 kHz); without, memory stays flat however long the run. summary.json is written
+/// and sun accelerations, i_rms, speed reference and motor speed of every row in memory (the
+/// scheme metrics and time-frequency maps need them: 48 bytes per row, 0.96 MB per simulated
+/// second at 20 kHz); without, memory stays flat however long the run. summary.json is written
 /// first as {"run": {"completed": false, "ended_by": "running"}} (a killed run leaves that);
 /// the scenario replaces it at the end (writeSummary). `ramp_ends` (s): times at which the
 /// speed should have caught up with a ramped reference, checked by the drive-follow check

@@ -23,6 +23,15 @@ constexpr double kRiseBand = 0.005;
 constexpr double kModeMatchRel = 0.02;
 /// Window of the 0-600 Hz map, s (5 Hz bins: the mesh frequency is 33.5 Hz).
 constexpr double kStft600WindowS = 0.2;
+/// Ridges reported per map (the eight strongest tracks).
+constexpr int kRidgeCount = 8;
+/// Two ridges closer than this are one (spectral peaks within it are one peak), Hz: the
+/// mesh-order lines that pass the highest modes are 4 f_mesh = 134 Hz apart.
+constexpr double kRidgeSeparationHz = 100.0;
+/// The band of the highest modes' ridges reaches this fraction below the lowest and above
+/// the highest of their frequencies over the meshing conditions (the 2 % match tolerance
+/// and a 3 % margin), -.
+constexpr double kTopBandMargin = 0.05;
 
 }  // namespace
 
@@ -326,8 +335,9 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
         {"scheme2_cycles", log->cycles}};
   }
 
-  // Time-frequency maps of the drum angular acceleration (the paper's Figs. 21-22), when
-  // the run holds at least one window of each.
+  // Time-frequency maps of the drum angular acceleration (the paper's Figs. 21-22) and of
+  // the sun angular acceleration, the signal the highest modes show in most
+  // (docs/vibration.md), when the run holds at least one window of each.
   const double fs = rec.t.size() > 2 ? 1.0 / (rec.t[2] - rec.t[1]) : 0.0;
   StftOptions s8;
   s8.window_s = f.stft_window;
@@ -346,35 +356,73 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
     std::cerr << "note: time-frequency map " << name
               << " skipped: " << skipped[name].get<std::string>() << "\n";
   }
-  if (!skipped.contains("8k")) {
-    Stft map8 = computeStft(rec.alpha_d, fs, rec.t.front(), s8);
-    map8.signal = "alpha_d_rad_s2";
-    writeStftBinary(map8, o.out + "/stft_alpha_d_8k.stft");
-    // Each ridge against the natural frequencies of every meshing condition (modal
-    // analysis of the same model) and the mesh order that excites it at its time.
-    const ModalResult modes = analyzeModes(run.model);
-    const double ratio = totalRatio(run.model);
-    const double z_r = run.model.planetary.z_r;
-    for (const Ridge& r : strongestRidges(map8, 8, 100.0)) {
+  // Natural frequencies of the same model (the figures mark the uniform conditions').
+  const ModalResult modes = analyzeModes(run.model);
+  j["modes_Hz"] = nlohmann::json::object();
+  for (std::size_t c = 0; c < modes.conditions.size(); ++c) {
+    const std::string& name = modes.conditions[c].name;
+    if (name != "single" && name != "double") continue;
+    nlohmann::json list = nlohmann::json::array();
+    for (const ModeInfo& mi : modes.modes[c])
+      if (mi.kind != "rigid") list.push_back(mi.f_hz);
+    j["modes_Hz"][name] = list;
+  }
+  // Each ridge against the natural frequencies of every meshing condition and the mesh
+  // order that excites it at its time.
+  const double ratio = totalRatio(run.model);
+  const double z_r = run.model.planetary.z_r;
+  auto ridgesJson = [&](const Stft& map, int count) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const Ridge& r : strongestRidges(map, count, kRidgeSeparationHz)) {
       std::size_t k = 0;
       while (k + 1 < rec.t.size() && rec.t[k] < r.t) ++k;
       const double f_mesh = z_r * std::abs(rec.n_m[k]) / 60.0 / ratio;
       const RidgeMatch mt = matchRidges(modes, {r.f}, f_mesh, kModeMatchRel).front();
-      j["stft_ridges"].push_back({{"t_s", r.t},
-                                  {"f_Hz", r.f},
-                                  {"amplitude_rad_s2", r.amp},
-                                  {"f_mesh_Hz", f_mesh},
-                                  {"mesh_order", mt.mesh_order},
-                                  {"nearest_mode_Hz", mt.f_mode},
-                                  {"mode_condition", mt.condition},
-                                  {"mode_index", mt.mode_index},
-                                  {"mode_relative_error", mt.relative_error}});
+      out.push_back({{"t_s", r.t},
+                     {"f_Hz", r.f},
+                     {"amplitude_rad_s2", r.amp},
+                     {"f_mesh_Hz", f_mesh},
+                     {"mesh_order", mt.mesh_order},
+                     {"nearest_mode_Hz", mt.f_mode},
+                     {"mode_condition", mt.condition},
+                     {"mode_index", mt.mode_index},
+                     {"mode_relative_error", mt.relative_error}});
     }
+    return out;
+  };
+  // The band of the highest mode over every meshing condition, widened by the match
+  // tolerance: where the paper's two ridges lie.
+  double f_top_lo = HUGE_VAL, f_top_hi = 0;
+  for (const std::vector<ModeInfo>& ms : modes.modes) {
+    f_top_lo = std::min(f_top_lo, ms.back().f_hz);
+    f_top_hi = std::max(f_top_hi, ms.back().f_hz);
   }
-  if (!skipped.contains("600")) {
-    Stft map6 = computeStft(rec.alpha_d, fs, rec.t.front(), s6);
-    map6.signal = "alpha_d_rad_s2";
-    writeStftBinary(map6, o.out + "/stft_alpha_d_600.stft");
+  StftOptions s_top = s8;
+  s_top.f_min = (1.0 - kTopBandMargin) * f_top_lo;
+  s_top.f_max = std::min(s8.f_max, (1.0 + kTopBandMargin) * f_top_hi);
+  const bool top_in = !skipped.contains("8k") && s_top.f_max > s_top.f_min;
+  if (top_in) j["stft_top_modes_band_Hz"] = {s_top.f_min, s_top.f_max};
+  const std::pair<const char*, const std::vector<double>*> signals[] = {{"alpha_d", &rec.alpha_d},
+                                                                        {"alpha_s", &rec.alpha_s}};
+  for (const auto& [sym, trace] : signals) {
+    const std::string signal = std::string(sym) + "_rad_s2";
+    const std::string suffix = std::string(sym) == "alpha_d" ? "" : "_" + std::string(sym);
+    if (!skipped.contains("8k")) {
+      Stft map8 = computeStft(*trace, fs, rec.t.front(), s8);
+      map8.signal = signal;
+      writeStftBinary(map8, o.out + "/stft_" + sym + "_8k.stft");
+      j["stft_ridges" + suffix] = ridgesJson(map8, kRidgeCount);
+    }
+    if (top_in) {
+      Stft top = computeStft(*trace, fs, rec.t.front(), s_top);
+      top.signal = signal;
+      j["stft_ridges_top_modes" + suffix] = ridgesJson(top, kRidgeCount);
+    }
+    if (!skipped.contains("600")) {
+      Stft map6 = computeStft(*trace, fs, rec.t.front(), s6);
+      map6.signal = signal;
+      writeStftBinary(map6, o.out + "/stft_" + sym + "_600.stft");
+    }
   }
   if (!skipped.empty()) j["stft_skipped"] = skipped;
   writeSummary(j, o);

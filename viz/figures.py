@@ -4,8 +4,10 @@
 Run as ``/usr/bin/python3 viz/figures.py RESULTS_DIR`` (Debian's matplotlib belongs to
 /usr/bin/python3). Reads RESULTS_DIR/timeseries.csv, RESULTS_DIR/summary.json and, when
 present, the STFT maps stft_alpha_d_8k.stft and stft_alpha_d_600.stft written by the C++
-library (format in viz/README.md); writes PNG figures into RESULTS_DIR and prints their
-paths. Exit status 0 when every figure was written, 2 when an input is missing or
+library (format in viz/README.md) and the map of the sun angular acceleration
+stft_alpha_s_8k.stft; writes PNG figures into RESULTS_DIR and prints their paths. The
+0-8000 Hz maps mark the natural frequencies of single- and double-tooth contact that
+summary.json lists under "modes_Hz" (docs/vibration.md). Exit status 0 when every figure was written, 2 when an input is missing or
 unreadable.
 
 The functions here are also used by viz/compare_figures.py.
@@ -34,7 +36,14 @@ REQUIRED_COLUMNS = ("time_s", "n_m_rpm", "n_d_rpm", "M_d_Nm", "T_cd_Nm", "F_sp1_
 ENVELOPE_BUCKETS = 2000
 FIG_WIDTH_IN, DPI = 10.0, 150
 PHASE_COLOURS = ("#dbe9f6", "#fde4c8", "#dff2d8", "#f3d9ec", "#e8e3f5", "#fbf3c4")
-STFT_BASENAMES = {"8k": "stft_alpha_d_8k", "600": "stft_alpha_d_600"}
+STFT_BASENAMES = {"8k": "stft_alpha_d_8k", "600": "stft_alpha_d_600",
+                  "alpha_s_8k": "stft_alpha_s_8k"}
+# Maps that exist only as files (their signal is not a column of timeseries.csv).
+STFT_FILE_ONLY = ("alpha_s_8k",)
+# Dashed lines of the natural frequencies on the 0-8000 Hz maps: condition, colour.
+MODE_LINES = (("single", "#ffffff"), ("double", "#ff5050"))
+# Lines of one condition closer than this fraction of the map's range share one label.
+MODE_LABEL_GAP = 0.02
 # Used only when a map file is absent: the map is then computed here from alpha_d with
 # the C++ library's definition (src/analysis/stft.h); window in s, range in Hz.
 STFT_FALLBACK = {"8k": dict(window_s=0.05, overlap=0.75, f_min=0.0, f_max=8000.0),
@@ -429,8 +438,33 @@ def stft_map(r, key):
     return t, f, amp, "alpha_d_rad_s2", "computed from timeseries.csv"
 
 
+def mark_modes(ax, modes, f_lo, f_hi):
+    """Dashed horizontal lines at the natural frequencies (Hz) of each meshing condition in
+    `modes` ({"single": [...], "double": [...]}) inside [f_lo, f_hi], one legend entry per
+    condition, the frequency written at the right end of each line above 1 kHz (once for
+    lines closer than MODE_LABEL_GAP of the range)."""
+    trans = blended_transform_factory(ax.transAxes, ax.transData)
+    drawn = False
+    for cond, colour in MODE_LINES:
+        label = cond
+        last = None
+        for fn in sorted(modes.get(cond) or []):
+            if not f_lo <= fn <= f_hi:
+                continue
+            ax.axhline(fn, color=colour, ls="--", lw=0.8, alpha=0.9, label=label)
+            label = None
+            drawn = True
+            if fn >= 1000.0 and (last is None or fn - last > MODE_LABEL_GAP * (f_hi - f_lo)):
+                ax.text(0.995, fn, "%s %.0f Hz" % (cond, fn), transform=trans, color=colour,
+                        fontsize=6, ha="right", va="bottom" if cond == "double" else "top")
+                last = fn
+    if drawn:
+        ax.legend(loc="lower left", fontsize=7, title="natural frequencies",
+                  title_fontsize=7, framealpha=0.6)
+
+
 def fig_stft(r, key, path, scale="linear"):
-    """Time-frequency amplitude map of the drum angular acceleration."""
+    """Time-frequency amplitude map of the drum (or sun) angular acceleration."""
     t, f, amp, signal, source = stft_map(r, key)
     fig, axes = new_figure(1, 4.2)
     ax = axes[0]
@@ -447,6 +481,8 @@ def fig_stft(r, key, path, scale="linear"):
                    extent=(t[0] - dt / 2, t[-1] + dt / 2, f[0] - df / 2, f[-1] + df / 2))
     fig.colorbar(im, ax=ax, pad=0.01).set_label(clabel)
     ax.set_ylabel("frequency f (Hz)")
+    if key != "600":
+        mark_modes(ax, r.summary.get("modes_Hz") or {}, f[0], f[-1])
     shade_phases(ax, r.phases, strip=(0.94, 1.0))
     ax.set_title(r.title("time-frequency map of %s, %.0f-%.0f Hz (%s)"
                          % (symbol, f[0], f[-1], source)))
@@ -473,6 +509,10 @@ def make_figures(folder, stft_scale="linear"):
         out.append(draw(r, os.path.join(folder, name)))
     for key in ("8k", "600"):
         out.append(fig_stft(r, key, os.path.join(folder, "fig_stft_%s.png" % key), stft_scale))
+    for key in STFT_FILE_ONLY:
+        if find_stft(folder, STFT_BASENAMES[key]) is not None:
+            out.append(fig_stft(r, key, os.path.join(folder, "fig_stft_%s.png" % key),
+                                stft_scale))
     return out
 
 

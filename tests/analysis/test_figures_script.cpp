@@ -225,6 +225,23 @@ TEST_CASE("figures.py draws every figure of a results folder as a non-blank PNG"
     checkPng(dir / "fig_stft_600.png");
     CHECK_THAT(err, Contains("limits the 8k map to 1000 Hz"));
   }
+  SECTION("with the sun's map and the natural frequencies, that map is drawn too") {
+    writeResults(dir, true);
+    Stft sun = readStftFile((dir / "stft_alpha_d_8k.stft").string());
+    sun.signal = "alpha_s_rad_s2";
+    writeStftBinary(sun, (dir / "stft_alpha_s_8k.stft").string());
+    std::ofstream(dir / "summary.json") << R"({
+  "scenario": {"name": "synthetic_scheme"},
+  "phases": [{"name": "steady", "t0_s": 0.0, "t1_s": 0.5}],
+  "modes_Hz": {"single": [27.1, 788.7, 4818.8], "double": [27.4, 820.5, 5162.0]}
+})";
+    const int rc = runFigures(dir, tmp.path, out, err);
+    INFO("stderr: " << err);
+    REQUIRE(rc == 0);
+    checkPng(dir / "fig_stft_alpha_s_8k.png");
+    checkPng(dir / "fig_stft_8k.png");
+    CHECK_THAT(out, Contains((dir / "fig_stft_alpha_s_8k.png").string()));
+  }
   SECTION("without i_rms_A the current figure is left out, the others drawn") {
     writeResults(dir, true, "i_rms_A");
     const int rc = runFigures(dir, tmp.path, out, err);
