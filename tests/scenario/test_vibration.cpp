@@ -1,7 +1,8 @@
 // Why the highest natural frequencies do not stand out in the default model's speed ramp,
 // and where they do (docs/vibration.md): the modal damping and participation of the top
 // modes, and short scheme-1 ramps of the default model and of a copy whose input shaft and
-// meshes are lightly damped, through the same scheme runner the executables use.
+// meshes are lightly damped, through the same scheme runner the executables use. The two
+// 0.95 s runs at 20 kHz output cost about 8 s of CPU together.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
