@@ -29,6 +29,28 @@ void requirePositive(const char* name, const char* unit, double v) {
 
 }  // namespace
 
+ButterworthLowPass::ButterworthLowPass(double f_c, double T) {
+  const double zeta = 1.0 / std::sqrt(2.0);
+  const double w_n = kTwoPi * f_c;
+  const double sigma = zeta * w_n;
+  const double w_d = w_n * std::sqrt(1.0 - zeta * zeta);
+  const double e = std::exp(-sigma * T);
+  const double s = std::sin(w_d * T), c = std::cos(w_d * T);
+  phi11_ = e * (c + sigma * s / w_d);
+  phi12_ = e * s / w_d;
+  phi21_ = -e * w_n * w_n * s / w_d;
+  phi22_ = e * (c - sigma * s / w_d);
+  gamma1_ = 1.0 - phi11_;
+  gamma2_ = -phi21_;
+}
+
+double ButterworthLowPass::step(double r) {
+  const double y = phi11_ * y_ + phi12_ * yd_ + gamma1_ * r;
+  yd_ = phi21_ * y_ + phi22_ * yd_ + gamma2_ * r;
+  y_ = y;
+  return y_;
+}
+
 void RmsMeterParams::validate() const {
   requirePositive("sample period T_sample", "s", T_sample);
   requirePositive("lowest frequency f_min", "Hz", f_min);
@@ -49,7 +71,7 @@ RmsMeter::RmsMeter(const RmsMeterParams& params) : params_(params) {
   const long n_freq = static_cast<long>(std::ceil(1.0 / (params_.f_min * params_.T_sample)));
   const long n_fixed = std::lround(params_.T_window_fixed / params_.T_sample);
   max_window_ = static_cast<int>(std::max({n_freq, n_fixed, 1L}));
-  a_ = 1.0 - std::exp(-kTwoPi * params_.f_filter * params_.T_sample);
+  filter_ = ButterworthLowPass(params_.f_filter, params_.T_sample);
   reset();
 }
 
@@ -57,7 +79,7 @@ void RmsMeter::reset() {
   cumulative_.assign(static_cast<size_t>(max_window_) + 1, 0.0);
   count_ = 0;
   total_ = 0;
-  y1_ = y2_ = 0;
+  filter_.settle(0);
   window_rms_ = 0;
   window_length_ = 0;
 }
@@ -81,8 +103,7 @@ void RmsMeter::addSample(double x, double f_est) {
   const double oldest = count_ > n ? cumulative_[(count_ - 1 - n) % ring] : 0.0;
   window_rms_ = std::sqrt(std::max(0.0, (total_ - oldest) / n));
   window_length_ = static_cast<int>(n);
-  y1_ += a_ * (window_rms_ - y1_);
-  y2_ += a_ * (y1_ - y2_);
+  filter_.step(window_rms_);
   // Keep the running sums small on long runs: once per lap of the ring, subtract the oldest
   // sum still needed from every entry (window sums are differences, so they do not change).
   if (count_ % ring == 0 && count_ >= 2 * ring) {
@@ -106,7 +127,7 @@ void RmsMeter::preload(double amplitude, double f, double phase_now) {
   const double oldest = cumulative_[(count_ - 1 - len) % ring];
   window_rms_ = std::sqrt(std::max(0.0, (total_ - oldest) / len));
   window_length_ = static_cast<int>(len);
-  y1_ = y2_ = window_rms_;
+  filter_.settle(window_rms_);
 }
 
 }  // namespace shearer

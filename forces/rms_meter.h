@@ -1,5 +1,6 @@
 // The drive's measured current signal (MODEL.md 6): RMS of the a-phase current over a sliding
-// window of one period of the estimated stator frequency, then a second-order low-pass.
+// window of one period of the estimated stator frequency, then a second-order Butterworth
+// low-pass (docs/theory.md section 6).
 #pragma once
 
 #include <vector>
@@ -11,25 +12,62 @@ struct RmsMeterParams {
   double T_sample = 0;           ///< sample period, s, > 0
   double f_min = 5;              ///< lowest frequency with a one-period window, Hz, > 0
   double T_window_fixed = 0.02;  ///< window used when the frequency estimate is unusable, s
-  double f_filter = 20;          ///< corner of the low-pass (both poles), Hz, > 0
+  double f_filter = 20;          ///< -3 dB point of the Butterworth low-pass, Hz, > 0
 
   /// Throws std::invalid_argument naming the parameter and its value when out of range.
   void validate() const;
 };
 
-/// Sliding-window RMS followed by a critically damped second-order low-pass.
+/// Second-order Butterworth low-pass with unit DC gain, discretized exactly for a
+/// sample-held input (zero-order hold).
+///
+/// Continuous filter, input r, output y, w_n = 2 pi f_c (rad/s), zeta = 1 / sqrt(2):
+///   y'' + 2 zeta w_n y' + w_n^2 y = w_n^2 r,   |H(j w)| = 1 / sqrt(1 + (w / w_n)^4),
+/// so the gain is 1 at DC and 1 / sqrt(2) (-3 dB) at f_c. Step response, with
+/// w_d = w_n sqrt(1 - zeta^2):
+///   y(t) = 1 - e^{-zeta w_n t} (cos(w_d t) + zeta / sqrt(1 - zeta^2) sin(w_d t)),
+/// overshoot e^{-pi zeta / sqrt(1 - zeta^2)} = e^{-pi} = 4.3 %, peak at t = pi / w_d
+/// (35.4 ms at 20 Hz).
+/// Discrete form: state x = (y, y'), x_{k+1} = Phi x_k + Gamma r_k with r_k held over one
+/// period T, Phi = e^{A T} for A = [0 1; -w_n^2 -2 zeta w_n] in closed form (s = sin(w_d T),
+/// c = cos(w_d T), sigma = zeta w_n):
+///   Phi = e^{-sigma T} [c + sigma s / w_d,  s / w_d;  -w_n^2 s / w_d,  c - sigma s / w_d],
+///   Gamma = (Phi - I) A^{-1} (0, w_n^2)^T = (1 - Phi_11, -Phi_21)^T.
+/// At the sample instants the output equals the continuous filter's response to the
+/// sample-held input exactly (to round-off).
+class ButterworthLowPass {
+ public:
+  ButterworthLowPass() = default;
+  /// f_c: -3 dB point, Hz, > 0; T: sample period, s, > 0 (checked by the caller).
+  ButterworthLowPass(double f_c, double T);
+
+  /// Advances one period with input r held over it; returns the output y at the period's end.
+  double step(double r);
+  /// Sets the settled state of a constant input r: y = r, y' = 0.
+  void settle(double r) {
+    y_ = r;
+    yd_ = 0;
+  }
+  /// Output y.
+  double getOutput() const { return y_; }
+
+ private:
+  double phi11_ = 1, phi12_ = 0, phi21_ = 0, phi22_ = 1;
+  double gamma1_ = 0, gamma2_ = 0;
+  double y_ = 0, yd_ = 0;
+};
+
+/// Sliding-window RMS followed by the second-order Butterworth low-pass.
 ///
 /// Window: with samples x_k every T_sample and frequency estimate f (Hz), the window holds the
 /// last N = round(1 / (f T_sample)) samples, N <= N_max = ceil(1 / (f_min T_sample)); when f is
 /// below f_min or not finite, N = round(T_window_fixed / T_sample). Before N samples have been
 /// taken the window holds all samples so far.
 ///   r_k = sqrt( (1/N) sum_{n = k-N+1..k} x_n^2 )
-/// Filter: two equal real poles at w_f = 2 pi f_filter (critically damped, unit DC gain, no
-/// overshoot; -6 dB at f_filter, -3 dB at 0.64 f_filter), as two cascaded first-order
-/// sections each exact for a sample-held input:
-///   y1 += a (r - y1),  y2 += a (y1 - y2),  a = 1 - exp(-w_f T_sample);   output y2.
-/// Continuous equivalent: step response 1 - (1 + w_f t) e^{-w_f t}, time constant
-/// 1 / w_f = 7.96 ms per pole at 20 Hz.
+/// Filter: ButterworthLowPass with f_c = f_filter at T_sample, r_k held over the period after
+/// sample k; the output after sample k is the filter's output at the end of that period.
+/// At 20 Hz: -3 dB at 20 Hz, step overshoot 4.3 % at 35.4 ms, envelope time constant
+/// 1 / (zeta w_n) = 11.3 ms.
 /// For a sinusoid of amplitude A the output settles to A / sqrt(2).
 ///
 /// The meter is a value type (it lives in a Simbody discrete state variable): copying it
@@ -51,8 +89,8 @@ class RmsMeter {
 
   /// Windowed RMS r of the last sample, A.
   double getWindowRms() const { return window_rms_; }
-  /// Filtered RMS y2, A: the measured signal.
-  double getFilteredRms() const { return y2_; }
+  /// Filtered RMS y, A: the measured signal.
+  double getFilteredRms() const { return filter_.getOutput(); }
   /// Window length N used for the last sample.
   int getWindowLength() const { return window_length_; }
   /// Capacity N_max of the window.
@@ -69,8 +107,7 @@ class RmsMeter {
   std::vector<double> cumulative_;
   long count_ = 0;    // samples taken
   double total_ = 0;  // S of the last sample
-  double a_ = 0;      // filter coefficient
-  double y1_ = 0, y2_ = 0;
+  ButterworthLowPass filter_;
   double window_rms_ = 0;
   int window_length_ = 0;
 };
