@@ -22,22 +22,31 @@
   - mesh stiffnesses: full-scale value per unit face width (1.6e9 N/m / 150 mm for a
     single sun-planet pair) times this rig's face width.
 
-  Ratio: stage 1 67 / 19 = 3.526, stage 2 68 / 25 = 2.720, parallel total 9.5916; planetary
-  1 + 58 / 14 = 5.1429; total 49.328. At 1470 r/min the drum turns at 29.800 r/min. Each
-  external stage reverses the direction; two stages keep the drum turning forwards.
+  Ratio: chosen so that the motor runs near 1350 r/min at the rig's 29.8 r/min drum speed,
+  as the full-scale unit does (total ratio 45 there). Then scheme 1's +10 % asks about
+  1485 r/min, below the 1500 r/min base speed, where the drive still has voltage headroom
+  (see the drive below). Target total 1350 / 29.8 = 45.30; the planetary gives
+  1 + 58 / 14 = 5.1429, so the two spur stages need 45.30 / 5.1429 = 8.809. Stage 2 keeps
+  68 / 25 = 2.720; stage 1 then needs 3.238: 68 / 21 = 3.2381 (21 and 68 share no factor, a
+  hunting-tooth pair; 21 teeth is above the 17 at which a 20 deg pinion undercuts).
+  Parallel total 8.8076, total 45.296 (0.01 % from the target). At 29.8 r/min on the drum
+  the motor turns at 1349.8 r/min. Each external stage reverses the direction; two stages
+  keep the drum turning forwards. The loader's rules hold: every contact ratio is between
+  1 and 2.5 (1.69 and 1.71 for the stages, 1.52 and 1.97 in the planetary) and the
+  planetary assembles ((14 + 58) / 3 = 24).
 
   Layout (display only; the simulator takes centre distances from the teeth): shaft2 is
   coaxial with the sun, carrier, ring and drum at the origin; shaft1 sits at the stage-2
   centre distance 3 mm (25 + 68) / 2 = 139.5 mm from it, the motor at the stage-1 centre
-  distance 2.5 mm (19 + 67) / 2 = 107.5 mm from shaft1.
+  distance 2.5 mm (21 + 68) / 2 = 111.25 mm from shaft1.
 -->
 <robot name="shearer_test_rig" xmlns:shearer="urn:shearer-sim:model:1">
 
   <link name="housing"/>
 
   <!-- Motor rotor with the stage-1 pinion: J 0.10 kg m^2 (catalogue rotor inertia of a
-       15 kW 4-pole induction motor, 160 frame: 0.08-0.12 kg m^2; the 19-tooth pinion adds
-       about 0.0002), rotor mass 35 kg (informative). -->
+       15 kW 4-pole induction motor, 160 frame: 0.08-0.12 kg m^2; the 21-tooth pinion adds
+       about 0.0003), rotor mass 35 kg (informative). -->
   <link name="motor">
     <inertial>
       <mass value="35"/>
@@ -47,17 +56,17 @@
   <joint name="motor_joint" type="continuous">
     <parent link="housing"/>
     <child link="motor"/>
-    <origin xyz="-0.247 0 0" rpy="0 0 0"/>
+    <origin xyz="-0.25075 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
   </joint>
 
-  <!-- Intermediate shaft: stage-1 wheel (67 teeth, module 2.5 mm, r = 83.75 mm, 30 mm face:
-       5.2 kg, 0.018 kg m^2) plus the stage-2 pinion (25 teeth, module 3 mm, 40 mm face:
-       1.4 kg, 0.001 kg m^2) and the shaft: J 0.020 kg m^2, 8.5 kg. -->
+  <!-- Intermediate shaft: stage-1 wheel (68 teeth, module 2.5 mm, r = 85 mm, 30 mm face, a
+       solid steel disc: 5.35 kg, 0.0193 kg m^2) plus the stage-2 pinion (25 teeth, module
+       3 mm, 40 mm face: 1.4 kg, 0.001 kg m^2) and the shaft: J 0.021 kg m^2, 8.7 kg. -->
   <link name="shaft1">
     <inertial>
-      <mass value="8.5"/>
-      <inertia ixx="0.010" ixy="0" ixz="0" iyy="0.010" iyz="0" izz="0.020"/>
+      <mass value="8.7"/>
+      <inertia ixx="0.0105" ixy="0" ixz="0" iyy="0.0105" iyz="0" izz="0.021"/>
     </inertial>
   </link>
   <joint name="shaft1_joint" type="continuous">
@@ -159,10 +168,10 @@
     <axis xyz="0 0 1"/>
   </joint>
 
-  <!-- Operating point: motor 1470 r/min (so the drum turns at 29.8 r/min through the total
-       ratio 49.328), haul 3 m/min, hard coal. -->
+  <!-- Operating point: motor 1349.83 r/min, so the drum turns at 29.800 r/min through the
+       total ratio 45.296; haul 3 m/min, hard coal. -->
   <shearer:operating_point
-      motor_speed="1470 rpm"
+      motor_speed="1349.83 rpm"
       haul_speed="3 m/min"
       seam="hard"/>
 
@@ -186,28 +195,36 @@
       rated_current="25.1 A"/>
 
   <!-- DTC drive, chosen by the full-scale rules (PARAMETERS.md):
-       V_dc 540 V: six-pulse diode bridge on 400 V, 3 sqrt(2) / pi x 400 = 540 V;
+       V_dc 600 V. A six-pulse diode bridge on 400 V gives 3 sqrt(2) / pi x 400 = 540 V, which
+       leaves no headroom for scheme 1: at 1485 r/min the stator frequency is about 50.6 Hz
+       and the flux 1.02 Wb needs w_s psi_ref = 324 V of voltage vector, while the hexagon's
+       inscribed circle is V_dc / sqrt(3) = 312 V at 540 V; the motor then cannot follow
+       its reference. 600 V (346 V) gives 7 % headroom at 1485 r/min (the full-scale drive
+       has 1.4 %: 1600 V / sqrt(3) = 924 V against 2.9 Wb x 2 pi 50 Hz = 911 V), as from an
+       active front end or a boosted DC link;
        T_s 20 us, speed loop 100 us: as full scale;
        flux_ref 1.02 Wb: 98 % of the rated stator flux sqrt(2/3) 400 V / (2 pi 50 Hz)
        = 1.040 Wb, as 2.9 / 2.96 at full scale; base speed 1500 r/min;
        flux band +-0.01 Wb (about 1 % of rated flux), torque band +-2 N m (about 2 % of the
        rated torque 15 kW / 1488 r/min = 96.3 N m); T_max 190 N m (about 2x rated);
        speed PI for about 10 Hz bandwidth on the inertia on the motor axis,
-       J = 0.100 + 0.020 / 3.526^2 + (0.055 + 0.003) / 9.592^2
-           + (0.15 + 3 x 3.95 x 0.09^2 + 3 x 0.0079 + 10) / 49.33^2 = 0.1065 kg m^2:
-       Kp = J 2 pi 10 Hz = 6.7 N m s/rad; Ki = Kp x 12.6 rad/s = 84 N m/rad (the full-scale
-       Ki / Kp = 6800 / 540). ramp_max 1000 r/min/s (MODEL.md 6 default). -->
+       J = 0.100 + 0.021 / 3.238^2 + (0.055 + 0.003) / 8.808^2
+           + (0.15 + 3 x 3.95 x 0.09^2 + 3 x 0.0079 + 10) / 45.30^2 = 0.1078 kg m^2:
+       Kp = J 2 pi 10 Hz = 6.8 N m s/rad; Ki = Kp x 12.6 rad/s = 85 N m/rad (the full-scale
+       Ki / Kp = 6800 / 540). ramp_max 1000 r/min/s (MODEL.md 6 default).
+       The load at the operating point is 4300 / 45.296 = 94.9 N m on the motor, 99 % of
+       the rated torque. -->
   <shearer:drive
       type="dtc"
-      V_dc="540 V"
+      V_dc="600 V"
       T_s="20 us"
       speed_period="100 us"
       flux_band="0.01 Wb"
       torque_band="2 N*m"
       flux_ref="1.02 Wb"
       base_speed="1500 rpm"
-      Kp="6.7 N*m*s/rad"
-      Ki="84 N*m/rad"
+      Kp="6.8 N*m*s/rad"
+      Ki="85 N*m/rad"
       torque_max="190 N*m"
       ramp_max="1000 rpm/s"
       flux_source="estimator"
@@ -218,17 +235,17 @@
       connection="star"
       switch_on="0 s"/>
 
-  <!-- Stage 1, motor -> shaft1: 19 / 67 teeth (hunting tooth: no common factor), module
-       2.5 mm (motor torque about 90 N m: tooth force about 4 kN on a 30 mm face), 20 deg,
-       contact ratio 1.67. Mesh stiffness by face width: 1.6e9 N/m x 30 / 150 = 3.2e8 N/m
+  <!-- Stage 1, motor -> shaft1: 21 / 68 teeth (hunting tooth: no common factor), module
+       2.5 mm (motor torque about 95 N m: tooth force about 3.9 kN on a 30 mm face), 20 deg,
+       contact ratio 1.69. Mesh stiffness by face width: 1.6e9 N/m x 30 / 150 = 3.2e8 N/m
        single, x 1.25 = 4.0e8 N/m double; damping ratio, profile error and backlash as the
        full-scale meshes. -->
   <shearer:parallel_stage
       name="stage1"
       driver="motor"
       driven="shaft1"
-      driver_teeth="19"
-      driven_teeth="67"
+      driver_teeth="21"
+      driven_teeth="68"
       module="2.5 mm"
       pressure_angle="20 deg"
       face_width="30 mm"
@@ -245,7 +262,7 @@
   </shearer:parallel_stage>
 
   <!-- Stage 2, shaft1 -> shaft2: 25 / 68 teeth (hunting tooth), module 3 mm (about
-       320 N m: tooth force about 9 kN on a 40 mm face), 20 deg, contact ratio 1.71. Mesh
+       310 N m: tooth force about 8 kN on a 40 mm face), 20 deg, contact ratio 1.71. Mesh
        stiffness 1.6e9 N/m x 40 / 150 = 4.27e8 N/m single, 5.33e8 N/m double. -->
   <shearer:parallel_stage
       name="stage2"
@@ -334,7 +351,8 @@
 
   <!-- Load law: the dynamometer emulates the full-scale drum's Goktan law (same geometry:
        1.8 m, 12 lines of 3 picks, 45 deg attack, 10 deg friction, front drum, delayed chip
-       depth), with sigma_t calibrated to the rig's 4300 N m. Calibration (MODEL.md 4):
+       depth), with sigma_t calibrated to the rig's 4300 N m. Calibration (MODEL.md 4);
+       it depends only on the drum speed and the haul speed, not on the ratio:
        w_d = 29.8 r/min = 3.1206 rad/s, v_q = 3 m/min = 0.05 m/s, front drum phi_u = pi:
        h_m = (2 / pi) 2 pi v_q / (w_d m_l) = 4 x 0.05 / (3.1206 x 3) = 21.363 mm;
        x = 0.5 (90 - 45) + 10 = 32.5 deg, sin^2 x / cos x = 0.34230;

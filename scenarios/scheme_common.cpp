@@ -80,6 +80,10 @@ nlohmann::json toJson(const SchemeMetrics& m) {
           {"F_sp1_rms_fluct_after_N", m.F_rms_after},
           {"load_ratio", m.M_before > 0 ? m.M_after / m.M_before : 0.0},
           {"load_ratio_goktan", m.load_ratio_predicted},
+          {"n_m_before_rpm", m.n_m_before},
+          {"n_m_after_rpm", m.n_m_after},
+          {"n_d_before_rpm", m.n_d_before},
+          {"n_d_after_rpm", m.n_d_after},
           {"stable_under_current_feedback", m.stable},
           {"verdict", m.verdict}};
 }
@@ -94,6 +98,8 @@ void printMetrics(const std::string& title, const SchemeMetrics& m) {
               m.M_before / 1e3, m.M_after / 1e3, m.M_after / m.M_before, m.load_ratio_predicted);
   std::printf("  mesh force F_sp1 mean     %8.1f / %.1f kN, RMS fluct %.2f / %.2f kN\n",
               m.F_before / 1e3, m.F_after / 1e3, m.F_rms_before / 1e3, m.F_rms_after / 1e3);
+  std::printf("  motor / drum speed        %8.1f / %.2f r/min before, %.1f / %.2f r/min after\n",
+              m.n_m_before, m.n_d_before, m.n_m_after, m.n_d_after);
   std::printf("  verdict: %s\n", m.verdict.c_str());
 }
 
@@ -138,6 +144,10 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
   m.F_rms_before = rec.at("before", "F_sp1_N").rms_fluct;
   m.F_rms_after = rec.at("after", "F_sp1_N").rms_fluct;
   const double n0 = rec.at("before", "n_m_rpm").mean, n1 = rec.at("after", "n_m_rpm").mean;
+  m.n_m_before = n0;
+  m.n_m_after = n1;
+  m.n_d_before = rec.at("before", "n_d_rpm").mean;
+  m.n_d_after = rec.at("after", "n_d_rpm").mean;
   const double v0 = rec.at("before", "v_q_m_min").mean, v1 = rec.at("after", "v_q_m_min").mean;
   m.load_ratio_predicted = std::pow(n0 * v1 / (n1 * v0), 2);
   // Peak, time above allowable and settling from the recorded current (or motor speed).

@@ -39,6 +39,8 @@ struct SchemeMetrics {
   double F_before = 0, F_after = 0;              ///< sun-planet 1 mesh force mean, N
   double F_rms_before = 0, F_rms_after = 0;      ///< its fluctuation, N
   double load_ratio_predicted = 0;               ///< Goktan: (w0 v1 / (w1 v0))^2
+  double n_m_before = 0, n_m_after = 0;          ///< motor speed mean, r/min
+  double n_d_before = 0, n_d_after = 0;          ///< drum speed mean, r/min
   bool stable = false;                           ///< the current never rose above its start value
   std::string verdict;                           ///< one sentence
 };

@@ -44,7 +44,7 @@ constexpr double kDrumTorqueAbs = 50.0;
 constexpr double kCalibrationRel = 1e-3;
 // The rig's motor data are the preset values times 9.943 rounded to four digits.
 constexpr double kScaledRel = 1e-3;
-// Drum speed of the rig at 1470 r/min: 29.8 r/min as the paper's, to the 0.01 r/min the
+// Drum speed of the rig at 1349.83 r/min: 29.8 r/min as the paper's, to the 0.01 r/min the
 // tooth numbers allow.
 constexpr double kDrumSpeedAbs = 0.01 * kRpm;
 // The loader's documented warning threshold for contact ratios (models/README.md).
@@ -238,9 +238,14 @@ TEST_CASE("The test rig model loads with its documented values", "[model]") {
   CHECK(m.shafts[1].link == "shaft2");
   CHECK(m.input_shaft.from == "shaft2");
   CHECK(m.input_shaft.ratio == 1.0);
-  // Two external stages keep the direction; the motor runs near 1470 r/min at 29.8 r/min.
+  // Two external stages keep the direction; the motor runs near 1350 r/min at 29.8 r/min
+  // (stages 68/21 and 68/25, planetary 1 + 58/14: total 45.30 as at full scale), so scheme
+  // 1's +10 % stays below the base speed, with the 600 V DC link's voltage to spare.
   CHECK(totalRatio(m) > 0);
-  CHECK_THAT(m.op.w_m, WithinRel(1470 * kRpm, kUnitRel));
+  CHECK_THAT(totalRatio(m), WithinRel(68.0 / 21 * 68.0 / 25 * (1 + 58.0 / 14), kUnitRel));
+  CHECK_THAT(m.op.w_m, WithinRel(1349.83 * kRpm, kUnitRel));
+  CHECK(1.1 * m.op.w_m < m.drive.w_base);
+  CHECK_THAT(m.drive.V_dc, WithinRel(600, kUnitRel));
   CHECK_THAT(m.op.w_m / totalRatio(m), WithinAbs(29.8 * kRpm, kDrumSpeedAbs));
 
   // 15 kW, 400 V, p = 2: the 200 hp preset scaled by 149.14 / 15 at constant per-unit

@@ -266,6 +266,37 @@ TEST_CASE("Schemes 1 and 2 reproduce the paper findings on the default model", "
   }
 }
 
+TEST_CASE("Rig: scheme 1 takes the drum from 29.8 to 32.8 r/min", "[scenario]") {
+  // models/test_rig.urdf: motor near 1350 r/min at the rig's 29.8 r/min drum speed (total
+  // ratio 45.30), DC link 600 V, so the +10 % of scheme 1 (1485 r/min) stays below the
+  // 1500 r/min base speed with voltage to spare and the drum reaches 32.8 r/min. A short
+  // schedule keeps the run small: steady 0.5-0.7 s, the rise over 0.3 s (450 r/min/s,
+  // under the drive's 1000 r/min/s limit; 5 N m of acceleration torque on the 95 N m load),
+  // then the "after" window 1.5-1.8 s, past the speed loop's settling (10 Hz, about 0.1 s).
+  constexpr double kDrumSpeedRel = 0.01;           // the acceptance bound
+  constexpr double kBefore = 29.8, kAfter = 32.8;  // r/min: the paper's rig, and 29.8 x 1.1
+  constexpr double t0 = 0.7, ramp = 0.3, duration = 1.8;
+  CommonOptions o = testOptions("rig_scheme1", duration);
+  o.model_path = modelPath("test_rig.urdf");
+  SchemeFlags f;
+  SchemeMetrics m;
+  runScheme(
+      o, f,
+      [&](const DriveTrain& t, double) { return makeScheme1(t.model(), 0.10, t0, ramp, duration); },
+      &m);
+  CHECK_THAT(m.n_d_before, Catch::Matchers::WithinRel(kBefore, kDrumSpeedRel));
+  CHECK_THAT(m.n_d_after, Catch::Matchers::WithinRel(kAfter, kDrumSpeedRel));
+  // The drum load at the operating point is the 4300 N m sigma_t was calibrated to, and it
+  // falls as the Goktan law predicts (the delayed chip depth has settled: one pick interval
+  // at 32.8 r/min is 0.61 s, and the window starts 0.5 s after the ramp, 0.8 s after its
+  // start).
+  constexpr double kRigLoad = 4300;          // N m
+  constexpr double kCalibrationRel = 0.001;  // sigma_t is given to 4 digits
+  constexpr double kGoktanRel = 0.01;        // the short run's after window still settling
+  CHECK_THAT(m.M_before, Catch::Matchers::WithinRel(kRigLoad, kCalibrationRel));
+  CHECK_THAT(m.M_after / m.M_before, Catch::Matchers::WithinRel(kGoktanRatio, kGoktanRel));
+}
+
 TEST_CASE("Closed loop: naive feedback with scheme 1 runs away to the speed limit", "[scenario]") {
   // 200 r/min/s: see scenarios/closed_loop.cpp for the arithmetic.
   SchemeFlags f;
