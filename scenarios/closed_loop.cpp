@@ -11,6 +11,11 @@
 // raising for that interval: the overshoot is about R * 0.67 s + J R / (dT/dn), which at
 // R = 200 r/min/s carries the speed past 1485 r/min, the limit. At R = 50 it settles near
 // the required speed.
+//
+// The verdict of a closed-loop run is the control objective's: i_rms below the allowable
+// value (less a margin) from some time on to the end, for at least the last second; with it
+// the time above the allowable value, the peak, and whether the speed reference ran to its
+// limit (scheme_common.h).
 #include <cmath>
 #include <iostream>
 
@@ -26,6 +31,7 @@ int main(int argc, char** argv) {
   std::string scheme = "1";
   double rate_rpm_s = 200;
   double t_harden = 1.0;
+  double sigma_soft_MPa = 0, sigma_hard_MPa = 0;
   app.add_option("--scheme", scheme, "1: naive scheme 1, 2: scheme 2, c: coordinated")
       ->check(CLI::IsMember({"1", "2", "c"}))
       ->capture_default_str();
@@ -35,6 +41,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--t-harden", t_harden, "time the seam hardens, s")
       ->check(CLI::Range(0.0, 600.0))
+      ->capture_default_str();
+  app.add_option("--sigma-soft", sigma_soft_MPa,
+                 "tensile strength of the soft seam cut before --t-harden, MPa (0: the model's)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  app.add_option("--sigma-hard", sigma_hard_MPa,
+                 "tensile strength of the hard seam cut from --t-harden on, MPa (0: the model's)")
+      ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   try {
@@ -48,48 +62,47 @@ int main(int argc, char** argv) {
                                   : scheme == "2" ? Supervisor::NaiveScheme2
                                                   : Supervisor::Coordinated;
           w_op = md.op.w_m;
+          const double sigma_soft =
+              sigma_soft_MPa > 0 ? sigma_soft_MPa * 1e6 : md.coal.sigma_t_soft;
+          const double sigma_hard =
+              sigma_hard_MPa > 0 ? sigma_hard_MPa * 1e6 : md.coal.sigma_t_hard;
           // Speed at which the hard-seam load alone draws the allowable current: the load at
           // the operating point, referred to the motor, scaled as M ~ w^-2 to the torque the
-          // allowable current carries.
+          // allowable current carries (from the motor's rated point).
           const double T_hard =
               t.operatingLoad() *
-              (md.coal.sigma_t_hard / (md.op.hard ? md.coal.sigma_t_hard : md.coal.sigma_t_soft)) /
+              (sigma_hard / (md.op.hard ? md.coal.sigma_t_hard : md.coal.sigma_t_soft)) /
               totalRatio(md);
-          const double T_allow =
-              md.motor.I_rated > 0
-                  ? torqueAtCurrent(
-                        I_allow, md.motor.I_rated,
-                        md.motor.P_rated / (md.drive.w_base > 0 ? md.drive.w_base : w_op),
-                        t.noLoadCurrent())
-                  : T_hard;
+          const double T_allow = md.motor.I_rated > 0 ? allowableTorque(t, I_allow) : T_hard;
           w_required = w_op * std::sqrt(T_hard / T_allow);
           Scenario sc =
               makeClosedLoop(md, kind, I_allow, rate_rpm_s * 2 * M_PI / 60, t.equivalentInertia(),
                              t_harden, f.rise_pct / 100, o.duration);
+          sc.seam.front().sigma_t = sigma_soft;
+          sc.seam.back().sigma_t = sigma_hard;
           return sc;
         },
         &m);
     const double rpm = 60 / (2 * M_PI);
     const double n_final = j["statistics"]["n_m_rpm"]["max"].get<double>();
     const double n_limit = j["scenario"]["definition"]["supervisor"]["n_max_rpm"].get<double>();
-    const bool runaway =
-        j["supervisor"]["t_limit_s"].get<double>() >= 0 && w_required * rpm < n_limit - 1;
     j["closed_loop"] = {{"scheme", scheme},
                         {"rate_rpm_s", rate_rpm_s},
                         {"n_required_rpm", w_required * rpm},
                         {"n_max_reached_rpm", n_final},
                         {"n_limit_rpm", n_limit},
                         {"overshoot_rpm", n_final - w_required * rpm},
-                        {"runaway", runaway},
+                        {"objective_reached", m.objective_reached},
+                        {"runaway", m.speed_limit_reached},
+                        {"time_above_allowable_s", m.time_above_allow},
+                        {"i_rms_peak_A", m.i_peak},
                         {"i_rms_final_A", m.i_after},
-                        {"i_rms_final_below_allowable", m.i_after <= m.I_allow}};
+                        {"n_m_final_rpm", m.n_m_after}};
     writeSummary(j, o);
     printMetrics("closed loop, scheme " + scheme, m);
     std::printf(
         "  speed the load requires   %8.1f r/min; highest reached %.1f r/min (limit %.0f)\n",
         w_required * rpm, n_final, n_limit);
-    std::printf("  %s\n", runaway ? "RUNAWAY: the loop drove the speed to its limit"
-                                  : "no runaway: the loop stopped short of the limit");
     std::cout << "results in " << o.out << "/\n";
     return 0;
   } catch (const std::exception& e) {

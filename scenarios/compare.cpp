@@ -72,8 +72,13 @@ std::string table(const std::vector<SchemeColumn>& cols) {
   row("mesh force F_sp1 RMS fluct before/after (kN)", [&](const auto& m) {
     return num(m.F_rms_before / 1e3, "%.2f") + " / " + num(m.F_rms_after / 1e3, "%.2f");
   });
-  row("stable under current feedback",
-      [&](const auto& m) { return std::string(m.stable ? "yes" : "NO"); });
+  // Open-loop verdict for the scheduled schemes; a supervised run gets the objective's.
+  row("stable under current feedback (open loop)", [&](const auto& m) {
+    return m.closed_loop ? std::string("- (closed loop)") : std::string(m.stable ? "yes" : "NO");
+  });
+  row("closed-loop objective reached", [&](const auto& m) {
+    return m.closed_loop ? std::string(m.objective_reached ? "yes" : "NO") : std::string("-");
+  });
   return os.str();
 }
 

@@ -22,6 +22,20 @@ constexpr double kRiseBand = 0.005;
 /// double-tooth contact are 4-7 % wide; the 8 kHz map's bins are 50 Hz, 1 % at 5 kHz).
 constexpr double kModeMatchRel = 0.02;
 
+const char* coordinatedStageName(CoordinatedStage s) {
+  switch (s) {
+    case CoordinatedStage::Watching:
+      return "watching";
+    case CoordinatedStage::MakingRoom:
+      return "making_room";
+    case CoordinatedStage::Raising:
+      return "raising";
+    case CoordinatedStage::Holding:
+      return "holding";
+  }
+  return "";
+}
+
 }  // namespace
 
 void addSchemeFlags(CLI::App& app, SchemeFlags& f) {
@@ -60,32 +74,45 @@ int runFigureScript(const std::string& script, const std::string& args) {
 }
 
 nlohmann::json toJson(const SchemeMetrics& m) {
-  return {{"adjusting_time_s", m.t_adjust},
-          {"i_rms_before_A", m.i_before},
-          {"i_rms_after_A", m.i_after},
-          {"i_rms_peak_A", m.i_peak},
-          {"i_rms_peak_time_s", m.t_i_peak},
-          {"i_rms_peak_over_allowable", m.I_allow > 0 ? m.i_peak / m.I_allow : 0.0},
-          {"allowable_current_A", m.I_allow},
-          {"time_above_allowable_s", m.time_above_allow},
-          {"M_d_before_Nm", m.M_before},
-          {"M_d_after_Nm", m.M_after},
-          {"T_cd_before_Nm", m.Tcd_before},
-          {"T_cd_after_Nm", m.Tcd_after},
-          {"T_cd_rms_fluct_before_Nm", m.Tcd_rms_before},
-          {"T_cd_rms_fluct_after_Nm", m.Tcd_rms_after},
-          {"F_sp1_before_N", m.F_before},
-          {"F_sp1_after_N", m.F_after},
-          {"F_sp1_rms_fluct_before_N", m.F_rms_before},
-          {"F_sp1_rms_fluct_after_N", m.F_rms_after},
-          {"load_ratio", m.M_before > 0 ? m.M_after / m.M_before : 0.0},
-          {"load_ratio_goktan", m.load_ratio_predicted},
-          {"n_m_before_rpm", m.n_m_before},
-          {"n_m_after_rpm", m.n_m_after},
-          {"n_d_before_rpm", m.n_d_before},
-          {"n_d_after_rpm", m.n_d_after},
-          {"stable_under_current_feedback", m.stable},
-          {"verdict", m.verdict}};
+  nlohmann::json j = {{"adjusting_time_s", m.t_adjust},
+                      {"i_rms_before_A", m.i_before},
+                      {"i_rms_after_A", m.i_after},
+                      {"i_rms_peak_A", m.i_peak},
+                      {"i_rms_peak_time_s", m.t_i_peak},
+                      {"i_rms_peak_over_allowable", m.I_allow > 0 ? m.i_peak / m.I_allow : 0.0},
+                      {"allowable_current_A", m.I_allow},
+                      {"time_above_allowable_s", m.time_above_allow},
+                      {"M_d_before_Nm", m.M_before},
+                      {"M_d_after_Nm", m.M_after},
+                      {"T_cd_before_Nm", m.Tcd_before},
+                      {"T_cd_after_Nm", m.Tcd_after},
+                      {"T_cd_rms_fluct_before_Nm", m.Tcd_rms_before},
+                      {"T_cd_rms_fluct_after_Nm", m.Tcd_rms_after},
+                      {"F_sp1_before_N", m.F_before},
+                      {"F_sp1_after_N", m.F_after},
+                      {"F_sp1_rms_fluct_before_N", m.F_rms_before},
+                      {"F_sp1_rms_fluct_after_N", m.F_rms_after},
+                      {"load_ratio", m.M_before > 0 ? m.M_after / m.M_before : 0.0},
+                      {"load_ratio_goktan", m.load_ratio_predicted},
+                      {"n_m_before_rpm", m.n_m_before},
+                      {"n_m_after_rpm", m.n_m_after},
+                      {"n_d_before_rpm", m.n_d_before},
+                      {"n_d_after_rpm", m.n_d_after}};
+  if (m.closed_loop)
+    j["closed_loop_verdict"] = {{"objective_reached", m.objective_reached},
+                                {"below_allowable_from_s", m.t_below_from},
+                                {"margin_rel", kObjectiveMarginRel},
+                                {"hold_s", kObjectiveHoldS},
+                                {"time_above_allowable_s", m.time_above_allow},
+                                {"i_rms_peak_A", m.i_peak},
+                                {"i_rms_final_A", m.i_after},
+                                {"n_m_final_rpm", m.n_m_after},
+                                {"speed_limit_reached", m.speed_limit_reached},
+                                {"t_speed_limit_s", m.t_speed_limit}};
+  else
+    j["stable_under_current_feedback"] = m.stable;
+  j["verdict"] = m.verdict;
+  return j;
 }
 
 void printMetrics(const std::string& title, const SchemeMetrics& m) {
@@ -100,6 +127,7 @@ void printMetrics(const std::string& title, const SchemeMetrics& m) {
               m.F_before / 1e3, m.F_after / 1e3, m.F_rms_before / 1e3, m.F_rms_after / 1e3);
   std::printf("  motor / drum speed        %8.1f / %.2f r/min before, %.1f / %.2f r/min after\n",
               m.n_m_before, m.n_d_before, m.n_m_after, m.n_d_after);
+  if (m.closed_loop) std::printf("  time above allowable      %8.3f s\n", m.time_above_allow);
   std::printf("  verdict: %s\n", m.verdict.c_str());
 }
 
@@ -169,10 +197,43 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
     m.t_adjust = std::max(t_last_out, sc.t_change_end) - log->t_trigger;
   const double rise = m.i_peak - m.i_before;
   m.stable = have_i && rise <= kRiseBand * m.i_before;
+  m.closed_loop = sc.supervisor.kind != Supervisor::None;
+  if (m.closed_loop && have_i) {
+    // The final stretch below the allowable value less the margin: from the first sample
+    // after the last one at or above it.
+    const double level = (1.0 - kObjectiveMarginRel) * I_allow;
+    double t_from = sc.supervisor.t_arm;
+    for (std::size_t k = 0; k < rec.t.size(); ++k)
+      if (rec.t[k] >= sc.supervisor.t_arm && !(rec.i_rms[k] < level))
+        t_from = k + 1 < rec.t.size() ? rec.t[k + 1] : o.duration;
+    m.t_below_from = o.duration - t_from > 0 ? t_from : -1;
+    m.objective_reached = m.t_below_from >= 0 && o.duration - t_from >= kObjectiveHoldS;
+    m.t_speed_limit = log ? log->t_limit : -1;
+    m.speed_limit_reached = m.t_speed_limit >= 0;
+  }
   char buf[400];
   if (!have_i)
     std::snprintf(buf, sizeof buf, "no stator current with the ideal drive: no verdict");
-  else if (m.stable)
+  else if (m.closed_loop) {
+    char lim[120];
+    if (m.speed_limit_reached)
+      std::snprintf(lim, sizeof lim, "RUNAWAY: the speed reference ran to its limit at %.2f s",
+                    m.t_speed_limit);
+    else
+      std::snprintf(lim, sizeof lim, "the speed reference stayed below its limit");
+    if (m.objective_reached)
+      std::snprintf(buf, sizeof buf,
+                    "objective reached: i_rms below the allowable %.1f A (less %.1f %%) from "
+                    "%.2f s to the end; %.3f s above it, peak %.1f A, final %.1f A; %s",
+                    I_allow, 100 * kObjectiveMarginRel, m.t_below_from, m.time_above_allow,
+                    m.i_peak, m.i_after, lim);
+    else
+      std::snprintf(buf, sizeof buf,
+                    "objective not reached: i_rms not below the allowable %.1f A (less %.1f "
+                    "%%) over the last %.1f s; %.3f s above it, peak %.1f A, final %.1f A; %s",
+                    I_allow, 100 * kObjectiveMarginRel, kObjectiveHoldS, m.time_above_allow,
+                    m.i_peak, m.i_after, lim);
+  } else if (m.stable)
     std::snprintf(buf, sizeof buf,
                   "stable under current feedback: i_rms never rose above its %.1f A start "
                   "(peak %.1f A); it ends at %.1f A (%s the allowable %.0f A)",
@@ -194,11 +255,15 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
   j["allowable_current_A"] = I_allow;
   j["metrics"] = toJson(m);
   if (log) {
-    j["supervisor"] = {
-        {"t_trigger_s", log->t_trigger},          {"t_limit_s", log->t_limit},
-        {"n_ref_max_rpm", log->w_ref_max / kRpm}, {"n_target_rpm", log->w_target / kRpm},
-        {"T_load_estimate_Nm", log->T_load_est},  {"T_allow_Nm", log->T_allow},
-        {"scheme2_cycles", log->cycles}};
+    j["supervisor"] = {{"t_trigger_s", log->t_trigger},
+                       {"t_limit_s", log->t_limit},
+                       {"n_ref_max_rpm", log->w_ref_max / kRpm},
+                       {"n_target_rpm", log->w_target / kRpm},
+                       {"T_load_estimate_Nm", log->T_load_est},
+                       {"T_allow_Nm", log->T_allow},
+                       {"scheme2_cycles", log->cycles},
+                       {"v_min_m_min", log->v_min * 60},
+                       {"coordinated_stage", coordinatedStageName(log->stage)}};
   }
 
   // Time-frequency maps of the drum angular acceleration (the paper's Figs. 21-22).

@@ -41,9 +41,28 @@ struct SchemeMetrics {
   double load_ratio_predicted = 0;               ///< Goktan: (w0 v1 / (w1 v0))^2
   double n_m_before = 0, n_m_after = 0;          ///< motor speed mean, r/min
   double n_d_before = 0, n_d_after = 0;          ///< drum speed mean, r/min
-  bool stable = false;                           ///< the current never rose above its start value
-  std::string verdict;                           ///< one sentence
+  /// Open loop (scheduled scheme): the current never rose above its start value.
+  bool stable = false;
+  /// A supervisor reacted to the current (closed loop): the verdict below is the control
+  /// objective's, not `stable`.
+  bool closed_loop = false;
+  /// Closed loop: i_rms stays below (1 - kObjectiveMarginRel) I_allow from t_below_from to the
+  /// end, and that final stretch lasts at least kObjectiveHoldS.
+  bool objective_reached = false;
+  double t_below_from = -1;          ///< closed loop: start of that final stretch, s (-1: none)
+  bool speed_limit_reached = false;  ///< closed loop: the speed reference ran to its limit
+  double t_speed_limit = -1;         ///< its time, s (-1: never)
+  std::string verdict;               ///< one sentence
 };
+
+/// Closed-loop objective: i_rms counts as below the allowable value when it is below it by
+/// this fraction. The filtered current's steady DTC ripple is about 0.1 % RMS (0.3 A peak
+/// at 190 A, 0.16 %): below the margin means below with the ripple's peaks included.
+constexpr double kObjectiveMarginRel = 0.003;
+/// Closed-loop objective: the current must stay below for at least this final stretch of the
+/// run, s. It is longer than one pick interval (0.67 s at 30 r/min), over which the chip depth
+/// and so the load follow any change of speed or haul: a current still drifting up shows.
+constexpr double kObjectiveHoldS = 1.0;
 
 /// Builds the scenario from the loaded model.
 using ScenarioFactory = std::function<Scenario(const DriveTrain&, double I_allow)>;

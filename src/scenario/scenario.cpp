@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 
 namespace shearer {
 namespace {
@@ -13,8 +15,33 @@ constexpr double kRpm = 2.0 * M_PI / 60.0;
 /// Coordinated scheme: the haul dip aims the steady load at this fraction of the room left
 /// for acceleration, so the delayed load reaches the room in about half a pick interval.
 constexpr double kDipDepth = 0.8;
-/// Coordinated scheme: haul-speed changes take this long, s (the haul drive's own ramp).
+/// Coordinated scheme: a full haul-speed change takes this long, s (the haul drive's own
+/// ramp); the commanded haul speed moves at most v0 / kHaulRampS.
 constexpr double kHaulRampS = 0.1;
+/// Coordinated scheme: the haul is never commanded below this fraction of its start value
+/// (the shearer keeps moving; the load law's chip depth stays away from zero).
+constexpr double kHaulMinRel = 0.2;
+/// Coordinated scheme: time constant of the load-estimate filters, s: as fast as the 20 Hz
+/// current filter (8 ms), slow enough to average the DTC torque ripple (kHz).
+constexpr double kEstimateTau = 0.02;
+/// Coordinated scheme: at the target, a new target this much higher (relative) starts the
+/// speed rising again; below it the estimate's ripple (about 0.1 % filtered) is ignored.
+constexpr double kRetargetRel = 0.002;
+/// Naive scheme 2: pause after the haul is restored before the current is looked at again,
+/// s (the chip depth follows the haul within one pick interval, 0.67 s at 30 r/min; the
+/// filtered current has settled well before the end of the pause and the ramp together).
+constexpr double kNaive2PauseS = 0.5;
+/// Rated point: the slip is bisected to this relative width (the torque then agrees to
+/// about the same fraction, far below the estimate's own accuracy).
+constexpr double kRatedSlipRel = 1e-9;
+
+/// Stages of naive scheme 2 as a controller.
+enum class Naive2Stage {
+  Watching,  ///< waiting for i_rms above the allowable value
+  HaulDown,  ///< haul ramping down
+  SpeedUp,   ///< speed ramping up one step
+  HaulUp     ///< haul ramping back, then a pause to settle
+};
 
 /// A handler that runs `action` once at time t.
 class OneShot : public SimTK::ScheduledEventHandler {
@@ -41,12 +68,17 @@ struct SupervisorMemory {
   bool started = false;
   double w_cmd = 0;
   // Naive scheme 2 sequencing.
-  int stage = 0;
+  Naive2Stage naive2_stage = Naive2Stage::Watching;
   double stage_end = 0;
-  // Coordinated scheme.
-  double T_f = 0, alpha_f = 0, w_prev = 0;
+  double v0 = 0;  // haul speed when the scheme started, m/s
+  // Coordinated scheme: filtered load (motor side, acceleration torque removed, N m),
+  // acceleration (rad/s^2) and chip advance (m); the history of drum angle (rad) and haul
+  // position (m) over the last pick spacing, oldest first.
+  double T_f = 0, alpha_f = 0, w_prev = 0, adv_f = 0;
   bool filt_init = false;
-  double w0 = 0, v0 = 0, t_ramp0 = 0;
+  double x_haul = 0;
+  std::deque<std::pair<double, double>> history;
+  double w_op = 0;  // speed at activation, rad/s
 };
 
 /// Fires when the filtered RMS current rises through the allowable value.
@@ -77,10 +109,15 @@ class CurrentTrigger : public SimTK::TriggeredEventHandler {
 class SupervisorHandler : public SimTK::PeriodicEventHandler {
  public:
   SupervisorHandler(const DriveTrain& t, const SupervisorParams& p, SupervisorMemory& m)
-      : SimTK::PeriodicEventHandler(p.period), train_(t), p_(p), mem_(m) {}
+      : SimTK::PeriodicEventHandler(p.period), train_(t), p_(p), mem_(m) {
+    if (p_.kind == Supervisor::Coordinated) mem_.log.T_allow = allowableTorque(t, p_.I_allow);
+  }
 
   void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override {
     const double t = s.getTime();
+    // The coordinated scheme's load estimate runs from the start, so it has settled and its
+    // record spans a pick spacing by the time the scheme is armed.
+    if (p_.kind == Supervisor::Coordinated && t < p_.t_arm) coordinated(s);
     if (t < p_.t_arm) return;
     const double i = train_.rmsCurrent(s);
     if (!mem_.started) {
@@ -100,7 +137,7 @@ class SupervisorHandler : public SimTK::PeriodicEventHandler {
         naive2(s, i);
         break;
       case Supervisor::Coordinated:
-        coordinated(s, i);
+        coordinated(s);
         break;
       case Supervisor::None:
         break;
@@ -127,86 +164,144 @@ class SupervisorHandler : public SimTK::PeriodicEventHandler {
   void naive2(SimTK::State& s, double i) const {
     const double t = s.getTime();
     const double T = p_.phase_s;
-    if (mem_.stage == 0) {
-      if (!(mem_.triggered && i > p_.I_allow) || mem_.w_cmd >= p_.w_max) return;
-      mem_.log.cycles++;
-      mem_.v0 = train_.getHaulSpeed(s);
-      train_.setHaulRamp(s, t, t + T, p_.v_low);
-      mem_.stage = 1;
-      mem_.stage_end = t + T;
-    } else if (mem_.stage == 1 && t >= mem_.stage_end) {
-      const double w1 = std::min(p_.w_max, mem_.w_cmd * (1.0 + p_.step_rel));
-      train_.setSpeedRamp(s, t, t + T, w1);
-      mem_.w_cmd = w1;
-      mem_.stage = 2;
-      mem_.stage_end = t + T;
-    } else if (mem_.stage == 2 && t >= mem_.stage_end) {
-      train_.setHaulRamp(s, t, t + T, mem_.v0);
-      mem_.stage = 3;
-      mem_.stage_end = t + T + 0.5;  // the ramp plus a pause to settle
-    } else if (mem_.stage == 3 && t >= mem_.stage_end) {
-      mem_.stage = 0;
-      mem_.triggered = i > p_.I_allow;
+    switch (mem_.naive2_stage) {
+      case Naive2Stage::Watching:
+        if (!(mem_.triggered && i > p_.I_allow) || mem_.w_cmd >= p_.w_max) return;
+        mem_.log.cycles++;
+        mem_.v0 = train_.getHaulSpeed(s);
+        train_.setHaulRamp(s, t, t + T, p_.v_low);
+        mem_.naive2_stage = Naive2Stage::HaulDown;
+        mem_.stage_end = t + T;
+        break;
+      case Naive2Stage::HaulDown:
+        if (t < mem_.stage_end) return;
+        {
+          const double w1 = std::min(p_.w_max, mem_.w_cmd * (1.0 + p_.step_rel));
+          train_.setSpeedRamp(s, t, t + T, w1);
+          mem_.w_cmd = w1;
+        }
+        mem_.naive2_stage = Naive2Stage::SpeedUp;
+        mem_.stage_end = t + T;
+        break;
+      case Naive2Stage::SpeedUp:
+        if (t < mem_.stage_end) return;
+        train_.setHaulRamp(s, t, t + T, mem_.v0);
+        mem_.naive2_stage = Naive2Stage::HaulUp;
+        mem_.stage_end = t + T + kNaive2PauseS;
+        break;
+      case Naive2Stage::HaulUp:
+        if (t < mem_.stage_end) return;
+        mem_.naive2_stage = Naive2Stage::Watching;
+        mem_.triggered = i > p_.I_allow;
+        break;
     }
   }
 
-  // Coordinated: a load estimate with the acceleration torque removed sets the target
-  // speed; the haul speed is lowered just enough that load plus acceleration torque stay
-  // under the allowable torque, and restored as the speed rises.
-  void coordinated(SimTK::State& s, double i) const {
+  // The chip advance the load law sees now: the haul travel while the drum turned through
+  // the last pick spacing 2 pi / m_l (docs/theory.md section 4, the delayed chip depth),
+  // from the supervisor's own record of drum angle and haul position. Until the record
+  // spans one pick spacing, the steady value 2 pi v / (w_d m_l).
+  double chipAdvance(const SimTK::State& s) const {
+    const Model& md = train_.model();
+    const double spacing = 2.0 * M_PI / md.drum.m_l;
+    const double theta = train_.drum().getOneQ(s, 0);
+    const double v = train_.getHaulSpeed(s);
+    mem_.x_haul += v * p_.period;
+    auto& h = mem_.history;
+    h.emplace_back(theta, mem_.x_haul);
+    while (h.size() > 2 && h[1].first <= theta - spacing) h.pop_front();
+    const double theta_back = theta - spacing;
+    if (h.size() < 2 || h.front().first > theta_back)
+      return quasiStaticAdvance(v, train_.drumSpeed(s), md.drum.m_l);
+    const auto& a = h[0];
+    const auto& b = h[1];
+    const double f = b.first > a.first ? (theta_back - a.first) / (b.first - a.first) : 0.0;
+    return mem_.x_haul - (a.second + f * (b.second - a.second));
+  }
+
+  // Haul speed (m/s) at which the steady load at motor speed w (rad/s) is T (N m): the load
+  // law M ~ sigma_t advance^2 with advance = 2 pi v / (w_d m_l), scaled by the coefficient
+  // K = T_load / advance^2 the estimate measures.
+  double haulFor(double w, double T, double K) const {
+    const Model& md = train_.model();
+    const double w_d = w / totalRatio(md);
+    return w_d * md.drum.m_l / (2.0 * M_PI) * std::sqrt(std::max(0.0, T) / K);
+  }
+
+  // Moves the haul speed toward v (clamped to [kHaulMinRel v0, v0]) at the haul drive's rate.
+  void moveHaul(SimTK::State& s, double v) const {
+    const double t = s.getTime();
+    const double v_goal = std::clamp(v, kHaulMinRel * mem_.v0, mem_.v0);
+    const double v_now = train_.getHaulSpeed(s);
+    const double step = mem_.v0 * p_.period / kHaulRampS;
+    const double v_next = v_now + std::clamp(v_goal - v_now, -step, step);
+    train_.setHaulRamp(s, t, t + p_.period, v_next);
+    mem_.log.v_min = std::min(mem_.log.v_min, v_next);
+  }
+
+  // Coordinated: a load estimate without the acceleration torque, re-evaluated every period,
+  // gives the load coefficient K = T_load / advance^2 and with it the target speed at which
+  // the full haul speed loads the motor with margin x T_allow (T_allow from the rated point).
+  // The haul is dipped first, until load plus acceleration torque fit under that cap; the
+  // speed then rises toward the target (which follows the estimate as it settles) with the
+  // haul tied to it, and at the target the haul returns to its start value (or stays as low
+  // as the speed limit requires).
+  void coordinated(SimTK::State& s) const {
     const double t = s.getTime();
     const double w = train_.motorSpeed(s);
-    const double T_e = train_.motorTorque(s);
-    const double tau = 0.02;  // s, estimate filter, as fast as the 20 Hz current filter
-    const double a = p_.period / (tau + p_.period);
+    const double a = p_.period / (kEstimateTau + p_.period);
+    const double adv = chipAdvance(s);
     if (!mem_.filt_init) {
-      mem_.T_f = T_e;
+      mem_.T_f = train_.motorTorque(s);
       mem_.w_prev = w;
+      mem_.adv_f = adv;
       mem_.filt_init = true;
     }
     const double alpha = (w - mem_.w_prev) / p_.period;
     mem_.w_prev = w;
-    mem_.T_f += a * (T_e - mem_.T_f);
+    mem_.T_f += a * (train_.motorTorque(s) - mem_.T_f);
     mem_.alpha_f += a * (alpha - mem_.alpha_f);
-    const double T_load = mem_.T_f - p_.J_total * mem_.alpha_f;
-    if (!mem_.triggered) return;
+    mem_.adv_f += a * (adv - mem_.adv_f);
+    if (t < p_.t_arm || !mem_.triggered) return;
     SupervisorLog& log = mem_.log;
-    const double T_acc = p_.J_total * p_.raise_rate;
-    if (mem_.stage == 0) {
-      // Activation: the torque the allowable current carries, and the speed at which the
-      // load at full haul falls to it (M ~ (v / w)^2).
-      mem_.w0 = mem_.w_cmd;
+    if (log.stage == CoordinatedStage::Watching) {
+      mem_.w_op = mem_.w_cmd;
       mem_.v0 = train_.getHaulSpeed(s);
-      log.T_allow = torqueAtCurrent(p_.I_allow, i, T_load, train_.noLoadCurrent());
-      log.T_load_est = T_load;
-      log.w_target = std::min(p_.w_max, mem_.w0 * std::sqrt(T_load / (p_.margin * log.T_allow)));
-      // 1. Dip the haul speed so the load makes room for the acceleration torque; the chip
-      //    depth follows the haul over one pick interval, so the dip leads the speed ramp.
-      //    Aim the dip below the room needed so the room opens well within that interval.
-      const double room = std::max(0.0, p_.margin * log.T_allow - T_acc);
-      const double v_dip = mem_.v0 * std::sqrt(kDipDepth * room / T_load);
-      train_.setHaulRamp(s, t, t + kHaulRampS, std::clamp(v_dip, 0.2 * mem_.v0, mem_.v0));
-      mem_.stage = 1;
-      mem_.stage_end = t;
+      log.v_min = mem_.v0;
+      log.stage = CoordinatedStage::MakingRoom;
     }
+    const double T_load = mem_.T_f - p_.J_total * mem_.alpha_f;
+    // Nothing to scale without a cutting load (no haul, or the drum not yet cutting).
+    if (!(T_load > 0) || !(mem_.adv_f > 0)) return;
+    const double K = T_load / (mem_.adv_f * mem_.adv_f);
     const double T_cap = p_.margin * log.T_allow;
-    if (mem_.stage == 1 && T_load <= T_cap - T_acc) {
-      // 2. Room made: ramp the speed; the haul follows the speed so the steady load at the
-      //    present speed stays at the room left by the acceleration torque.
-      mem_.t_ramp0 = t;
-      mem_.stage = 2;
-    }
-    if (mem_.stage == 2) {
-      const double w_ref = std::min(log.w_target, mem_.w0 + p_.raise_rate * (t - mem_.t_ramp0));
-      setSpeed(s, w_ref);
-      const double v =
-          mem_.v0 * (w_ref / mem_.w0) * std::sqrt(std::max(0.0, T_cap - T_acc) / log.T_load_est);
-      train_.setHaulRamp(s, t, t + p_.period, std::clamp(v, 0.2 * mem_.v0, mem_.v0));
-      if (w_ref >= log.w_target) {
-        // 3. At the target speed the full haul speed gives at most the allowable load.
-        train_.setHaulRamp(s, t, t + kHaulRampS, mem_.v0);
-        mem_.stage = 3;
+    const double T_acc = p_.J_total * p_.raise_rate;
+    // The full-haul load at the activation speed, and the speed that brings it to the cap.
+    const double T_full =
+        K * std::pow(quasiStaticAdvance(mem_.v0, mem_.w_op / totalRatio(train_.model()),
+                                        train_.model().drum.m_l),
+                     2);
+    log.T_load_est = T_full;
+    log.w_target = std::clamp(mem_.w_op * std::sqrt(T_full / T_cap), mem_.w_op, p_.w_max);
+    switch (log.stage) {
+      case CoordinatedStage::Watching:
+        break;
+      case CoordinatedStage::MakingRoom:
+        moveHaul(s, haulFor(mem_.w_cmd, kDipDepth * (T_cap - T_acc), K));
+        if (T_load <= T_cap - T_acc) log.stage = CoordinatedStage::Raising;
+        break;
+      case CoordinatedStage::Raising: {
+        const double w_ref = std::min(log.w_target, mem_.w_cmd + p_.raise_rate * p_.period);
+        setSpeed(s, std::max(w_ref, mem_.w_cmd));
+        const bool arrived = mem_.w_cmd >= log.w_target;
+        moveHaul(s, haulFor(mem_.w_cmd, arrived ? T_cap : T_cap - T_acc, K));
+        if (arrived) log.stage = CoordinatedStage::Holding;
+        break;
       }
+      case CoordinatedStage::Holding:
+        moveHaul(s, haulFor(mem_.w_cmd, T_cap, K));
+        if (log.w_target > mem_.w_cmd * (1.0 + kRetargetRel)) log.stage = CoordinatedStage::Raising;
+        break;
     }
   }
 
@@ -226,6 +321,29 @@ class SupervisorOwner : public SimTK::ScheduledEventReporter {
 };
 
 }  // namespace
+
+RatedPoint calcRatedPoint(const Model& m) {
+  if (!(m.motor.I_rated > 0) || !(m.motor.V_rated > 0))
+    throw std::invalid_argument("rated point: the model has no rated current or voltage");
+  const InductionMachineParams mp = machineParams(m.motor);
+  const double V_ph = m.motor.V_rated / std::sqrt(3.0);
+  const double f = m.motor.f_rated;
+  // The stator current grows with the slip from the no-load current: bisect on [0, 1].
+  double lo = 0, hi = 1;
+  if (calcEquivalentCircuit(mp, V_ph, f, hi).I_s_rms < m.motor.I_rated)
+    throw std::invalid_argument("rated point: the rated current exceeds the locked-rotor current");
+  while (hi - lo > kRatedSlipRel * hi) {
+    const double mid = 0.5 * (lo + hi);
+    (calcEquivalentCircuit(mp, V_ph, f, mid).I_s_rms < m.motor.I_rated ? lo : hi) = mid;
+  }
+  const EquivalentCircuitPoint pt = calcEquivalentCircuit(mp, V_ph, f, 0.5 * (lo + hi));
+  return {pt.T_e, pt.w_m, pt.I_s_rms};
+}
+
+double allowableTorque(const DriveTrain& t, double I_allow) {
+  const RatedPoint r = calcRatedPoint(t.model());
+  return torqueAtCurrent(I_allow, r.I, r.T, t.noLoadCurrent());
+}
 
 double torqueAtCurrent(double I, double I0, double T0, double I_nl) {
   const double q = std::max(0.0, I * I - I_nl * I_nl);

@@ -50,6 +50,14 @@ struct SupervisorParams {
   double margin = 0.97;    ///< coordinated: aim at this fraction of the allowable torque
 };
 
+/// Stages of the coordinated supervisor.
+enum class CoordinatedStage {
+  Watching,    ///< not triggered yet: the load estimate runs, nothing is commanded
+  MakingRoom,  ///< haul dipped; waiting until load + acceleration torque fit the cap
+  Raising,     ///< speed reference rising toward the target, haul tied to the speed
+  Holding      ///< at the target: haul restored (or held where the speed limit needs it)
+};
+
 /// A scenario: everything it schedules, in SI units.
 struct Scenario {
   std::string name;
@@ -97,10 +105,12 @@ struct SupervisorLog {
   double t_trigger = -1;  ///< first time i_rms crossed I_allow after arming, s (-1: never)
   double t_limit = -1;    ///< first time the speed reference reached w_max, s (-1: never)
   double w_ref_max = 0;   ///< highest speed reference commanded, rad/s
-  double w_target = 0;    ///< coordinated: speed the load estimate asked for, rad/s
-  double T_load_est = 0;  ///< coordinated: load estimate at activation, N m (motor side)
+  double w_target = 0;    ///< coordinated: latest target speed of the load estimate, rad/s
+  double T_load_est = 0;  ///< coordinated: latest load estimate at full haul, N m (motor side)
   double T_allow = 0;     ///< coordinated: torque at the allowable current, N m
-  int cycles = 0;         ///< naive scheme 2 cycles started
+  double v_min = 0;       ///< coordinated: lowest haul speed commanded, m/s
+  CoordinatedStage stage = CoordinatedStage::Watching;  ///< coordinated: stage at the end
+  int cycles = 0;                                       ///< naive scheme 2 cycles started
 };
 
 /// Adds the scenario's event handlers to the train's system. Call before the state is
@@ -111,5 +121,21 @@ const SupervisorLog& attachScenario(DriveTrain& train, const Scenario& scenario)
 /// the no-load (magnetizing) RMS current I_nl (A): the torque-producing current is the
 /// quadrature part sqrt(I^2 - I_nl^2) at constant flux. N m.
 double torqueAtCurrent(double I, double I0, double T0, double I_nl);
+
+/// The motor's rated point: the torque (N m) and speed (rad/s) at which the machine on its
+/// rated supply (star: V_rated / sqrt(3) per winding at f_rated) draws the rated current
+/// I_rated, from the equivalent circuit (docs/theory.md section 5).
+struct RatedPoint {
+  double T = 0;  ///< N m
+  double w = 0;  ///< rad/s
+  double I = 0;  ///< A RMS
+};
+/// Throws std::invalid_argument when the model has no rated current or voltage.
+RatedPoint calcRatedPoint(const Model& m);
+
+/// Torque the allowable current I_allow (A) carries, from the rated point and the drive's
+/// no-load current: torqueAtCurrent(I_allow, I_rated, T_rated, I_nl). N m. Independent of
+/// the present reading, so it is right while the current is still settling.
+double allowableTorque(const DriveTrain& t, double I_allow);
 
 }  // namespace shearer

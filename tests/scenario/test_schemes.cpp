@@ -1,5 +1,6 @@
 // The paper's findings on the default model (FINDINGS.md), through the same scheme runner
-// the executables use: scheme 1, scheme 2, closed loop, coordinated.
+// the executables use: scheme 1, scheme 2, the rig's scheme 1, coordinated. The closed-loop
+// runs are in test_closed_loop.cpp.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -18,8 +19,6 @@ using namespace shearer;
 using namespace shearer::test;
 
 namespace {
-
-constexpr double kRpm = 2 * M_PI / 60;
 
 /// Common options for a short, figure-less run into the test's own folder. 2 kHz output is
 /// plenty for currents and loads (the 20 Hz filter) and keeps the CSV small.
@@ -295,43 +294,6 @@ TEST_CASE("Rig: scheme 1 takes the drum from 29.8 to 32.8 r/min", "[scenario]") 
   constexpr double kGoktanRel = 0.01;        // the short run's after window still settling
   CHECK_THAT(m.M_before, Catch::Matchers::WithinRel(kRigLoad, kCalibrationRel));
   CHECK_THAT(m.M_after / m.M_before, Catch::Matchers::WithinRel(kGoktanRatio, kGoktanRel));
-}
-
-TEST_CASE("Closed loop: naive feedback with scheme 1 runs away to the speed limit", "[scenario]") {
-  // 200 r/min/s: see scenarios/closed_loop.cpp for the arithmetic.
-  SchemeFlags f;
-  SchemeMetrics m;
-  double w_op = 0;
-  nlohmann::json j = runScheme(
-      testOptions("closed1", 3.0), f,
-      [&](const DriveTrain& t, double I) {
-        w_op = t.model().op.w_m;
-        return makeClosedLoop(t.model(), Supervisor::NaiveScheme1, I, 200 * kRpm,
-                              t.equivalentInertia(), 1.0, 0.10, 3.0);
-      },
-      &m);
-  const double n_limit = 1.1 * w_op / kRpm;
-  // The hard-seam load alone needs about 1409 r/min (PARAMETERS.md); the loop reaches the
-  // 1485 r/min limit.
-  CHECK(j["supervisor"]["t_trigger_s"].get<double>() > 1.0);
-  CHECK(j["supervisor"]["t_limit_s"].get<double>() > 0);
-  CHECK(j["supervisor"]["n_ref_max_rpm"].get<double>() >= n_limit - 1e-6);
-  CHECK(j["statistics"]["n_m_rpm"]["max"].get<double>() > 1440.0);
-}
-
-TEST_CASE("Closed loop: scheme 2 stays stable and ends below the allowable current", "[scenario]") {
-  SchemeFlags f;
-  SchemeMetrics m;
-  nlohmann::json j = runScheme(
-      testOptions("closed2", 5.5), f,
-      [&](const DriveTrain& t, double I) {
-        return makeClosedLoop(t.model(), Supervisor::NaiveScheme2, I, 200 * kRpm,
-                              t.equivalentInertia(), 1.0, 0.10, 5.5);
-      },
-      &m);
-  CHECK(j["supervisor"]["t_limit_s"].get<double>() < 0);  // never at the speed limit
-  CHECK(m.i_after < m.I_allow);
-  CHECK(j["supervisor"]["scheme2_cycles"].get<int>() == 1);
 }
 
 TEST_CASE("Coordinated scheme: no i_rms excursion and faster than scheme 2", "[scenario]") {
