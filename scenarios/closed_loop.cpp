@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
-  try {
+  return guardedMain("closed_loop", [&] {
     SchemeMetrics m;
     double w_op = 0, w_required = 0;
     nlohmann::json j = runScheme(
@@ -83,30 +83,33 @@ int main(int argc, char** argv) {
           return sc;
         },
         &m);
+    if (!j["run"]["completed"].get<bool>()) {
+      printMetrics("closed loop, scheme " + scheme, m);
+      return kExitStopped;
+    }
     const double rpm = 60 / (2 * M_PI);
     const double n_final = j["statistics"]["n_m_rpm"]["max"].get<double>();
     const double n_limit = j["scenario"]["definition"]["supervisor"]["n_max_rpm"].get<double>();
-    j["closed_loop"] = {{"scheme", scheme},
-                        {"rate_rpm_s", rate_rpm_s},
-                        {"n_required_rpm", w_required * rpm},
-                        {"n_max_reached_rpm", n_final},
-                        {"n_limit_rpm", n_limit},
-                        {"overshoot_rpm", n_final - w_required * rpm},
-                        {"objective_reached", m.objective_reached},
-                        {"runaway", m.speed_limit_reached},
-                        {"time_above_allowable_s", m.time_above_allow},
-                        {"i_rms_peak_A", m.i_peak},
-                        {"i_rms_final_A", m.i_after},
-                        {"n_m_final_rpm", m.n_m_after}};
+    j["closed_loop"] = {
+        {"scheme", scheme},
+        {"rate_rpm_s", rate_rpm_s},
+        {"n_required_rpm", w_required * rpm},
+        {"n_max_reached_rpm", n_final},
+        {"n_limit_rpm", n_limit},
+        {"overshoot_rpm", n_final - w_required * rpm},
+        {"objective_reached", m.objective_reached ? nlohmann::json(*m.objective_reached) : nullptr},
+        {"runaway", m.speed_limit_reached},
+        {"time_above_allowable_s",
+         m.time_above_allow.has() ? nlohmann::json(*m.time_above_allow) : nullptr},
+        {"i_rms_peak_A", m.i_peak.has() ? nlohmann::json(*m.i_peak) : nullptr},
+        {"i_rms_final_A", m.i_after.has() ? nlohmann::json(*m.i_after) : nullptr},
+        {"n_m_final_rpm", m.n_m_after.has() ? nlohmann::json(*m.n_m_after) : nullptr}};
     writeSummary(j, o);
     printMetrics("closed loop, scheme " + scheme, m);
     std::printf(
         "  speed the load requires   %8.1f r/min; highest reached %.1f r/min (limit %.0f)\n",
         w_required * rpm, n_final, n_limit);
     std::cout << "results in " << o.out << "/\n";
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "closed_loop: " << e.what() << "\n";
-    return 2;
-  }
+    return kExitCompleted;
+  });
 }

@@ -112,11 +112,11 @@ TEST_CASE("Closed loop on the default model: coordinated meets the objective and
   // Naive scheme 2: one cycle, never at the speed limit, ends below the allowable current.
   CHECK_FALSE(r2.m.speed_limit_reached);
   CHECK(r2.summary["supervisor"]["scheme2_cycles"].get<int>() == 1);
-  CHECK(r2.m.objective_reached);
+  CHECK(r2.m.objective_reached.value() == true);
 
   // Coordinated: the objective reached, no runaway, less time above the allowable value than
   // scheme 2 and a peak no higher than scheme 1's.
-  CHECK(rc.m.objective_reached);
+  CHECK(rc.m.objective_reached.value() == true);
   CHECK_FALSE(rc.m.speed_limit_reached);
   CHECK(rc.m.time_above_allow < r2.m.time_above_allow);
   CHECK(rc.m.i_peak <= r1.m.i_peak);
@@ -142,7 +142,7 @@ TEST_CASE("Closed loop: the coordinated scheme meets the objective on a second s
           "[scenario]") {
   constexpr double kSoft = 1.5e6, kHard = 3.1e6;  // Pa
   const ClosedRun rc = runClosed("closedc_seam2", Supervisor::Coordinated, 3.0, kSoft, kHard);
-  CHECK(rc.m.objective_reached);
+  CHECK(rc.m.objective_reached.value() == true);
   CHECK_FALSE(rc.m.speed_limit_reached);
   CHECK(rc.m.i_after < rc.m.I_allow);
   CHECK_THAT(rc.summary["supervisor"]["T_load_estimate_Nm"].get<double>(),

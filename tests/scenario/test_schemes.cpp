@@ -1,4 +1,4 @@
-// The paper's findings on the default model (FINDINGS.md), through the same scheme runner
+// The paper's findings on the default model (docs/findings.md), through the same scheme runner
 // the executables use: scheme 1, scheme 2, the rig's scheme 1, coordinated. The closed-loop
 // runs are in test_closed_loop.cpp.
 #include <algorithm>
@@ -122,7 +122,7 @@ void checkFindings(const Run& r1, const Run& r2) {
   CHECK(r1.m.t_i_peak < 2.0);
   // ...and after the change it settles below the 0.5-1 s value.
   CHECK(r1.m.i_after < r1.m.i_before - 2 * kRippleA);
-  CHECK_FALSE(r1.m.stable);
+  CHECK(r1.m.stable.value() == false);
   // Drum load, drum shaft torque and mesh force drop as the Goktan law predicts.
   CHECK_THAT(r1.m.M_after / r1.m.M_before, Catch::Matchers::WithinRel(kGoktanRatio, kLoadDropRel));
   CHECK_THAT(r1.m.Tcd_after / r1.m.Tcd_before,
@@ -132,13 +132,15 @@ void checkFindings(const Run& r1, const Run& r2) {
   // Scheme 2: never above the 0.5-1 s value during 1-4 s, and lower at the end.
   CHECK(r2.m.i_peak <= r2.m.i_before + kRippleA);
   CHECK(r2.m.i_after < r2.m.i_before - 2 * kRippleA);
-  CHECK(r2.m.stable);
+  CHECK(r2.m.stable.value() == true);
   CHECK_THAT(r2.m.M_after / r2.m.M_before, Catch::Matchers::WithinRel(kGoktanRatio, kLoadDropRel));
   // Its adjustment takes longer than scheme 1's.
   CHECK(r2.m.t_adjust > r1.m.t_adjust + 1.0);
 
-  // Both: the fluctuation of the drum shaft torque and of the mesh force falls with the load.
+  // Both: the drive followed its reference, and the fluctuation of the drum shaft torque
+  // and of the mesh force falls with the load.
   for (const Run* r : {&r1, &r2}) {
+    CHECK(r->summary["drive"]["followed_reference"].get<bool>());
     CHECK(r->m.Tcd_after < r->m.Tcd_before);
     CHECK(r->m.Tcd_rms_after < r->m.Tcd_rms_before);
     CHECK(r->m.F_rms_after < r->m.F_rms_before);
