@@ -80,8 +80,14 @@ std::string table(const std::vector<SchemeColumn>& cols) {
       [&](const auto& m) { return pair(m.F_before, m.F_after, 1, 1e-3); });
   row("mesh force F_sp1 RMS fluct before/after (kN)",
       [&](const auto& m) { return pair(m.F_rms_before, m.F_rms_after, 2, 1e-3); });
-  row("stable under current feedback", [&](const auto& m) {
+  // Open-loop verdict for the scheduled schemes; a supervised run gets the objective's.
+  row("stable under current feedback (open loop)", [&](const auto& m) {
+    if (m.closed_loop) return std::string("- (closed loop)");
     return std::string(!m.stable ? "no verdict" : *m.stable ? "yes" : "NO");
+  });
+  row("closed-loop objective reached", [&](const auto& m) {
+    if (!m.closed_loop) return std::string("-");
+    return std::string(!m.objective_reached ? "no verdict" : *m.objective_reached ? "yes" : "NO");
   });
   return os.str();
 }

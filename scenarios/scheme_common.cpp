@@ -33,6 +33,20 @@ constexpr double kRidgeSeparationHz = 100.0;
 /// and a 3 % margin), -.
 constexpr double kTopBandMargin = 0.05;
 
+const char* coordinatedStageName(CoordinatedStage s) {
+  switch (s) {
+    case CoordinatedStage::Watching:
+      return "watching";
+    case CoordinatedStage::MakingRoom:
+      return "making_room";
+    case CoordinatedStage::Raising:
+      return "raising";
+    case CoordinatedStage::Holding:
+      return "holding";
+  }
+  return "";
+}
+
 }  // namespace
 
 void addSchemeFlags(CLI::App& app, SchemeFlags& f) {
@@ -129,7 +143,11 @@ nlohmann::json toJson(const SchemeMetrics& m) {
       {"F_sp1_rms_fluct_before_N", &m.F_rms_before},
       {"F_sp1_rms_fluct_after_N", &m.F_rms_after},
       {"load_ratio", &m.load_ratio},
-      {"load_ratio_goktan", &m.load_ratio_predicted}};
+      {"load_ratio_goktan", &m.load_ratio_predicted},
+      {"n_m_before_rpm", &m.n_m_before},
+      {"n_m_after_rpm", &m.n_m_after},
+      {"n_d_before_rpm", &m.n_d_before},
+      {"n_d_after_rpm", &m.n_d_after}};
   nlohmann::json j, missing = nlohmann::json::object();
   for (const auto& [key, w] : fields) {
     j[key] = jsonOf(*w);
@@ -138,7 +156,20 @@ nlohmann::json toJson(const SchemeMetrics& m) {
   j["allowable_current_A"] = m.I_allow;
   j["i_rms_peak_over_allowable"] =
       m.i_peak.has() && m.I_allow > 0 ? nlohmann::json(*m.i_peak / m.I_allow) : nullptr;
-  j["stable_under_current_feedback"] = m.stable ? nlohmann::json(*m.stable) : nullptr;
+  if (m.closed_loop)
+    j["closed_loop_verdict"] = {
+        {"objective_reached", m.objective_reached ? nlohmann::json(*m.objective_reached) : nullptr},
+        {"below_allowable_from_s", m.t_below_from},
+        {"margin_rel", kObjectiveMarginRel},
+        {"hold_s", kObjectiveHoldS},
+        {"time_above_allowable_s", jsonOf(m.time_above_allow)},
+        {"i_rms_peak_A", jsonOf(m.i_peak)},
+        {"i_rms_final_A", jsonOf(m.i_after)},
+        {"n_m_final_rpm", jsonOf(m.n_m_after)},
+        {"speed_limit_reached", m.speed_limit_reached},
+        {"t_speed_limit_s", m.t_speed_limit}};
+  else
+    j["stable_under_current_feedback"] = m.stable ? nlohmann::json(*m.stable) : nullptr;
   j["verdict"] = m.verdict;
   j["missing"] = missing;
   return j;
@@ -170,6 +201,10 @@ void printMetrics(const std::string& title, const SchemeMetrics& m) {
   line("mesh force F_sp1 after", m.F_after, 1, "kN", 1e-3);
   line("  RMS fluctuation before", m.F_rms_before, 2, "kN", 1e-3);
   line("  RMS fluctuation after", m.F_rms_after, 2, "kN", 1e-3);
+  line("motor speed before", m.n_m_before, 1, "r/min");
+  line("motor speed after", m.n_m_after, 1, "r/min");
+  line("drum speed before", m.n_d_before, 2, "r/min");
+  line("drum speed after", m.n_d_after, 2, "r/min");
   std::printf("  verdict: %s\n", m.verdict.c_str());
 }
 
@@ -226,6 +261,7 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
 
   SchemeMetrics m;
   m.I_allow = I_allow;
+  m.closed_loop = sc.supervisor.kind != Supervisor::None;
   const bool have_i = run.train->inductionMotor() != nullptr;
   const std::string why_no_i = "no stator current with the ideal drive";
   auto before = [&](const char* col, bool fluct = false) {
@@ -249,6 +285,10 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
   m.F_rms_before = before("F_sp1_N", true);
   m.F_rms_after = after("F_sp1_N", true);
   const WindowedValue n0 = before("n_m_rpm"), n1 = after("n_m_rpm");
+  m.n_m_before = n0;
+  m.n_m_after = n1;
+  m.n_d_before = before("n_d_rpm");
+  m.n_d_after = after("n_d_rpm");
   const WindowedValue v0 = before("v_q_m_min"), v1 = after("v_q_m_min");
   const bool both = n0.has() && n1.has();
   m.load_ratio = windowed(both && m.M_before.has() && *m.M_before > 0,
@@ -301,7 +341,39 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
     m.verdict = "no verdict: no stator current with the ideal drive";
   else if (!(m.i_before.has() && m.i_after.has() && m.i_peak.has()))
     m.verdict = "no verdict: " + why_after;
-  else {
+  else if (m.closed_loop) {
+    // The final stretch below the allowable value less the margin: from the first sample
+    // after the last one at or above it.
+    const double level = (1.0 - kObjectiveMarginRel) * I_allow;
+    double t_from = sc.supervisor.t_arm;
+    for (std::size_t k = 0; k < rec.t.size(); ++k)
+      if (rec.t[k] >= sc.supervisor.t_arm && !(rec.i_rms[k] < level))
+        t_from = k + 1 < rec.t.size() ? rec.t[k + 1] : o.duration;
+    m.t_below_from = o.duration - t_from > 0 ? t_from : -1;
+    m.objective_reached = m.t_below_from >= 0 && o.duration - t_from >= kObjectiveHoldS;
+    m.t_speed_limit = log ? log->t_limit : -1;
+    m.speed_limit_reached = m.t_speed_limit >= 0;
+    char lim[120];
+    if (m.speed_limit_reached)
+      std::snprintf(lim, sizeof lim, "RUNAWAY: the speed reference ran to its limit at %.2f s",
+                    m.t_speed_limit);
+    else
+      std::snprintf(lim, sizeof lim, "the speed reference stayed below its limit");
+    char buf[400];
+    if (*m.objective_reached)
+      std::snprintf(buf, sizeof buf,
+                    "objective reached: i_rms below the allowable %.1f A (less %.1f %%) from "
+                    "%.2f s to the end; %.3f s above it, peak %.1f A, final %.1f A; %s",
+                    I_allow, 100 * kObjectiveMarginRel, m.t_below_from, *m.time_above_allow,
+                    *m.i_peak, *m.i_after, lim);
+    else
+      std::snprintf(buf, sizeof buf,
+                    "objective not reached: i_rms not below the allowable %.1f A (less %.1f "
+                    "%%) over the last %.1f s; %.3f s above it, peak %.1f A, final %.1f A; %s",
+                    I_allow, 100 * kObjectiveMarginRel, kObjectiveHoldS, *m.time_above_allow,
+                    *m.i_peak, *m.i_after, lim);
+    m.verdict = buf;
+  } else {
     const double rise = *m.i_peak - *m.i_before;
     m.stable = rise <= kRiseBand * *m.i_before;
     char buf[400];
@@ -328,11 +400,15 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
   j["allowable_current_A"] = I_allow;
   j["metrics"] = toJson(m);
   if (log) {
-    j["supervisor"] = {
-        {"t_trigger_s", log->t_trigger},          {"t_limit_s", log->t_limit},
-        {"n_ref_max_rpm", log->w_ref_max / kRpm}, {"n_target_rpm", log->w_target / kRpm},
-        {"T_load_estimate_Nm", log->T_load_est},  {"T_allow_Nm", log->T_allow},
-        {"scheme2_cycles", log->cycles}};
+    j["supervisor"] = {{"t_trigger_s", log->t_trigger},
+                       {"t_limit_s", log->t_limit},
+                       {"n_ref_max_rpm", log->w_ref_max / kRpm},
+                       {"n_target_rpm", log->w_target / kRpm},
+                       {"T_load_estimate_Nm", log->T_load_est},
+                       {"T_allow_Nm", log->T_allow},
+                       {"scheme2_cycles", log->cycles},
+                       {"v_min_m_min", log->v_min * 60},
+                       {"coordinated_stage", coordinatedStageName(log->stage)}};
   }
 
   // Time-frequency maps of the drum angular acceleration (the paper's Figs. 21-22) and of

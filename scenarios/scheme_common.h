@@ -57,10 +57,32 @@ struct SchemeMetrics {
   WindowedValue F_rms_before, F_rms_after;      ///< its fluctuation, N
   WindowedValue load_ratio;                     ///< M_after / M_before, -
   WindowedValue load_ratio_predicted;           ///< Goktan: (w0 v1 / (w1 v0))^2, -
-  /// The current never rose above its start value; absent when there is no verdict.
+  WindowedValue n_m_before, n_m_after;          ///< motor speed mean, r/min
+  WindowedValue n_d_before, n_d_after;          ///< drum speed mean, r/min
+  /// Open loop (scheduled scheme): the current never rose above its start value; absent when
+  /// there is no verdict, and for a closed-loop run.
   std::optional<bool> stable;
-  std::string verdict;  ///< one sentence (also when there is no verdict: it says why)
+  /// A supervisor reacted to the current (closed loop): the verdict is the control
+  /// objective's, not `stable`.
+  bool closed_loop = false;
+  /// Closed loop: i_rms stays below (1 - kObjectiveMarginRel) I_allow from t_below_from to the
+  /// end, and that final stretch lasts at least kObjectiveHoldS; absent when there is no
+  /// verdict.
+  std::optional<bool> objective_reached;
+  double t_below_from = -1;          ///< closed loop: start of that final stretch, s (-1: none)
+  bool speed_limit_reached = false;  ///< closed loop: the speed reference ran to its limit
+  double t_speed_limit = -1;         ///< its time, s (-1: never)
+  std::string verdict;               ///< one sentence (also when there is no verdict: it says why)
 };
+
+/// Closed-loop objective: i_rms counts as below the allowable value when it is below it by
+/// this fraction. The filtered current's steady DTC ripple is about 0.1 % RMS (0.3 A peak
+/// at 190 A, 0.16 %): below the margin means below with the ripple's peaks included.
+constexpr double kObjectiveMarginRel = 0.003;
+/// Closed-loop objective: the current must stay below for at least this final stretch of the
+/// run, s. It is longer than one pick interval (0.67 s at 30 r/min), over which the chip depth
+/// and so the load follow any change of speed or haul: a current still drifting up shows.
+constexpr double kObjectiveHoldS = 1.0;
 
 /// The settling time after the end of a scheme's change before its "after" window, s.
 constexpr double kAfterSettleS = 0.5;
