@@ -12,14 +12,45 @@ option(SHEARER_BUILD_VIZ "Build the OSMesa renderer and video export (--video, -
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Optimized CACHE STRING "Build type" FORCE)
 endif()
-# Debian's Simbody 3.7 was built without NDEBUG and its State layout depends on it
-# (docs/pitfalls.md #1): never define NDEBUG, whatever the build type.
-set(CMAKE_CXX_FLAGS_OPTIMIZED "-O2 -g" CACHE STRING "Optimized, NDEBUG off" FORCE)
+
+# Which Simbody: "debian" (the distribution's package, every debug check on) or "release"
+# (scripts/build-simbody.sh: Debian's source package built in Release, about twice as fast).
+set(SHEARER_SIMBODY "debian" CACHE STRING "Simbody to build against: debian or release")
+set_property(CACHE SHEARER_SIMBODY PROPERTY STRINGS debian release)
+if(DEFINED ENV{SHEARER_SIMBODY_PREFIX})
+  set(_shearer_prefix "$ENV{SHEARER_SIMBODY_PREFIX}")
+elseif(DEFINED ENV{XDG_CACHE_HOME})
+  set(_shearer_prefix "$ENV{XDG_CACHE_HOME}/shearer-sim/simbody-3.7-release")
+else()
+  set(_shearer_prefix "$ENV{HOME}/.cache/shearer-sim/simbody-3.7-release")
+endif()
+set(SHEARER_SIMBODY_PREFIX "${_shearer_prefix}" CACHE PATH
+    "Install prefix of the Release Simbody (scripts/build-simbody.sh prints it)")
+if(SHEARER_SIMBODY STREQUAL "release")
+  if(NOT EXISTS "${SHEARER_SIMBODY_PREFIX}/.shearer-simbody-release")
+    message(FATAL_ERROR "SHEARER_SIMBODY=release, but there is no Release Simbody in "
+                        "${SHEARER_SIMBODY_PREFIX}: run scripts/build-simbody.sh first (a "
+                        "one-time build of about 12 minutes), or configure with the preset "
+                        "'debian' for Debian's package")
+  endif()
+  find_package(Simbody REQUIRED PATHS "${SHEARER_SIMBODY_PREFIX}" NO_DEFAULT_PATH)
+elseif(SHEARER_SIMBODY STREQUAL "debian")
+  find_package(Simbody REQUIRED)
+else()
+  message(FATAL_ERROR "SHEARER_SIMBODY='${SHEARER_SIMBODY}': expected debian or release")
+endif()
+include(cmake/SimbodyNdebug.cmake)
+# Simbody's State layout depends on NDEBUG (docs/pitfalls.md #1): every file that includes
+# its headers must be compiled as the library was. cmake/SimbodyNdebug.cmake found out
+# which (SHEARER_SIMBODY_NDEBUG); the build types' own -DNDEBUG is removed and NDEBUG is
+# defined exactly when the library has it.
+set(CMAKE_CXX_FLAGS_OPTIMIZED "-O2 -g" CACHE STRING "Optimized (NDEBUG as Simbody has it)" FORCE)
 foreach(cfg RELEASE RELWITHDEBINFO MINSIZEREL)
   string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${cfg} "${CMAKE_CXX_FLAGS_${cfg}}")
 endforeach()
-
-find_package(Simbody REQUIRED)
+if(SHEARER_SIMBODY_NDEBUG)
+  add_compile_definitions(NDEBUG)
+endif()
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
@@ -42,6 +73,10 @@ target_include_directories(shearer_forces PUBLIC
   $<INSTALL_INTERFACE:include/shearer>
   ${Simbody_INCLUDE_DIR})
 target_link_libraries(shearer_forces PUBLIC SimTKsimbody SimTKmath SimTKcommon)
+# A program using the installed plugin compiles as the Simbody it was built with.
+if(SHEARER_SIMBODY_NDEBUG)
+  target_compile_definitions(shearer_forces PUBLIC NDEBUG)
+endif()
 target_compile_options(shearer_forces PRIVATE ${SHEARER_WARNINGS})
 set_target_properties(shearer_forces PROPERTIES POSITION_INDEPENDENT_CODE ON
   EXPORT_NAME forces)

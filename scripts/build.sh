@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
-# Configures and builds the project in build/ (CMake preset "default": -O2, NDEBUG off).
+# Configures and builds the project with CMake preset PRESET (default: "default", on the
+# Release Simbody of scripts/build-simbody.sh, which it builds first if it is missing;
+# "debian": on Debian's Simbody package).
+#
+# usage: scripts/build.sh [PRESET]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake --preset default >/dev/null
-cmake --build --preset default -j "$(nproc)"
+preset=${1:-default}
+[ "$preset" = debian ] || [ "$preset" = debug ] || scripts/build-simbody.sh
+cmake --preset "$preset" >/dev/null
+cmake --build --preset "$preset" -j "$(nproc)"
