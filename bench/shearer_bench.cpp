@@ -185,7 +185,7 @@ Measure runDynamics(const Case& c) {
   std::unique_ptr<OperatorRhs> rhs;
   IntegratorSettings integ = c.integ;
   if (c.rhs == "operator") {
-    rhs = std::make_unique<OperatorRhs>(train.system(), train.rhsParts());
+    rhs = std::make_unique<OperatorRhs>(train.system(), train.rhsParts(), s);
     integ.rhs = rhs.get();
   }
   const double cpu1 = threadCpuSeconds(), wall1 = wallSeconds();

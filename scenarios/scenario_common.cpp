@@ -403,7 +403,8 @@ RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_
   const auto wall_start = std::chrono::steady_clock::now();
   try {
     std::unique_ptr<OperatorRhs> rhs;
-    if (o.rhs == "operator") rhs = std::make_unique<OperatorRhs>(sys, run.train->rhsParts());
+    if (o.rhs == "operator")
+      rhs = std::make_unique<OperatorRhs>(sys, run.train->rhsParts(), run.state);
     rec.result = simulate(sys, run.train->monitor(), run.state, o.duration,
                           IntegratorSettings{o.integrator, o.step, rhs.get()}, hooks);
   } catch (const std::exception& e) {

@@ -236,7 +236,8 @@ class FixedStepLoop {
   /// The derivatives at the step's start (after its events) into f0_, y into y0_.
   void startStep() {
     const double* f = nullptr;
-    if (rhs_ && trigger_info_.empty()) {
+    // A state a report or handler left realized to Acceleration has its derivatives already.
+    if (rhs_ && trigger_info_.empty() && s_.getSystemStage() < SimTK::Stage::Acceleration) {
       rhs_->calc(s_, fop_.data());
       ++evaluations_;
       f = fop_.data();

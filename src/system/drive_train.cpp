@@ -328,6 +328,8 @@ RhsParts DriveTrain::rhsParts() const {
   if (dtc_ramp_) p.custom.push_back(dtc_ramp_);
   for (const SimTK::Force* f : {&static_torque_, &constant_load_})
     if (!f->isEmptyHandle()) p.others.push_back(*f);
+  // The generalized mesh form applies mobility forces only; every other element does.
+  p.mobility_forces_only = opt_.mesh_form == MeshForceForm::Generalized;
   return p;
 }
 

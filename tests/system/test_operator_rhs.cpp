@@ -36,9 +36,12 @@ void checkTrain(const Model& m, const BuildOptions& b, unsigned seed) {
   // Every force element of the system is in the parts, once.
   CHECK(static_cast<int>(parts.custom.size() + parts.others.size()) ==
         train.forces().getNumForces());
-  const OperatorRhs rhs(train.system(), parts);
   SimTK::State s = train.makeState();
   train.setSteadyRolling(s, m.op.w_m);
+  const OperatorRhs rhs(train.system(), parts, s);
+  // The generalized mesh form on parallel axes has a constant mass matrix; the spatial form
+  // applies body forces and takes the general path.
+  CHECK(rhs.hasConstantMass() == (b.mesh_form == MeshForceForm::Generalized));
   const SimTK::Vector y0 = s.getY();
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
