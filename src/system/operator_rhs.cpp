@@ -24,6 +24,29 @@ Eigen::MatrixXd massMatrix(const SimTK::MultibodySystem& system, SimTK::State& s
   return E;
 }
 
+/// Work arrays of one force sum.
+struct ForceArrays {
+  SimTK::Vector_<SimTK::SpatialVec>& body;
+  SimTK::Vector_<SimTK::Vec3>& particle;
+  SimTK::Vector& mobility;
+};
+
+/// Sums every force element of `parts` into `sum`; `tmp` holds one handle's contribution.
+void sumForces(const RhsParts& parts, const SimTK::State& s, const ForceArrays& sum,
+               const ForceArrays& tmp) {
+  sum.body.setToZero();
+  sum.particle.setToZero();
+  sum.mobility.setToZero();
+  for (const SimTK::Force::Custom::Implementation* f : parts.custom)
+    f->calcForce(s, sum.body, sum.particle, sum.mobility);
+  for (const SimTK::Force& f : parts.others) {
+    if (f.isDisabled(s)) continue;
+    f.calcForceContribution(s, tmp.body, tmp.particle, tmp.mobility);
+    sum.body += tmp.body;
+    sum.mobility += tmp.mobility;
+  }
+}
+
 }  // namespace
 
 OperatorRhs::OperatorRhs(const SimTK::MultibodySystem& system, RhsParts parts,
@@ -31,6 +54,10 @@ OperatorRhs::OperatorRhs(const SimTK::MultibodySystem& system, RhsParts parts,
     : system_(system), matter_(system.getMatterSubsystem()), parts_(std::move(parts)) {
   SimTK::State s = s0;
   const int nq = s.getNQ(), nu = s.getNU();
+  body_.resize(matter_.getNumBodies());
+  particle_.resize(matter_.getNumParticles());
+  mobility_.resize(nu);
+  udot_.resize(nu);
   if (!parts_.mobility_forces_only || nq != nu) return;
   // Pins: qdot = N u with N the identity.
   system_.realize(s, SimTK::Stage::Position);
@@ -50,65 +77,33 @@ OperatorRhs::OperatorRhs(const SimTK::MultibodySystem& system, RhsParts parts,
 
 void OperatorRhs::calc(const SimTK::State& s, double* ydot) const {
   const int nu = s.getNU(), nq = s.getNQ(), nz = s.getNZ();
+  double* udot = ydot + nq;
+  const ForceArrays sum{body_, particle_, mobility_};
+  const ForceArrays tmp{body_other_, particle_other_, mobility_other_};
   if (hasConstantMass()) {
     system_.realize(s, SimTK::Stage::Time);
-    if (mobility_.size() != nu) {
-      mobility_.resize(nu);
-      body_.resize(matter_.getNumBodies());
-      particle_.resize(matter_.getNumParticles());
-    }
-    mobility_.setToZero();
-    for (const SimTK::Force::Custom::Implementation* f : parts_.custom)
-      f->calcForce(s, body_, particle_, mobility_);
-    for (const SimTK::Force& f : parts_.others) {
-      if (f.isDisabled(s)) continue;
-      f.calcForceContribution(s, body_other_, particle_other_, mobility_other_);
-      mobility_ += mobility_other_;
-    }
+    sumForces(parts_, s, sum, tmp);
     const double* u = s.getU().getContiguousScalarData();
-    std::copy(u, u + nq, ydot);
+    std::copy(u, u + nq, ydot);  // qdot = u for Pins
     const double* f = mobility_.getContiguousScalarData();
-    double* udot = ydot + nq;
     for (int i = 0; i < nu; ++i) {
       const double* row = &m_inv_[static_cast<std::size_t>(i) * nu];
       double a = 0;
       for (int j = 0; j < nu; ++j) a += row[j] * f[j];
       udot[i] = a;
     }
-    double* zdot = ydot + nq + nu;
-    std::fill(zdot, zdot + nz, 0.0);
-    for (const ZDerivatives* z : parts_.z_sources) z->calcZDot(s, zdot);
-    return;
+  } else {
+    system_.realize(s, SimTK::Stage::Velocity);
+    sumForces(parts_, s, sum, tmp);
+    // residual = M udot + f_inertial - f_applied at udot = 0, so M udot = -residual.
+    matter_.calcResidualForceIgnoringConstraints(s, mobility_, body_, no_udot_, residual_);
+    residual_ *= -1.0;
+    matter_.multiplyByMInv(s, residual_, udot_);
+    const double* qdot = s.getQDot().getContiguousScalarData();  // N u, at Stage::Velocity
+    std::copy(qdot, qdot + nq, ydot);
+    const double* ud = udot_.getContiguousScalarData();
+    std::copy(ud, ud + nu, udot);
   }
-  system_.realize(s, SimTK::Stage::Velocity);
-  const int nb = matter_.getNumBodies();
-  if (body_.size() != nb) {
-    body_.resize(nb);
-    particle_.resize(matter_.getNumParticles());
-    mobility_.resize(nu);
-    udot_.resize(nu);
-  }
-  body_.setToZero();
-  particle_.setToZero();
-  mobility_.setToZero();
-  for (const SimTK::Force::Custom::Implementation* f : parts_.custom)
-    f->calcForce(s, body_, particle_, mobility_);
-  for (const SimTK::Force& f : parts_.others) {
-    if (f.isDisabled(s)) continue;
-    f.calcForceContribution(s, body_other_, particle_other_, mobility_other_);
-    body_ += body_other_;
-    mobility_ += mobility_other_;
-  }
-  // residual = M udot + f_inertial - f_applied at udot = 0, so M udot = -residual.
-  matter_.calcResidualForceIgnoringConstraints(s, mobility_, body_, no_udot_, residual_);
-  residual_ *= -1.0;
-  matter_.multiplyByMInv(s, residual_, udot_);
-
-  // N u, computed at Stage::Velocity.
-  const double* qdot = s.getQDot().getContiguousScalarData();
-  std::copy(qdot, qdot + nq, ydot);
-  const double* udot = udot_.getContiguousScalarData();
-  std::copy(udot, udot + nu, ydot + nq);
   double* zdot = ydot + nq + nu;
   std::fill(zdot, zdot + nz, 0.0);
   for (const ZDerivatives* z : parts_.z_sources) z->calcZDot(s, zdot);
