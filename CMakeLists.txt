@@ -17,20 +17,16 @@ endif()
 # (scripts/build-simbody.sh: Debian's source package built in Release, about twice as fast).
 set(SHEARER_SIMBODY "debian" CACHE STRING "Simbody to build against: debian or release")
 set_property(CACHE SHEARER_SIMBODY PROPERTY STRINGS debian release)
-if(DEFINED ENV{SHEARER_SIMBODY_PREFIX})
-  set(_shearer_prefix "$ENV{SHEARER_SIMBODY_PREFIX}")
-elseif(DEFINED ENV{XDG_CACHE_HOME})
-  set(_shearer_prefix "$ENV{XDG_CACHE_HOME}/shearer-sim/simbody-3.7-release")
-else()
-  set(_shearer_prefix "$ENV{HOME}/.cache/shearer-sim/simbody-3.7-release")
-endif()
+# The prefix the build script uses (one source: scripts/build-simbody.sh --print-prefix).
+execute_process(COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/build-simbody.sh" --print-prefix
+                OUTPUT_VARIABLE _shearer_prefix OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(SHEARER_SIMBODY_PREFIX "${_shearer_prefix}" CACHE PATH
     "Install prefix of the Release Simbody (scripts/build-simbody.sh prints it)")
 if(SHEARER_SIMBODY STREQUAL "release")
   if(NOT EXISTS "${SHEARER_SIMBODY_PREFIX}/.shearer-simbody-release")
     message(FATAL_ERROR "SHEARER_SIMBODY=release, but there is no Release Simbody in "
                         "${SHEARER_SIMBODY_PREFIX}: run scripts/build-simbody.sh first (a "
-                        "one-time build of about 12 minutes), or configure with the preset "
+                        "one-time build of about 12-15 minutes on 2 idle cores), or use the preset "
                         "'debian' for Debian's package")
   endif()
   find_package(Simbody REQUIRED PATHS "${SHEARER_SIMBODY_PREFIX}" NO_DEFAULT_PATH)
@@ -50,6 +46,15 @@ foreach(cfg RELEASE RELWITHDEBINFO MINSIZEREL)
 endforeach()
 if(SHEARER_SIMBODY_NDEBUG)
   add_compile_definitions(NDEBUG)
+endif()
+# A -DNDEBUG given by hand against a Simbody built without it would crash at run time.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _shearer_bt)
+if(NOT SHEARER_SIMBODY_NDEBUG AND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_shearer_bt}}"
+                                  MATCHES "-DNDEBUG")
+  message(FATAL_ERROR "The compiler flags define NDEBUG, but the Simbody in ${Simbody_DIR} "
+                      "was built without it: its State layout differs and every run would "
+                      "crash. Remove -DNDEBUG, or build against the Release Simbody "
+                      "(scripts/build-simbody.sh, preset 'default').")
 endif()
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)

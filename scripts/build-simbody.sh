@@ -13,7 +13,8 @@
 #
 # usage: scripts/build-simbody.sh [--print-prefix]
 set -euo pipefail
-cache=${XDG_CACHE_HOME:-$HOME/.cache}/shearer-sim
+home=${HOME:-$(getent passwd "$(id -u)" | cut -d: -f6)}
+cache=${XDG_CACHE_HOME:-$home/.cache}/shearer-sim
 prefix=${SHEARER_SIMBODY_PREFIX:-$cache/simbody-3.7-release}
 stamp=$prefix/.shearer-simbody-release
 if [ "${1:-}" = "--print-prefix" ]; then

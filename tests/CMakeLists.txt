@@ -39,3 +39,10 @@ set_tests_properties(sweep_grid_resume_shards PROPERTIES TIMEOUT 600)
 
 # Every document the tree cites exists, with the theory sections and pitfall numbers cited.
 add_test(NAME doc_references COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_references.py ${PROJECT_SOURCE_DIR})
+
+# The configure-time NDEBUG pairing: reported, and a mismatch refused with a message.
+add_test(NAME simbody_ndebug_pairing
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/ndebug_check
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_ndebug_pairing.cmake)
+set_tests_properties(simbody_ndebug_pairing PROPERTIES TIMEOUT 300)
