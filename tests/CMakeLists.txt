@@ -20,7 +20,7 @@ function(shearer_add_scenario_test test_name exe)
   add_test(NAME ${test_name} COMMAND $<TARGET_FILE:${exe}> ${ARGN})
   set_tests_properties(${test_name} PROPERTIES TIMEOUT 600)
 endfunction()
-include(${CMAKE_CURRENT_SOURCE_DIR}/scenario_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/scenario_tests.cmake)
 
 # The forces plugin installs and a tiny consumer program builds against the package.
 add_test(NAME forces_package_consumer

@@ -7,7 +7,6 @@ shearer_add_scenario_test(smoke_scheme2_rig scheme2 --model ${PROJECT_SOURCE_DIR
 shearer_add_scenario_test(smoke_compare compare --duration 1.2 --t-change 1.0 --ramp-time 0.05 --output-rate 2000 --no-progress --out ${_out}/compare)
 shearer_add_scenario_test(smoke_closed_loop closed_loop --duration 1.2 --output-rate 2000 --no-progress --no-figures --out ${_out}/closed_loop)
 shearer_add_scenario_test(smoke_coordinated coordinated --duration 1.2 --output-rate 2000 --no-progress --no-figures --out ${_out}/coordinated)
-include(${CMAKE_CURRENT_SOURCE_DIR}/motor_bench_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/modal_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/motor_bench_tests.cmake)
 shearer_add_scenario_test(smoke_modal modal --no-figures --out ${_out}/modal)
 shearer_add_scenario_test(smoke_modal_rig modal --model ${PROJECT_SOURCE_DIR}/models/test_rig.urdf --out ${_out}/modal_rig)

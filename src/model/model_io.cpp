@@ -1,6 +1,6 @@
 // Loader and writer of model files. The URDF part (links, inertias, joints) is read with
 // urdfdom, the shearer: extension elements with tinyxml2 from the same text, so every message
-// can name the file, line, element and attribute. The schema (validate.h) drives both the
+// can name the file, line, element and attribute. The schema (schema.h) drives both the
 // reading and the writing, so the two cannot drift apart.
 #include "model/model_io.h"
 
@@ -19,8 +19,9 @@
 #include <set>
 #include <sstream>
 
+#include "model/model_checks.h"
+#include "model/schema.h"
 #include "model/units.h"
-#include "model/validate.h"
 
 namespace shearer {
 

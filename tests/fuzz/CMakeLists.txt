@@ -27,7 +27,8 @@ add_executable(fuzz_model_loader
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_model_loader.cpp
   ${_shearer_root}/src/model/model_io.cpp
   ${_shearer_root}/src/model/units.cpp
-  ${_shearer_root}/src/model/validate.cpp
+  ${_shearer_root}/src/model/schema.cpp
+  ${_shearer_root}/src/model/model_checks.cpp
   ${_shearer_root}/src/model/gear_geometry.cpp)
 target_include_directories(fuzz_model_loader PRIVATE ${_shearer_root}/src)
 target_compile_definitions(fuzz_model_loader PRIVATE SHEARER_VERSION="fuzz")

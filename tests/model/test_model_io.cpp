@@ -15,7 +15,8 @@
 #include "model/gear_geometry.h"
 #include "model/model_io.h"
 #include "model/units.h"
-#include "model/validate.h"
+#include "model/model_checks.h"
+#include "model/schema.h"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;

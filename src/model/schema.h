@@ -1,6 +1,6 @@
-// The schema of the shearer: extension elements (names, units, defaults, ranges: the single
-// source the loader, the writer and models/README.md follow) and the cross-field checks of a
-// loaded model (gear layouts, the stage chain, direction of rotation). Internal to src/model.
+// The schema of the shearer's extension elements: names, units, defaults, ranges, the single
+// source the loader, the writer and models/README.md follow. Internal to src/model; the
+// cross-field checks of a loaded model are in model/model_checks.h.
 #pragma once
 
 #include <functional>
@@ -12,6 +12,11 @@
 #include "model/units.h"
 
 namespace shearer {
+
+/// The most planets a model may declare. Real planetary stages carry 3 to 12; the cap keeps the
+/// pairwise layout checks, the built system (two meshes per planet) and the CSV (two columns per
+/// planet) bounded whatever the file says (1e9 planets would take 8 GB of angles).
+inline constexpr int kMaxPlanets = 32;
 
 /// Namespace URI that xmlns:shearer must be bound to on <robot>.
 extern const char* const kShearerNamespace;
@@ -72,19 +77,5 @@ std::string nearestName(const std::string& name, const std::vector<std::string>&
 
 /// Planet angles 2 pi (n - 1) / N, rad, n = 1..N (the default layout).
 std::vector<double> equallySpacedAngles(int N);
-
-/// "FILE:LINE: <element> attribute: warning: message" in the format of ModelError::what().
-std::string formatWarning(const SourceRef& where, const std::string& attribute,
-                          const std::string& message);
-
-/// Gives the line of an attribute of the element at `where` (the element's line if unknown).
-using AttributeLocator = std::function<int(const SourceRef& where, const std::string& attribute)>;
-
-/// Cross-field checks of a model whose single values are already in range: planetary layout
-/// (tooth numbers, assembly, adjacency, contact ratios, duplicate angles), mesh stiffness
-/// order, the chain of explicit stages and shafts, the direction of the drum, drum geometry.
-/// Throws ModelError; appends warnings (unusual but legal values) to *warnings if given.
-void checkModel(const Model& model, const AttributeLocator& locate,
-                std::vector<std::string>* warnings);
 
 }  // namespace shearer
