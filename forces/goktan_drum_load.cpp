@@ -3,44 +3,51 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
-#include <stdexcept>
 #include <string>
 
+#include "forces/constants.h"
+#include "forces/param_checks.h"
+
 namespace shearer {
+namespace {
+
+/// Owner named in every parameter message of this element.
+const char* const kOwner = "Goktan drum load";
+
+}  // namespace
 
 void GoktanParams::validate() const {
-  auto fail = [](const std::string& what, double v) {
-    throw std::invalid_argument("Goktan drum load: " + what + ", got " + std::to_string(v));
-  };
-  if (!(D > 0) || !std::isfinite(D)) fail("pick-tip diameter D must be > 0 m", D);
-  if (N_l < 1) fail("pick lines N_l must be >= 1", N_l);
-  if (m_l < 1) fail("picks per line m_l must be >= 1", m_l);
-  if (!(alpha_a > 0 && alpha_a < 0.5 * M_PI)) fail("attack angle must be in (0, 90) deg", alpha_a);
-  if (!(psi >= 0 && psi < 0.5 * M_PI)) fail("friction angle must be in [0, 90) deg", psi);
+  checks::requirePositive(kOwner, "pick-tip diameter D", "m", D);
+  if (N_l < 1) checks::reject(kOwner, "pick lines N_l must be >= 1", N_l);
+  if (m_l < 1) checks::reject(kOwner, "picks per line m_l must be >= 1", m_l);
+  if (!(alpha_a > 0 && alpha_a < 0.5 * kPi))
+    checks::reject(kOwner, "attack angle alpha_a must be in (0, pi/2) rad", alpha_a);
+  if (!(psi >= 0 && psi < 0.5 * kPi))
+    checks::reject(kOwner, "friction angle psi must be in [0, pi/2) rad", psi);
   if (rear) {
     const std::string why = rearSeamHeightProblem(D, H);
-    if (!why.empty()) fail(why, H);
+    if (!why.empty()) checks::reject(kOwner, why, H);
   }
 }
 
 std::string rearSeamHeightProblem(double D, double H) {
   if (H > D && H <= 2.0 * D) return {};
-  return "a rear drum needs D < seam height H <= 2 D (D = " + std::to_string(D) +
+  return "a rear drum needs D < seam height H <= 2 D (D = " + checks::formatValue(D) +
          " m): arccos((3D/2 - H) / (D/2)) is then defined and above 0";
 }
 
 double goktanAngle(double alpha_a, double psi) {
-  return 0.5 * (0.5 * M_PI - alpha_a) + psi;
+  return 0.5 * (0.5 * kPi - alpha_a) + psi;
 }
 
 double goktanPickForce(double sigma_t, double h, double alpha_a, double psi) {
   const double x = goktanAngle(alpha_a, psi);
   const double sx = std::sin(x);
-  return 4.0 * M_PI * sigma_t * h * h * sx * sx / std::cos(x);
+  return 4.0 * kPi * sigma_t * h * h * sx * sx / std::cos(x);
 }
 
 double engagementAngle(const GoktanParams& p) {
-  if (!p.rear) return M_PI;
+  if (!p.rear) return kPi;
   // D < H <= 2 D (validate()) puts the argument in [-1, 1); round-off at H = 2 D can push it
   // a few ulps below -1, where acos is NaN.
   return std::acos(std::max(-1.0, (1.5 * p.D - p.H) / (0.5 * p.D)));
@@ -52,12 +59,12 @@ double meanChipDepth(double phi_u, double advance) {
 
 double quasiStaticAdvance(double v_q, double w_d, int m_l) {
   if (w_d <= 0) return 0.0;
-  return 2.0 * M_PI * v_q / (w_d * m_l);
+  return kTwoPi * v_q / (w_d * m_l);
 }
 
 double goktanDrumTorque(const GoktanParams& p, double sigma_t, double h) {
   const double phi_u = engagementAngle(p);
-  const double N_c = 0.5 * (phi_u / M_PI) * p.m_l;
+  const double N_c = 0.5 * (phi_u / kPi) * p.m_l;
   return p.N_l * goktanPickForce(sigma_t, h, p.alpha_a, p.psi) * p.D * N_c / 2.0;
 }
 
@@ -65,8 +72,8 @@ BandLimitedNoise::BandLimitedNoise(std::uint64_t seed, double bandwidth_hz, int 
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int k = 0; k < components; ++k) {
-    w_.push_back(2.0 * M_PI * bandwidth_hz * (1.0 - unit(rng)));
-    phase_.push_back(2.0 * M_PI * unit(rng));
+    w_.push_back(kTwoPi * bandwidth_hz * (1.0 - unit(rng)));
+    phase_.push_back(kTwoPi * unit(rng));
   }
   // Each cosine has variance 1/2; the sum of K has K/2.
   scale_ = std::sqrt(2.0 / components);
@@ -108,10 +115,9 @@ GoktanDrumLoad::GoktanDrumLoad(const SimTK::GeneralForceSubsystem& forces,
       opt_(options),
       noise_(options.seed, options.bandwidth) {
   p_.validate();
-  if (!(opt_.sigma_t >= 0)) throw std::invalid_argument("Goktan drum load: sigma_t must be >= 0");
-  if (!(opt_.kappa >= 0)) throw std::invalid_argument("Goktan drum load: kappa must be >= 0");
-  if (!(opt_.history_period > 0))
-    throw std::invalid_argument("Goktan drum load: history period must be > 0 s");
+  checks::requireNonNegative(kOwner, "tensile strength sigma_t", "Pa", opt_.sigma_t);
+  checks::requireNonNegative(kOwner, "fluctuation kappa", "", opt_.kappa);
+  checks::requirePositive(kOwner, "history period", "s", opt_.history_period);
   phi_u_ = engagementAngle(p_);
 }
 
@@ -122,6 +128,15 @@ void GoktanDrumLoad::realizeTopology(SimTK::State& s) const {
   r.v.v0 = r.v.v1 = opt_.v_q;
   ramp_index_ =
       forces_->allocateDiscreteVariable(s, SimTK::Stage::Dynamics, new SimTK::Value<HaulRamp>(r));
+  History h;
+  h.w_pre = opt_.pre_history_speed;
+  // A sample repeats the state's own (t, theta_d, X_q) and drops only samples the
+  // interpolation no longer reaches: the force at the state it is taken from keeps its
+  // interpolation pair and value. So the sampler invalidates no computed stage (a run loop
+  // may keep the derivatives it has), and every later state moves t and q, which invalidate
+  // the force. setSteadyHistory, which does change the force, invalidates Dynamics itself.
+  history_index_ =
+      forces_->allocateDiscreteVariable(s, SimTK::Stage::Report, new SimTK::Value<History>(h));
 }
 
 double GoktanDrumLoad::getTensileStrength(const SimTK::State& s) const {
@@ -136,6 +151,29 @@ const HaulRamp& GoktanDrumLoad::ramp(const SimTK::State& s) const {
   return SimTK::Value<HaulRamp>::downcast(forces_->getDiscreteVariable(s, ramp_index_)).get();
 }
 
+const GoktanDrumLoad::History& GoktanDrumLoad::history(const SimTK::State& s) const {
+  return SimTK::Value<History>::downcast(forces_->getDiscreteVariable(s, history_index_)).get();
+}
+
+GoktanDrumLoad::History& GoktanDrumLoad::updHistory(SimTK::State& s) const {
+  return SimTK::Value<History>::downcast(forces_->updDiscreteVariable(s, history_index_)).upd();
+}
+
+void GoktanDrumLoad::setSteadyHistory(SimTK::State& s, double w_d) const {
+  History& h = updHistory(s);
+  h.samples.clear();
+  h.w_pre = w_d;
+  s.invalidateAll(SimTK::Stage::Dynamics);
+}
+
+double GoktanDrumLoad::getPreHistorySpeed(const SimTK::State& s) const {
+  return history(s).w_pre;
+}
+
+int GoktanDrumLoad::getNumHistorySamples(const SimTK::State& s) const {
+  return static_cast<int>(history(s).samples.size());
+}
+
 double GoktanDrumLoad::getHaulSpeed(const SimTK::State& s) const {
   return ramp(s).speed(s.getTime());
 }
@@ -148,14 +186,17 @@ void GoktanDrumLoad::setHaulRamp(SimTK::State& s, double t0, double t1, double v
   SimTK::Value<HaulRamp>::downcast(forces_->updDiscreteVariable(s, ramp_index_)).upd() = r;
 }
 
-void GoktanDrumLoad::sample(const SimTK::State& s) const {
+void GoktanDrumLoad::sample(SimTK::State& s) const {
   const double t = s.getTime();
-  while (!history_.empty() && history_.back().t > t) history_.pop_back();
   const double theta = drum_.getOneQ(s, 0);
-  history_.push_back({t, theta, ramp(s).advance(t)});
+  const double X = ramp(s).advance(t);
+  // In place: the samples are not copied.
+  std::deque<Sample>& h = updHistory(s).samples;
+  while (!h.empty() && h.back().t > t) h.pop_back();
+  h.push_back({t, theta, X});
   // Keep one sample older than one pick interval before the newest.
-  const double spacing = 2.0 * M_PI / p_.m_l;
-  while (history_.size() > 2 && history_[1].theta <= theta - 1.5 * spacing) history_.pop_front();
+  const double spacing = kTwoPi / p_.m_l;
+  while (h.size() > 2 && h[1].theta <= theta - 1.5 * spacing) h.pop_front();
 }
 
 double GoktanDrumLoad::calcAdvance(const SimTK::State& s) const {
@@ -165,15 +206,17 @@ double GoktanDrumLoad::calcAdvance(const SimTK::State& s) const {
   if (opt_.form == ChipDepthForm::QuasiStatic)
     return quasiStaticAdvance(r.speed(t), drum_.getOneU(s, 0), p_.m_l);
   const double X = r.advance(t);
-  const double target = theta - 2.0 * M_PI / p_.m_l;
+  const double target = theta - kTwoPi / p_.m_l;
+  const History& hist = history(s);
+  const std::deque<Sample>& h = hist.samples;
   // Samples up to the state's time; the current point closes the interpolation. The drum
   // angle grows monotonically in cutting (its vibration is far smaller than the pick
   // spacing), so binary searches find the sample pair around theta(t) - spacing.
-  const auto end = std::upper_bound(history_.begin(), history_.end(), t,
-                                    [](double tt, const Sample& x) { return tt < x.t; });
-  const auto after = std::upper_bound(history_.begin(), end, target,
+  const auto end =
+      std::upper_bound(h.begin(), h.end(), t, [](double tt, const Sample& x) { return tt < x.t; });
+  const auto after = std::upper_bound(h.begin(), end, target,
                                       [](double th, const Sample& x) { return th < x.theta; });
-  if (after != history_.begin()) {
+  if (after != h.begin()) {
     const Sample& lo = *(after - 1);
     const double th_hi = after == end ? theta : after->theta;
     const double X_hi = after == end ? X : after->X;
@@ -182,11 +225,12 @@ double GoktanDrumLoad::calcAdvance(const SimTK::State& s) const {
     return X - (lo.X + f * (X_hi - lo.X));
   }
   // History shorter than one pick interval: extend it back at the pre-history speed.
-  const double th_first = end == history_.begin() ? theta : history_.front().theta;
-  const double X_first = end == history_.begin() ? X : history_.front().X;
-  const double t_first = end == history_.begin() ? t : history_.front().t;
+  const bool none = end == h.begin();
+  const double th_first = none ? theta : h.front().theta;
+  const double X_first = none ? X : h.front().X;
+  const double t_first = none ? t : h.front().t;
   double X_then = X_first;
-  if (w_pre_ > 0) X_then -= r.speed(t_first) * (th_first - target) / w_pre_;
+  if (hist.w_pre > 0) X_then -= r.speed(t_first) * (th_first - target) / hist.w_pre;
   return X - X_then;
 }
 

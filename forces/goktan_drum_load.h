@@ -76,9 +76,12 @@ enum class ChipDepthForm { Delayed, QuasiStatic };
 /// The delayed chip depth needs the drum angle's history: a periodic event samples
 /// (t, theta_d, X_q) every `history_period`; the force interpolates the time t' at which
 /// theta_d(t') = theta_d(t) - 2 pi / m_l and uses the haul advance X_q(t) - X_q(t').
-/// Before the history covers one pick interval, it is extended backwards at the speed
-/// given to setPreHistorySpeed (0: the drum starts from rest, the first chips grow).
-/// Discrete state: sigma_t (Pa) and the haul ramp, both set by scenario events.
+/// Before the history covers one pick interval, it is extended backwards at the pre-history
+/// speed (Options::pre_history_speed, setSteadyHistory; 0: the drum starts from rest, the
+/// first chips grow).
+/// Discrete state: sigma_t (Pa) and the haul ramp, both set by scenario events, and the
+/// history (the samples and the pre-history speed), updated in place by the sampler: a
+/// copied State is a full snapshot of the load.
 class GoktanDrumLoad : public SimTK::Force::Custom::Implementation {
  public:
   struct Options {
@@ -92,6 +95,8 @@ class GoktanDrumLoad : public SimTK::Force::Custom::Implementation {
     /// Drum speed below which the cutting torque fades linearly to zero, rad/s (a pick that
     /// does not move forward cuts nothing); 0 disables the fade.
     double fade_speed = 0.01;
+    /// Pre-history speed of a new State, rad/s (<= 0: the drum was at rest; setSteadyHistory).
+    double pre_history_speed = 0;
   };
 
   /// Adds the load and its history sampler to `system`; returns the implementation.
@@ -99,20 +104,27 @@ class GoktanDrumLoad : public SimTK::Force::Custom::Implementation {
                              const SimTK::MobilizedBody& drum, const GoktanParams& params,
                              const Options& options);
 
+  /// The load on `drum`'s Pin coordinate; throws std::invalid_argument naming a parameter
+  /// out of range.
   GoktanDrumLoad(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& drum,
                  const GoktanParams& params, const Options& options);
 
   /// Coal tensile strength, Pa.
   double getTensileStrength(const SimTK::State& s) const;
+  /// Sets the coal tensile strength sigma_t (Pa, >= 0) from the state's time on.
   void setTensileStrength(SimTK::State& s, double sigma_t) const;
   /// Haul speed at the state's time, m/s.
   double getHaulSpeed(const SimTK::State& s) const;
   /// Starts a linear haul-speed ramp from the current speed to v1 (m/s), from t0 to t1 (s).
   void setHaulRamp(SimTK::State& s, double t0, double t1, double v1) const;
-  /// Speed the drum is taken to have turned at before the history starts, rad/s.
-  void setPreHistorySpeed(double w_d) { w_pre_ = w_d; }
-  /// Forgets the angle history (call after changing the state's time backwards).
-  void clearHistory() const { history_.clear(); }
+  /// Empties the angle history of `s` and sets the speed w_d (rad/s) the drum is taken to
+  /// have turned at before it starts: steady cutting at w_d, or <= 0 for a drum at rest
+  /// (call after changing the state's time backwards).
+  void setSteadyHistory(SimTK::State& s, double w_d) const;
+  /// The pre-history speed held in `s`, rad/s.
+  double getPreHistorySpeed(const SimTK::State& s) const;
+  /// Number of angle samples held in `s`, -.
+  int getNumHistorySamples(const SimTK::State& s) const;
 
   /// Haul advance over the last pick interval, m (Position stage).
   double calcAdvance(const SimTK::State& s) const;
@@ -122,31 +134,42 @@ class GoktanDrumLoad : public SimTK::Force::Custom::Implementation {
   double calcCuttingTorque(const SimTK::State& s) const;
   /// Power taken out of the drum by cutting, W.
   double calcCuttingPower(const SimTK::State& s) const;
-  /// Records one history sample (called by the periodic sampler).
-  void sample(const SimTK::State& s) const;
+  /// Records one history sample (t, theta_d, X_q) of `s` in `s` (called by the periodic
+  /// sampler; drops the samples later than the state's time and those older than needed).
+  void sample(SimTK::State& s) const;
+  /// The drum and pick data.
   const GoktanParams& getParams() const { return p_; }
 
+  /// Applies -M_d to the drum's mobility, N m.
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                  SimTK::Vector_<SimTK::Vec3>& particleForces,
                  SimTK::Vector& mobilityForces) const override;
+  /// The load stores no energy, J.
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+  /// Allocates the discrete state: sigma_t, the haul ramp and the history.
   void realizeTopology(SimTK::State& s) const override;
 
  private:
+  /// One sample: time s, drum angle rad, haul advance m.
   struct Sample {
     double t, theta, X;
   };
+  /// The history held in the State: samples in time order, and the pre-history speed, rad/s.
+  struct History {
+    std::deque<Sample> samples;
+    double w_pre = 0;
+  };
   const HaulRamp& ramp(const SimTK::State& s) const;
+  const History& history(const SimTK::State& s) const;
+  History& updHistory(SimTK::State& s) const;
 
   const SimTK::GeneralForceSubsystem* forces_;
   SimTK::MobilizedBody drum_;
   GoktanParams p_;
   Options opt_;
   double phi_u_;
-  double w_pre_ = 0;
   BandLimitedNoise noise_;
-  mutable SimTK::DiscreteVariableIndex sigma_index_, ramp_index_;
-  mutable std::deque<Sample> history_;
+  mutable SimTK::DiscreteVariableIndex sigma_index_, ramp_index_, history_index_;
 };
 
 }  // namespace shearer

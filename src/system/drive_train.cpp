@@ -269,8 +269,8 @@ void DriveTrain::build() {
     lo.bandwidth = model_.drum.fluct_bandwidth;
     lo.seed = opt_.seed;
     lo.fade_speed = kCuttingFadeSpeed;
+    lo.pre_history_speed = model_.op.w_m / totalRatio(model_);
     load_ = &GoktanDrumLoad::add(system_, forces_, drum_, goktanParams(model_.drum), lo);
-    load_->setPreHistorySpeed(model_.op.w_m / totalRatio(model_));
   } else if (opt_.load == LoadKind::Constant) {
     constant_load_ = SimTK::Force::MobilityConstantForce(forces_, drum_, 0, -opt_.M_const);
   }
@@ -336,7 +336,6 @@ RhsParts DriveTrain::rhsParts() const {
 SimTK::State DriveTrain::makeState() {
   SimTK::State s = system_.realizeTopology();
   system_.realizeModel(s);
-  if (load_) load_->clearHistory();
   return s;
 }
 
@@ -374,10 +373,7 @@ void DriveTrain::setSteadyRolling(SimTK::State& s, double w_m) const {
   s.updQ() = 0;
   s.updU() = rollingSpeeds(s, w_m);
   setSpeedReference(s, w_m);
-  if (load_) {
-    load_->clearHistory();
-    const_cast<GoktanDrumLoad*>(load_)->setPreHistorySpeed(w_m / totalRatio(model_));
-  }
+  if (load_) load_->setSteadyHistory(s, w_m / totalRatio(model_));
   // Unknowns: every q but the drum's (it fixes the rigid rotation) and the drive integral.
   const int nq = s.getNQ();
   const int drum_q = drum_.getFirstQIndex(s);
@@ -443,7 +439,7 @@ void DriveTrain::setAtRest(SimTK::State& s) const {
   if (ideal_) ideal_->setIntegral(s, 0);
   setSpeedReference(s, model_.op.w_m);
   if (load_) {
-    load_->clearHistory();
+    load_->setSteadyHistory(s, load_->getPreHistorySpeed(s));
     // A shearer runs its drum up before it cuts: with the haul on, a slow drum takes ever
     // deeper chips and the load stalls the motor. The haul stays off until the drive has
     // reached the operating speed (at its rate limit, or 0.5 s for the ideal drive), then

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "forces/constants.h"
 #include "forces/goktan_drum_load.h"
 
 using namespace shearer;
@@ -24,8 +25,8 @@ GoktanParams defaultDrum() {
   p.D = 1.8;
   p.N_l = 12;
   p.m_l = 3;
-  p.alpha_a = 45.0 * M_PI / 180;
-  p.psi = 10.0 * M_PI / 180;
+  p.alpha_a = 45.0 * kRadPerDeg;
+  p.psi = 10.0 * kRadPerDeg;
   return p;
 }
 }  // namespace
@@ -37,7 +38,7 @@ TEST_CASE("Goktan pick force and drum torque match the hand calculation", "[gokt
   // Z = 4 pi (3e6 Pa) h^2 sin^2 x / cos x = 5811.6 N
   // M_d = 12 lines * Z * 1.8 m * (0.5 * 1 * 3 picks) / 2 = 94148 N m
   const GoktanParams p = defaultDrum();
-  const double w_d = 30.0 * 2 * M_PI / 60;
+  const double w_d = 30.0 * kRadPerSPerRpm;
   const double h = meanChipDepth(engagementAngle(p), quasiStaticAdvance(0.05, w_d, p.m_l));
   CHECK_THAT(h, WithinRel(0.0212207, kHandCalcRel));
   CHECK_THAT(goktanPickForce(3e6, h, p.alpha_a, p.psi), WithinRel(5811.6, kHandCalcRel));
@@ -47,7 +48,7 @@ TEST_CASE("Goktan pick force and drum torque match the hand calculation", "[gokt
 TEST_CASE("Goktan load is zero at zero haul and scales with the square of v_q over n", "[goktan]") {
   const GoktanParams p = defaultDrum();
   auto torque = [&](double v_q, double w_d) {
-    return goktanDrumTorque(p, 3e6, meanChipDepth(M_PI, quasiStaticAdvance(v_q, w_d, p.m_l)));
+    return goktanDrumTorque(p, 3e6, meanChipDepth(kPi, quasiStaticAdvance(v_q, w_d, p.m_l)));
   };
   CHECK(torque(0.0, 3.0) == 0.0);
   const double base = torque(0.05, 3.0);
@@ -60,15 +61,15 @@ TEST_CASE("Rear drum engagement angle follows the seam height", "[goktan]") {
   GoktanParams p = defaultDrum();
   p.rear = true;
   p.H = 2.25;  // phi_u = arccos((2.7 - 2.25) / 0.9) = arccos(0.5) = 60 deg
-  CHECK_THAT(engagementAngle(p), WithinRel(M_PI / 3, kRoundOffRel));
+  CHECK_THAT(engagementAngle(p), WithinRel(kPi / 3, kRoundOffRel));
   // N_c = 0.5 (phi_u / pi) m_l = 0.5 picks; chip factor (1 - cos phi_u)/phi_u = 0.477465.
   const double h = meanChipDepth(engagementAngle(p), 0.01);
-  CHECK_THAT(h, WithinRel(0.5 / (M_PI / 3) * 0.01, kRoundOffRel));
+  CHECK_THAT(h, WithinRel(0.5 / (kPi / 3) * 0.01, kRoundOffRel));
   const double M = goktanDrumTorque(p, 3e6, h);
   CHECK_THAT(
       M, WithinRel(12 * goktanPickForce(3e6, h, p.alpha_a, p.psi) * 1.8 * 0.5 / 2, kRoundOffRel));
   GoktanParams front = defaultDrum();
-  CHECK(engagementAngle(front) == M_PI);
+  CHECK(engagementAngle(front) == kPi);
 }
 
 TEST_CASE("Rear drum seam heights outside D < H <= 2 D are refused by the law", "[goktan]") {
@@ -94,7 +95,7 @@ TEST_CASE("Rear drum seam heights outside D < H <= 2 D are refused by the law", 
   // -1, acos turns a round-off delta of the argument into sqrt(2 delta): 2e-8 for 1e-16.
   constexpr double kAcosEdgeRel = 1e-7;
   p.H = 3.6;
-  CHECK_THAT(engagementAngle(p), WithinRel(M_PI, kAcosEdgeRel));
+  CHECK_THAT(engagementAngle(p), WithinRel(kPi, kAcosEdgeRel));
   p.H = 2 * p.D;
   CHECK_FALSE(std::isnan(engagementAngle(p)));
 }
@@ -116,8 +117,8 @@ struct DrumBench {
     o.v_q = 0.05;
     o.history_period = kHistoryPeriod;
     load = &GoktanDrumLoad::add(system, forces, drum, defaultDrum(), o);
-    load->setPreHistorySpeed(w_pre);
     s = system.realizeTopology();
+    load->setSteadyHistory(s, w_pre);
   }
   void setAt(double t, double theta, double w) {
     s.setTime(t);
@@ -129,7 +130,7 @@ struct DrumBench {
 }  // namespace
 
 TEST_CASE("Delayed chip depth equals the quasi-static one at constant speed", "[goktan]") {
-  const double w = M_PI;  // 30 r/min
+  const double w = kPi;  // 30 r/min
   DrumBench delayed(ChipDepthForm::Delayed, w), quasi(ChipDepthForm::QuasiStatic, w);
   for (int k = 0; k <= 10000; ++k) {  // 1 s of history
     const double t = k * kHistoryPeriod;
@@ -147,8 +148,8 @@ TEST_CASE("Delayed chip depth lags a speed step by one pick interval", "[goktan]
   // 30 r/min until t = 1 s, then 33 r/min. The pick spacing 2 pi / 3 takes 0.6061 s at
   // 33 r/min: the delayed advance reaches the new steady value exactly then, while the
   // quasi-static one jumps at once.
-  const double w1 = M_PI, w2 = 1.1 * M_PI, t_step = 1.0, v = 0.05;
-  const double spacing = 2 * M_PI / 3;
+  const double w1 = kPi, w2 = 1.1 * kPi, t_step = 1.0, v = 0.05;
+  const double spacing = kTwoPi / 3;
   DrumBench b(ChipDepthForm::Delayed, w1);
   auto theta = [&](double t) { return t < t_step ? w1 * t : w1 * t_step + w2 * (t - t_step); };
   const double T_new = spacing / w2;
@@ -167,6 +168,37 @@ TEST_CASE("Delayed chip depth lags a speed step by one pick interval", "[goktan]
   CHECK_THAT(at_half, WithinRel(v * (0.5 * spacing / w2 + 0.5 * spacing / w1), 1e-3));
   CHECK_THAT(at_full, WithinRel(v * spacing / w2, 1e-9));
   CHECK(at_half > at_full);
+}
+
+TEST_CASE("Delayed chip depth reads the history of the State it is given", "[goktan]") {
+  // One load, two states: the samples of one are not seen by the other, a copy is a
+  // snapshot, and setSteadyHistory empties the samples of its state only.
+  const double w = kPi, t_copy = 0.5;
+  DrumBench b(ChipDepthForm::Delayed, w);
+  for (int k = 0; k * kHistoryPeriod <= t_copy; ++k) {
+    const double t = k * kHistoryPeriod;
+    b.setAt(t, w * t, w);
+    b.load->sample(b.s);
+  }
+  SimTK::State snapshot = b.s;
+  const int n = b.load->getNumHistorySamples(snapshot);
+  REQUIRE(n > 0);
+  const double h_snapshot = b.load->calcChipDepth(snapshot);
+  // Run the original on at a higher speed: its history changes, the snapshot's does not.
+  for (int k = 1; k <= 3000; ++k) {
+    const double t = t_copy + k * kHistoryPeriod;
+    b.setAt(t, w * t_copy + 1.2 * w * (t - t_copy), 1.2 * w);
+    b.load->sample(b.s);
+  }
+  CHECK(b.load->getNumHistorySamples(snapshot) == n);
+  CHECK(b.load->calcChipDepth(snapshot) == h_snapshot);
+  CHECK(b.load->calcChipDepth(b.s) != h_snapshot);
+  // Emptied and pre-history speed set in the snapshot only.
+  b.load->setSteadyHistory(snapshot, 2.0 * w);
+  CHECK(b.load->getNumHistorySamples(snapshot) == 0);
+  CHECK(b.load->getPreHistorySpeed(snapshot) == 2.0 * w);
+  CHECK(b.load->getNumHistorySamples(b.s) > 0);
+  CHECK(b.load->getPreHistorySpeed(b.s) == w);
 }
 
 TEST_CASE("Load fluctuation is seeded, zero-mean and of unit variance", "[goktan]") {
