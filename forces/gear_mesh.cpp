@@ -1,22 +1,15 @@
 #include "forces/gear_mesh.h"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
+
+#include "forces/constants.h"
+#include "forces/param_checks.h"
 
 namespace shearer {
 namespace {
 
-void requirePositive(double v, const char* what) {
-  if (!(v > 0) || !std::isfinite(v))
-    throw std::invalid_argument(std::string("gear mesh: ") + what + " must be > 0, got " +
-                                std::to_string(v));
-}
-void requireNonNegative(double v, const char* what) {
-  if (!(v >= 0) || !std::isfinite(v))
-    throw std::invalid_argument(std::string("gear mesh: ") + what + " must be >= 0, got " +
-                                std::to_string(v));
-}
+/// Owner named in every parameter message of this element.
+const char* const kOwner = "gear mesh";
 
 double fracPart(double x) {
   const double f = x - std::floor(x);
@@ -37,7 +30,7 @@ double sign2(const GearMeshGeometry& g) {
 
 // The mesh equations of gear_mesh.h over the relative coordinates (rad, rad/s).
 double meshCycle(const GearMeshGeometry& g, double rel1) {
-  return sign2(g) * g.z_1 * rel1 / (2.0 * M_PI) + g.gamma;
+  return sign2(g) * g.z_1 * rel1 / kTwoPi + g.gamma;
 }
 
 double deflection(const GearMeshLaw& law, const GearMeshGeometry& g, double rel1, double rel2) {
@@ -46,7 +39,7 @@ double deflection(const GearMeshLaw& law, const GearMeshGeometry& g, double rel1
 
 double deflectionRate(const GearMeshLaw& law, const GearMeshGeometry& g, double rel1,
                       double rel1_dot, double rel2_dot) {
-  const double xi_dot = sign2(g) * g.z_1 * rel1_dot / (2.0 * M_PI);
+  const double xi_dot = sign2(g) * g.z_1 * rel1_dot / kTwoPi;
   return g.r_b1 * rel1_dot + sign2(g) * g.r_b2 * rel2_dot -
          law.errorSlope(meshCycle(g, rel1)) * xi_dot;
 }
@@ -54,16 +47,16 @@ double deflectionRate(const GearMeshLaw& law, const GearMeshGeometry& g, double 
 }  // namespace
 
 void GearMeshLaw::validate() const {
-  requirePositive(k_single, "k_single (N/m)");
-  requirePositive(k_double, "k_double (N/m)");
+  checks::requirePositive(kOwner, "single-pair stiffness k_single", "N/m", k_single);
+  checks::requirePositive(kOwner, "double-pair stiffness k_double", "N/m", k_double);
   if (!(eps >= 1.0 && eps < kMaxRectangularContactRatio))
-    throw std::invalid_argument(
-        "gear mesh: contact ratio eps must be >= 1 and below 2 (the rectangular law alternates "
-        "one and two tooth pairs), got " +
-        std::to_string(eps));
-  requireNonNegative(c, "damping c (N s/m)");
-  requireNonNegative(e_a, "profile error e_a (m)");
-  requireNonNegative(backlash, "backlash (m)");
+    checks::reject(kOwner,
+                   "contact ratio eps must be >= 1 and below 2 (the rectangular law alternates "
+                   "one and two tooth pairs)",
+                   eps);
+  checks::requireNonNegative(kOwner, "damping c", "N s/m", c);
+  checks::requireNonNegative(kOwner, "profile error e_a", "m", e_a);
+  checks::requireNonNegative(kOwner, "backlash", "m", backlash);
 }
 
 double GearMeshLaw::stiffness(double xi) const {
@@ -71,11 +64,11 @@ double GearMeshLaw::stiffness(double xi) const {
 }
 
 double GearMeshLaw::error(double xi) const {
-  return e_a * std::sin(2.0 * M_PI * xi + e_phase);
+  return e_a * std::sin(kTwoPi * xi + e_phase);
 }
 
 double GearMeshLaw::errorSlope(double xi) const {
-  return 2.0 * M_PI * e_a * std::cos(2.0 * M_PI * xi + e_phase);
+  return kTwoPi * e_a * std::cos(kTwoPi * xi + e_phase);
 }
 
 double GearMeshLaw::effectiveDeflection(double delta) const {
@@ -86,9 +79,23 @@ double GearMeshLaw::effectiveDeflection(double delta) const {
   return 0.0;
 }
 
+bool GearMeshLaw::inContact(double delta) const {
+  return !(backlash > 0 && std::abs(delta) <= 0.5 * backlash);
+}
+
 double GearMeshLaw::force(double delta, double delta_dot, double xi) const {
-  if (backlash > 0 && std::abs(delta) <= 0.5 * backlash) return 0.0;
+  if (!inContact(delta)) return 0.0;
   return stiffness(xi) * effectiveDeflection(delta) + c * delta_dot;
+}
+
+double GearMeshLaw::energy(double delta, double xi) const {
+  const double d = effectiveDeflection(delta);
+  return 0.5 * stiffness(xi) * d * d;
+}
+
+double GearMeshLaw::dissipatedPower(double delta, double delta_dot) const {
+  if (!inContact(delta)) return 0.0;
+  return c * delta_dot * delta_dot;
 }
 
 const GearMesh& GearMesh::add(SimTK::GeneralForceSubsystem& forces,
@@ -105,10 +112,9 @@ GearMesh::GearMesh(const SimTK::MobilizedBody& gear1, const SimTK::MobilizedBody
                    const GearMeshGeometry& geometry, MeshForceForm form)
     : gear1_(gear1), gear2_(gear2), frame_(frame), law_(law), geom_(geometry), form_(form) {
   law_.validate();
-  requirePositive(geom_.r_b1, "base radius r_b1 (m)");
-  requirePositive(geom_.r_b2, "base radius r_b2 (m)");
-  if (geom_.z_1 < 1)
-    throw std::invalid_argument("gear mesh: z_1 must be >= 1, got " + std::to_string(geom_.z_1));
+  checks::requirePositive(kOwner, "base radius r_b1", "m", geom_.r_b1);
+  checks::requirePositive(kOwner, "base radius r_b2", "m", geom_.r_b2);
+  if (geom_.z_1 < 1) checks::reject(kOwner, "teeth z_1 must be >= 1", geom_.z_1);
 }
 
 // A MobilizedBody accessor finds the mobilizer through the matter subsystem (several
@@ -156,9 +162,8 @@ double GearMesh::calcMeshForce(const SimTK::State& s) const {
 double GearMesh::calcDissipatedPower(const SimTK::State& s) const {
   const double r1 = rel1(s);
   const double delta = deflection(law_, geom_, r1, rel2(s));
-  if (law_.backlash > 0 && std::abs(delta) <= 0.5 * law_.backlash) return 0.0;
-  const double r = deflectionRate(law_, geom_, r1, rel1Dot(s), rel2Dot(s));
-  return law_.c * r * r;
+  if (!law_.inContact(delta)) return 0.0;
+  return law_.dissipatedPower(delta, deflectionRate(law_, geom_, r1, rel1Dot(s), rel2Dot(s)));
 }
 
 void GearMesh::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
@@ -183,7 +188,7 @@ void GearMesh::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec
   const SimTK::Vec2 n = unit(a);
   const SimTK::Vec2 t1 = geom_.c_1 + geom_.r_b1 * n;
   const SimTK::Vec2 t2 = geom_.internal ? geom_.c_2 + geom_.r_b2 * n : geom_.c_2 - geom_.r_b2 * n;
-  const SimTK::Vec2 dir = unit(a - 0.5 * M_PI);
+  const SimTK::Vec2 dir = unit(a - 0.5 * kPi);
   const double qf = isGroundBody(frame_) ? 0.0 : frame_.getOneQ(s, 0);
   const SimTK::Rotation R_GF(qf, SimTK::ZAxis);
   const SimTK::Vec3 p1_G = R_GF * SimTK::Vec3(t1[0], t1[1], 0);
@@ -196,8 +201,7 @@ void GearMesh::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec
 }
 
 SimTK::Real GearMesh::calcPotentialEnergy(const SimTK::State& s) const {
-  const double d = law_.effectiveDeflection(calcDeflection(s));
-  return 0.5 * calcStiffness(s) * d * d;
+  return law_.energy(calcDeflection(s), calcMeshCycle(s));
 }
 
 }  // namespace shearer

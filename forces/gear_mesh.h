@@ -37,8 +37,15 @@ struct GearMeshLaw {
   double errorSlope(double xi) const;
   /// Elastic part of the deflection after the backlash dead band, m.
   double effectiveDeflection(double delta) const;
+  /// True when the flanks touch at deflection delta (m): always without backlash, else
+  /// outside the dead band |delta| <= b/2.
+  bool inContact(double delta) const;
   /// Mesh force F for deflection delta (m), its rate (m/s) and position xi, N.
   double force(double delta, double delta_dot, double xi) const;
+  /// Stored energy 0.5 k(xi) d^2 at deflection delta (m) and position xi, J.
+  double energy(double delta, double xi) const;
+  /// Power dissipated by the damping, c (d delta/dt)^2 in contact, else 0, W (>= 0).
+  double dissipatedPower(double delta, double delta_dot) const;
 };
 
 /// How the mesh force enters Simbody: forces at the contact points of the two bodies, or
@@ -77,6 +84,8 @@ class GearMesh : public SimTK::Force::Custom::Implementation {
                              const SimTK::MobilizedBody& frame, const GearMeshLaw& law,
                              const GearMeshGeometry& geometry, MeshForceForm form);
 
+  /// The mesh between `gear1` and `gear2` in `frame`; throws std::invalid_argument naming a
+  /// parameter out of range.
   GearMesh(const SimTK::MobilizedBody& gear1, const SimTK::MobilizedBody& gear2,
            const SimTK::MobilizedBody& frame, const GearMeshLaw& law,
            const GearMeshGeometry& geometry, MeshForceForm form);
@@ -93,12 +102,16 @@ class GearMesh : public SimTK::Force::Custom::Implementation {
   double calcMeshForce(const SimTK::State& s) const;
   /// Power dissipated by the mesh damping, W, >= 0.
   double calcDissipatedPower(const SimTK::State& s) const;
+  /// The mesh law.
   const GearMeshLaw& getLaw() const { return law_; }
+  /// The mesh geometry.
   const GearMeshGeometry& getGeometry() const { return geom_; }
 
+  /// Applies the mesh force F (N) in the chosen form.
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                  SimTK::Vector_<SimTK::Vec3>& particleForces,
                  SimTK::Vector& mobilityForces) const override;
+  /// Stored energy 0.5 k(xi) d^2, J.
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
 
  private:

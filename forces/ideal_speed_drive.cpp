@@ -1,20 +1,22 @@
 #include "forces/ideal_speed_drive.h"
 
 #include <algorithm>
-#include <cmath>
-#include <stdexcept>
-#include <string>
+
+#include "forces/param_checks.h"
 
 namespace shearer {
 
+namespace {
+
+/// Owner named in every parameter message of this element.
+const char* const kOwner = "ideal drive";
+
+}  // namespace
+
 void IdealDriveLaw::validate() const {
-  if (!(Kp > 0) || !std::isfinite(Kp))
-    throw std::invalid_argument("ideal drive: Kp must be > 0 N m s/rad, got " + std::to_string(Kp));
-  if (!(Ki >= 0) || !std::isfinite(Ki))
-    throw std::invalid_argument("ideal drive: Ki must be >= 0 N m/rad, got " + std::to_string(Ki));
-  if (!(T_max >= 0) || !std::isfinite(T_max))
-    throw std::invalid_argument("ideal drive: T_max must be >= 0 N m, got " +
-                                std::to_string(T_max));
+  checks::requirePositive(kOwner, "proportional gain Kp", "N m s/rad", Kp);
+  checks::requireNonNegative(kOwner, "integral gain Ki", "N m/rad", Ki);
+  checks::requireNonNegative(kOwner, "torque limit T_max", "N m", T_max);
 }
 
 double IdealDriveLaw::torque(double e, double I) const {

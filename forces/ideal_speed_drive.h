@@ -21,18 +21,23 @@ struct IdealDriveLaw {
 
   /// Throws std::invalid_argument naming the parameter when out of range.
   void validate() const;
-  /// Unclamped and clamped torque for speed error e and integral I, N m.
+  /// Drive torque Kp e + Ki I for speed error e (rad/s) and integral I (rad), clamped to
+  /// [-T_max, T_max] when T_max > 0, N m.
   double torque(double e, double I) const;
-  /// Integral rate: e, or 0 when the output is saturated and e would deepen it.
+  /// Integral rate dI/dt for speed error e (rad/s) and integral I (rad): e, or 0 when the
+  /// output is saturated and e would deepen it, rad/s.
   double integralRate(double e, double I) const;
 };
 
 /// Simbody adapter of the ideal drive.
 class IdealSpeedDrive : public SimTK::Force::Custom::Implementation, public ZDerivatives {
  public:
+  /// Adds the drive on `motor`'s Pin coordinate with initial reference w_ref (rad/s);
+  /// returns the implementation (owned by the force).
   static IdealSpeedDrive& add(SimTK::GeneralForceSubsystem& forces,
                               const SimTK::MobilizedBody& motor, const IdealDriveLaw& law,
                               double w_ref);
+  /// Throws std::invalid_argument naming a law parameter out of range.
   IdealSpeedDrive(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& motor,
                   const IdealDriveLaw& law, double w_ref);
 
@@ -44,18 +49,24 @@ class IdealSpeedDrive : public SimTK::Force::Custom::Implementation, public ZDer
   void setSpeedRamp(SimTK::State& s, double t0, double t1, double w1) const;
   /// Integral state I, rad; set it to start in equilibrium with a load torque Ki I.
   double getIntegral(const SimTK::State& s) const;
+  /// Sets the integral state I, rad.
   void setIntegral(SimTK::State& s, double I) const;
   /// Drive torque on the motor, N m (Velocity stage).
   double calcTorque(const SimTK::State& s) const;
   /// Mechanical power delivered to the motor body, W.
   double calcPower(const SimTK::State& s) const;
+  /// The drive law.
   const IdealDriveLaw& getLaw() const { return law_; }
 
+  /// Applies the drive torque to the motor's mobility, N m.
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                  SimTK::Vector_<SimTK::Vec3>& particleForces,
                  SimTK::Vector& mobilityForces) const override;
+  /// The drive stores no energy, J.
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+  /// Allocates the integral z and the reference ramp.
   void realizeTopology(SimTK::State& s) const override;
+  /// Writes d(integral)/dt, rad/s.
   void realizeDynamics(const SimTK::State& s) const override;
   /// d(integral)/dt (ZDerivatives).
   void calcZDot(const SimTK::State& s, double* zdot) const override;

@@ -7,8 +7,9 @@ namespace shearer {
 
 /// v0 before t0, linear to v1 at t1, v1 after (t in s; v in the signal's unit).
 struct LinearRamp {
-  double t0 = 0, t1 = 0, v0 = 0, v1 = 0;
+  double t0 = 0, t1 = 0, v0 = 0, v1 = 0;  ///< start and end times (s) and values
 
+  /// The value at time t (s), in the signal's unit.
   double value(double t) const {
     if (t <= t0) return v0;
     if (t >= t1) return v1;

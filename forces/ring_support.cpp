@@ -1,10 +1,19 @@
 #include "forces/ring_support.h"
 
-#include <cmath>
-#include <stdexcept>
-#include <string>
+#include "forces/param_checks.h"
 
 namespace shearer {
+namespace {
+
+/// Owner named in every parameter message of this element.
+const char* const kOwner = "ring support";
+
+}  // namespace
+
+void RingSupportLaw::validate() const {
+  checks::requirePositive(kOwner, "stiffness k", "N m/rad", k);
+  checks::requireNonNegative(kOwner, "damping c", "N m s/rad", c);
+}
 
 const RingSupport& RingSupport::add(SimTK::GeneralForceSubsystem& forces,
                                     const SimTK::MobilizedBody& body, double k, double c) {
@@ -14,22 +23,16 @@ const RingSupport& RingSupport::add(SimTK::GeneralForceSubsystem& forces,
 }
 
 RingSupport::RingSupport(const SimTK::MobilizedBody& body, double k, double c)
-    : body_(body), k_(k), c_(c) {
-  if (!(k > 0) || !std::isfinite(k))
-    throw std::invalid_argument("ring support: stiffness must be > 0 N m/rad, got " +
-                                std::to_string(k));
-  if (!(c >= 0) || !std::isfinite(c))
-    throw std::invalid_argument("ring support: damping must be >= 0 N m s/rad, got " +
-                                std::to_string(c));
+    : body_(body), law_{k, c} {
+  law_.validate();
 }
 
 double RingSupport::calcTorque(const SimTK::State& s) const {
-  return -(k_ * body_.getOneQ(s, 0) + c_ * body_.getOneU(s, 0));
+  return law_.torque(body_.getOneQ(s, 0), body_.getOneU(s, 0));
 }
 
 double RingSupport::calcDissipatedPower(const SimTK::State& s) const {
-  const double w = body_.getOneU(s, 0);
-  return c_ * w * w;
+  return law_.dissipatedPower(body_.getOneU(s, 0));
 }
 
 void RingSupport::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
@@ -38,8 +41,7 @@ void RingSupport::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spatial
 }
 
 SimTK::Real RingSupport::calcPotentialEnergy(const SimTK::State& s) const {
-  const double q = body_.getOneQ(s, 0);
-  return 0.5 * k_ * q * q;
+  return law_.energy(body_.getOneQ(s, 0));
 }
 
 }  // namespace shearer

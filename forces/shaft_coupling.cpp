@@ -1,20 +1,20 @@
 #include "forces/shaft_coupling.h"
 
-#include <cmath>
-#include <stdexcept>
-#include <string>
+#include "forces/param_checks.h"
 
 namespace shearer {
 
+namespace {
+
+/// Owner named in every parameter message of this element.
+const char* const kOwner = "shaft coupling";
+
+}  // namespace
+
 void ShaftCouplingLaw::validate() const {
-  if (!(k > 0) || !std::isfinite(k))
-    throw std::invalid_argument("shaft coupling: stiffness k must be > 0 N m/rad, got " +
-                                std::to_string(k));
-  if (!(c >= 0) || !std::isfinite(c))
-    throw std::invalid_argument("shaft coupling: damping c must be >= 0 N m s/rad, got " +
-                                std::to_string(c));
-  if (!(ratio > 0) || !std::isfinite(ratio))
-    throw std::invalid_argument("shaft coupling: ratio must be > 0, got " + std::to_string(ratio));
+  checks::requirePositive(kOwner, "stiffness k", "N m/rad", k);
+  checks::requireNonNegative(kOwner, "damping c", "N m s/rad", c);
+  checks::requirePositive(kOwner, "speed ratio", "", ratio);
 }
 
 const ShaftCoupling& ShaftCoupling::add(SimTK::GeneralForceSubsystem& forces,
@@ -33,11 +33,11 @@ ShaftCoupling::ShaftCoupling(const SimTK::MobilizedBody& from, const SimTK::Mobi
 }
 
 double ShaftCoupling::calcTwist(const SimTK::State& s) const {
-  return from_.getOneQ(s, 0) - law_.ratio * to_.getOneQ(s, 0);
+  return law_.twist(from_.getOneQ(s, 0), to_.getOneQ(s, 0));
 }
 
 double ShaftCoupling::calcTwistRate(const SimTK::State& s) const {
-  return from_.getOneU(s, 0) - law_.ratio * to_.getOneU(s, 0);
+  return law_.twistRate(from_.getOneU(s, 0), to_.getOneU(s, 0));
 }
 
 double ShaftCoupling::calcTorque(const SimTK::State& s) const {
@@ -45,20 +45,18 @@ double ShaftCoupling::calcTorque(const SimTK::State& s) const {
 }
 
 double ShaftCoupling::calcDissipatedPower(const SimTK::State& s) const {
-  const double r = calcTwistRate(s);
-  return law_.c * r * r;
+  return law_.dissipatedPower(calcTwistRate(s));
 }
 
 void ShaftCoupling::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                               SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const {
   const double T = calcTorque(s);
-  from_.applyOneMobilityForce(s, 0, -T, mobilityForces);
-  to_.applyOneMobilityForce(s, 0, law_.ratio * T, mobilityForces);
+  from_.applyOneMobilityForce(s, 0, law_.torqueOnFrom(T), mobilityForces);
+  to_.applyOneMobilityForce(s, 0, law_.torqueOnTo(T), mobilityForces);
 }
 
 SimTK::Real ShaftCoupling::calcPotentialEnergy(const SimTK::State& s) const {
-  const double e = calcTwist(s);
-  return 0.5 * law_.k * e * e;
+  return law_.energy(calcTwist(s));
 }
 
 }  // namespace shearer

@@ -17,7 +17,20 @@ struct ShaftCouplingLaw {
 
   /// Throws std::invalid_argument naming the parameter when out of range.
   void validate() const;
+  /// Twist e of the "from" angle against the "to" angle (rad each), rad.
+  double twist(double theta_from, double theta_to) const { return theta_from - ratio * theta_to; }
+  /// Twist rate de/dt from the two speeds (rad/s each), rad/s.
+  double twistRate(double w_from, double w_to) const { return w_from - ratio * w_to; }
+  /// Transmitted torque T for twist e (rad) and its rate (rad/s), N m.
   double torque(double e, double e_dot) const { return k * e + c * e_dot; }
+  /// Torque the coupling applies to the "from" body for transmitted torque T (N m), N m.
+  double torqueOnFrom(double T) const { return -T; }
+  /// Torque the coupling applies to the "to" body for transmitted torque T (N m), N m.
+  double torqueOnTo(double T) const { return ratio * T; }
+  /// Stored energy 0.5 k e^2 for twist e (rad), J.
+  double energy(double e) const { return 0.5 * k * e * e; }
+  /// Power dissipated by the damper c (de/dt)^2 for twist rate e_dot (rad/s), W (>= 0).
+  double dissipatedPower(double e_dot) const { return c * e_dot * e_dot; }
 };
 
 /// Simbody adapter: a Force::Custom between two single-dof (Pin) mobilized bodies.
@@ -28,6 +41,8 @@ class ShaftCoupling : public SimTK::Force::Custom::Implementation {
                                   const SimTK::MobilizedBody& from, const SimTK::MobilizedBody& to,
                                   const ShaftCouplingLaw& law);
 
+  /// The coupling between `from` and `to`; throws std::invalid_argument naming a parameter
+  /// out of range.
   ShaftCoupling(const SimTK::MobilizedBody& from, const SimTK::MobilizedBody& to,
                 const ShaftCouplingLaw& law);
 
@@ -39,11 +54,14 @@ class ShaftCoupling : public SimTK::Force::Custom::Implementation {
   double calcTorque(const SimTK::State& s) const;
   /// Power dissipated by the damper, W, >= 0.
   double calcDissipatedPower(const SimTK::State& s) const;
+  /// The coupling law.
   const ShaftCouplingLaw& getLaw() const { return law_; }
 
+  /// Applies -T to "from" and ratio * T to "to", N m.
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                  SimTK::Vector_<SimTK::Vec3>& particleForces,
                  SimTK::Vector& mobilityForces) const override;
+  /// Stored energy 0.5 k e^2, J.
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
 
  private:
