@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "forces/constants.h"
+
 namespace shearer {
 
 double pitchRadius(double module, int z) {
@@ -19,7 +21,7 @@ double contactRatioExternal(double module, int z1, int z2, double alpha, double 
   const double a = r1 + r2;
   const double path =
       std::sqrt(ra1 * ra1 - rb1 * rb1) + std::sqrt(ra2 * ra2 - rb2 * rb2) - a * std::sin(alpha);
-  return path / (M_PI * module * std::cos(alpha));
+  return path / (kPi * module * std::cos(alpha));
 }
 
 double contactRatioInternal(double module, int z_p, int z_r, double alpha, double addendum) {
@@ -31,7 +33,7 @@ double contactRatioInternal(double module, int z_p, int z_r, double alpha, doubl
   const double a = rr - rp;
   const double path =
       std::sqrt(rap * rap - rbp * rbp) - std::sqrt(rar * rar - rbr * rbr) + a * std::sin(alpha);
-  return path / (M_PI * module * std::cos(alpha));
+  return path / (kPi * module * std::cos(alpha));
 }
 
 double ringTipRadius(double module, int z_r, double addendum) {
@@ -59,8 +61,8 @@ PlanetaryGeometry planetaryGeometry(const PlanetaryParams& p) {
   g.eps_sp = contactRatioExternal(p.module, p.z_s, p.z_p, p.alpha, p.addendum);
   g.eps_rp = contactRatioInternal(p.module, p.z_p, p.z_r, p.alpha, p.addendum);
   for (double phi : p.planet_angles) {
-    g.gamma_s.push_back(frac(p.z_s * phi / (2 * M_PI)));
-    g.gamma_r.push_back(frac(frac(-p.z_r * phi / (2 * M_PI)) + p.gamma_rs));
+    g.gamma_s.push_back(frac(p.z_s * phi / kTwoPi));
+    g.gamma_r.push_back(frac(frac(-p.z_r * phi / kTwoPi) + p.gamma_rs));
   }
   g.ratio = 1.0 + static_cast<double>(p.z_r) / p.z_s;
   return g;
@@ -70,10 +72,6 @@ double meanMeshStiffness(const MeshParams& m, double eps) {
   if (eps >= 2.0) return m.k_double;
   const double duty = eps - 1.0;
   return duty * m.k_double + (1.0 - duty) * m.k_single;
-}
-
-double meshStiffnessAt(const MeshParams& m, double eps, double xi) {
-  return frac(xi) < eps - 1.0 ? m.k_double : m.k_single;
 }
 
 double meshDamping(const MeshParams& m, double eps, double J1, double r_b1, double J2,

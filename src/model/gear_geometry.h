@@ -45,10 +45,6 @@ double frac(double x);
 /// for eps >= 2 the double-tooth value.
 double meanMeshStiffness(const MeshParams& m, double eps);
 
-/// Rectangular mesh stiffness at mesh-cycle coordinate xi (teeth passed), N/m:
-/// k_double for frac(xi) < eps - 1, k_single otherwise.
-double meshStiffnessAt(const MeshParams& m, double eps, double xi);
-
 /// Mesh damping c = 2 zeta sqrt(k_mean m_e), m_e = J1 J2 / (J1 r_b2^2 + J2 r_b1^2), N s/m.
 double meshDamping(const MeshParams& m, double eps, double J1, double r_b1, double J2, double r_b2);
 

@@ -5,13 +5,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "forces/constants.h"
 #include "model/gear_geometry.h"
 
 namespace shearer::reference {
 
 namespace {
-
-constexpr double kTwoPi = 2.0 * M_PI;
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("shearer::reference::ReferenceModel: " + what);
@@ -41,7 +40,8 @@ inline double meshForce(double k, double c, double b, double d, double dd, doubl
 
 /// Rectangular mesh stiffness (docs/theory.md section 3.2) at u = (fractional tooth count) + phase,
 /// u in [0, 2): k_double for frac(u) < duty = eps - 1, k_single otherwise. The same rule as
-/// meshStiffnessAt, inlined with one floor per mesh group instead of one per mesh.
+/// GearMeshLaw::stiffness (forces/gear_mesh.h), inlined with one floor per mesh group instead of
+/// one per mesh.
 inline double rectangular(const MeshParams& m, double duty, double u) {
   if (u >= 1.0) u -= 1.0;
   return u < duty ? m.k_double : m.k_single;
@@ -136,7 +136,7 @@ ReferenceModel::ReferenceModel(const Model& model, const Options& opt) : opt_(op
     require(d.D > 0 && d.N_l >= 1 && d.m_l >= 1,
             "the Goktan load needs drum.D > 0, drum.N_l >= 1 and drum.m_l >= 1");
     if (d.position == DrumPosition::Front) {
-      phi_u_ = M_PI;
+      phi_u_ = kPi;
     } else {
       const double arg = (1.5 * d.D - d.H) / (0.5 * d.D);
       require(arg >= -1.0 && arg <= 1.0,
@@ -145,8 +145,8 @@ ReferenceModel::ReferenceModel(const Model& model, const Options& opt) : opt_(op
       require(phi_u_ > 0, "rear drum: engagement angle phi_u is zero (H = D)");
     }
     chip_factor_ = (1.0 - std::cos(phi_u_)) / phi_u_;
-    N_c_ = 0.5 * (phi_u_ / M_PI) * m_l_;
-    const double x = 0.5 * (0.5 * M_PI - d.alpha_a) + d.psi;
+    N_c_ = 0.5 * (phi_u_ / kPi) * m_l_;
+    const double x = 0.5 * (0.5 * kPi - d.alpha_a) + d.psi;
     require(std::cos(x) > 0, "Goktan angle 0.5 (pi/2 - alpha_a) + psi must be below pi/2");
     goktan_angle_ = std::sin(x) * std::sin(x) / std::cos(x);
   }

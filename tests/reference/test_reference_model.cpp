@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "forces/constants.h"
+#include "forces/gear_mesh.h"
 #include "model/gear_geometry.h"
 #include "model/model.h"
 #include "reference/reference_model.h"
@@ -17,8 +19,19 @@ namespace {
 using shearer::Model;
 using namespace shearer::reference;
 
-constexpr double kDeg = M_PI / 180.0;
-constexpr double kRpm = 2.0 * M_PI / 60.0;
+using shearer::kPi;
+using shearer::kTwoPi;
+constexpr double kDeg = shearer::kRadPerDeg;
+constexpr double kRpm = shearer::kRadPerSPerRpm;
+
+/// The stiffness law of the force element (forces/gear_mesh.h) for one mesh of the model.
+shearer::GearMeshLaw stiffnessLaw(const shearer::MeshParams& m, double eps) {
+  shearer::GearMeshLaw law;
+  law.k_single = m.k_single;
+  law.k_double = m.k_double;
+  law.eps = eps;
+  return law;
+}
 
 /// The full-scale default model of docs/parameters.md in SI, built in code (the model loader is
 /// written separately and is not used here).
@@ -55,7 +68,7 @@ Model defaultModel() {
   p.module = 8e-3;
   p.alpha = 20 * kDeg;
   p.face_width = 0.150;
-  for (int n = 0; n < p.N; ++n) p.planet_angles.push_back(2.0 * M_PI * n / p.N);
+  for (int n = 0; n < p.N; ++n) p.planet_angles.push_back(kTwoPi * n / p.N);
   p.sun.J = 0.06;
   p.sun.mass = 10;
   p.planet.J = 0.15;
@@ -103,7 +116,7 @@ struct MeshPeriodMeans {
 };
 
 MeshPeriodMeans averageOverMeshPeriod(ReferenceModel& r, int z_s) {
-  const double T_mesh = 2.0 * M_PI / (z_s * std::abs(r.w_s() - r.w_c()));
+  const double T_mesh = kTwoPi / (z_s * std::abs(r.w_s() - r.w_c()));
   const long steps = std::lround(T_mesh / r.options().h);
   MeshPeriodMeans out;
   out.F_sp.assign(r.planets(), 0.0);
@@ -170,10 +183,10 @@ TEST_CASE("Reference Goktan chip depth and drum torque at the operating point", 
   ReferenceModel rear(m, o);
   rear.setSteadyRolling(m.op.w_m);
   const double phi_u = std::acos((1.5 * m.drum.D - m.drum.H) / (0.5 * m.drum.D));
-  const double depth_ratio = (1 - std::cos(phi_u)) / phi_u / (2.0 / M_PI);
+  const double depth_ratio = (1 - std::cos(phi_u)) / phi_u / (2.0 / kPi);
   CHECK(rear.chipDepth() == Approx(quasi.chipDepth() * depth_ratio).epsilon(kSameDepthTol));
   CHECK(rear.M_d() ==
-        Approx(quasi.M_d() * depth_ratio * depth_ratio * phi_u / M_PI).epsilon(kSameDepthTol));
+        Approx(quasi.M_d() * depth_ratio * depth_ratio * phi_u / kPi).epsilon(kSameDepthTol));
 }
 
 TEST_CASE("Reference Goktan load vanishes at zero haul speed and for a backward drum",
@@ -229,14 +242,14 @@ TEST_CASE("Reference delayed chip depth follows the haul advance over the last p
     return t_rec[j - 1] + f * (t_rec[j] - t_rec[j - 1]);
   };
   const double v1 = o.v_q, v2 = 1.2 * o.v_q;
-  const double f_u = 2.0 / M_PI;  // (1 - cos phi_u) / phi_u of the front drum
+  const double f_u = 2.0 / kPi;  // (1 - cos phi_u) / phi_u of the front drum
   advance(0.5);
   const double t1 = r.time();
   r.options().v_q = v2;
-  const double T_p0 = 2.0 * M_PI / (m.drum.m_l * r.w_d());
+  const double T_p0 = kTwoPi / (m.drum.m_l * r.w_d());
   for (const double wait : {0.5 * T_p0, 1.2 * T_p0}) {
     advance(t1 + wait);
-    const double t_p = timeAt(r.theta_d() - 2.0 * M_PI / m.drum.m_l);
+    const double t_p = timeAt(r.theta_d() - kTwoPi / m.drum.m_l);
     const double advance_m = v1 * std::max(0.0, t1 - t_p) + v2 * (r.time() - std::max(t1, t_p));
     CHECK(r.chipDepth() == Approx(f_u * advance_m).epsilon(kDelayTol));
   }
@@ -302,7 +315,7 @@ TEST_CASE("Reference natural frequencies match the parameter table", "[reference
     REQUIRE(eig.info() == Eigen::Success);
     std::vector<double> f;
     for (int i = 0; i < eig.eigenvalues().size(); ++i)
-      f.push_back(std::sqrt(std::max(0.0, eig.eigenvalues()[i])) / (2.0 * M_PI));
+      f.push_back(std::sqrt(std::max(0.0, eig.eigenvalues()[i])) / kTwoPi);
     if (condition == 0) {
       REQUIRE(f.size() == single.size());
       for (std::size_t i = 0; i < f.size(); ++i)
@@ -426,12 +439,14 @@ TEST_CASE(
   Options o = operatingOptions(m);
   ReferenceModel r(m, o);
   r.setSteadyRolling(m.op.w_m);
+  const shearer::GearMeshLaw sun_law = stiffnessLaw(p.sun_planet, g.eps_sp);
+  const shearer::GearMeshLaw ring_law = stiffnessLaw(p.ring_planet, g.eps_rp);
   int mismatched_k = 0, switches = 0;
   double k_prev = r.k_sp(1), max_dev = 0;
   while (r.time() < kRunTime) {
     r.step();
-    const double xi_E = p.z_s * (r.theta_s() - r.theta_c()) / (2.0 * M_PI);
-    const double xi_I = p.z_r * (r.theta_c() - r.theta_r()) / (2.0 * M_PI);
+    const double xi_E = p.z_s * (r.theta_s() - r.theta_c()) / kTwoPi;
+    const double xi_I = p.z_r * (r.theta_c() - r.theta_r()) / kTwoPi;
     for (int n = 0; n < r.planets(); ++n) {
       const double xE = xi_E + g.gamma_s[n], xI = xi_I + g.gamma_r[n];
       // A fractional tooth count within rounding of a switch may fall either way.
@@ -439,12 +454,10 @@ TEST_CASE(
                          shearer::frac(xE) < 1e-9 || shearer::frac(xE) > 1 - 1e-9;
       const bool nearI = std::abs(shearer::frac(xI) - g.eps_rp + 1) < 1e-9 ||
                          shearer::frac(xI) < 1e-9 || shearer::frac(xI) > 1 - 1e-9;
-      if (!nearE && r.k_sp(n) != shearer::meshStiffnessAt(p.sun_planet, g.eps_sp, xE))
-        ++mismatched_k;
-      if (!nearI && r.k_rp(n) != shearer::meshStiffnessAt(p.ring_planet, g.eps_rp, xI))
-        ++mismatched_k;
-      const double e_E = p.sun_planet.e_a * std::sin(2.0 * M_PI * xE + p.sun_planet.e_phase);
-      const double e_I = p.ring_planet.e_a * std::sin(2.0 * M_PI * xI + p.ring_planet.e_phase);
+      if (!nearE && r.k_sp(n) != sun_law.stiffness(xE)) ++mismatched_k;
+      if (!nearI && r.k_rp(n) != ring_law.stiffness(xI)) ++mismatched_k;
+      const double e_E = p.sun_planet.e_a * std::sin(kTwoPi * xE + p.sun_planet.e_phase);
+      const double e_I = p.ring_planet.e_a * std::sin(kTwoPi * xI + p.ring_planet.e_phase);
       const double d_E = g.r_bs * (r.theta_s() - r.theta_c()) + g.r_bp * r.theta_p(n) - e_E;
       const double d_I = g.r_br * (r.theta_r() - r.theta_c()) - g.r_bp * r.theta_p(n) - e_I;
       max_dev = std::max({max_dev, std::abs(r.delta_sp(n) - d_E), std::abs(r.delta_rp(n) - d_I)});
@@ -470,7 +483,7 @@ TEST_CASE("Reference mesh stiffness switches at the mesh frequency", "[reference
   o.w_ref = m.op.w_m;
   ReferenceModel r(m, o);
   r.setLoadedRolling(m.op.w_m, o.M_const);
-  const double f_mesh = m.planetary.z_s * (r.w_s() - r.w_c()) / (2.0 * M_PI);
+  const double f_mesh = m.planetary.z_s * (r.w_s() - r.w_c()) / kTwoPi;
   double k_prev = r.k_sp(0), t_first = -1, t_last = -1;
   int rising = 0;
   while (r.time() < 0.6) {
