@@ -57,6 +57,22 @@ class GridSwitchOn : public SimTK::ScheduledEventHandler {
 
 }  // namespace
 
+// Feeds the reference ramp to the controller every T_speed, while the ramp runs and once at
+// its end, so a constant reference set by setSpeedReference is not overwritten.
+class DtcInductionMotor::RampUpdater : public SimTK::PeriodicEventHandler {
+ public:
+  explicit RampUpdater(const DtcInductionMotor& motor)
+      : SimTK::PeriodicEventHandler(motor.dtc_.T_speed), motor_(motor) {}
+  void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override {
+    const LinearRamp& ramp = motor_.getRamp(s);
+    if (s.getTime() <= ramp.t1 + motor_.dtc_.T_speed)
+      motor_.commandSpeedReference(s, ramp.value(s.getTime()));
+  }
+
+ private:
+  const DtcInductionMotor& motor_;
+};
+
 // ---- GridSupply --------------------------------------------------------------------------
 
 void GridSupply::validate() const {
@@ -90,13 +106,15 @@ double GridSupply::calcWindingVoltageAngleAtSwitchOn() const {
 DtcInductionMotor::DtcInductionMotor(const SimTK::GeneralForceSubsystem& forces,
                                      const SimTK::MobilizedBody& motor,
                                      const InductionMachineParams& machine, Supply supply,
-                                     const DtcParams& dtc, const GridSupply& grid)
+                                     const DtcParams& dtc, const GridSupply& grid,
+                                     const ReferenceRamp& ramp)
     : forces_index_(forces.getMySubsystemIndex()),
       motor_(motor),
       machine_(machine),
       supply_(supply),
       dtc_(dtc),
-      grid_(grid) {
+      grid_(grid),
+      ramp_(ramp) {
   machine_.validate();
   if (supply_ == Supply::Inverter) {
     dtc_.validate();
@@ -113,11 +131,15 @@ DtcInductionMotor::DtcInductionMotor(const SimTK::GeneralForceSubsystem& forces,
 DtcInductionMotor& DtcInductionMotor::add(SimTK::GeneralForceSubsystem& forces,
                                           const SimTK::MobilizedBody& motor,
                                           const InductionMachineParams& machine,
-                                          const DtcParams& dtc, Sampling sampling) {
-  auto* impl = new DtcInductionMotor(forces, motor, machine, Supply::Inverter, dtc, GridSupply{});
+                                          const DtcParams& dtc, Sampling sampling,
+                                          const ReferenceRamp& ramp) {
+  auto* impl =
+      new DtcInductionMotor(forces, motor, machine, Supply::Inverter, dtc, GridSupply{}, ramp);
   SimTK::Force::Custom(forces, impl);
   if (sampling == Sampling::EventHandler)
     forces.updSystem().addEventHandler(new MotorSampler(*impl, dtc.T_s));
+  // After the sampler: at a common time the controller samples first, then takes the ramp.
+  if (ramp.enabled) forces.updSystem().addEventHandler(new RampUpdater(*impl));
   return *impl;
 }
 
@@ -125,7 +147,8 @@ DtcInductionMotor& DtcInductionMotor::add(SimTK::GeneralForceSubsystem& forces,
                                           const SimTK::MobilizedBody& motor,
                                           const InductionMachineParams& machine,
                                           const GridSupply& grid) {
-  auto* impl = new DtcInductionMotor(forces, motor, machine, Supply::Grid, DtcParams{}, grid);
+  auto* impl = new DtcInductionMotor(forces, motor, machine, Supply::Grid, DtcParams{}, grid,
+                                     ReferenceRamp{});
   SimTK::Force::Custom(forces, impl);
   if (grid.T_meter > 0) forces.updSystem().addEventHandler(new MotorSampler(*impl, grid.T_meter));
   if (grid.t_on > 0) forces.updSystem().addEventHandler(new GridSwitchOn(*impl, grid.t_on));
@@ -146,6 +169,11 @@ void DtcInductionMotor::realizeTopology(SimTK::State& s) const {
     // The meter feeds nothing the dynamics uses.
     meter_index_ = s.allocateDiscreteVariable(forces_index_, SimTK::Stage::Report,
                                               new SimTK::Value<RmsMeter>(RmsMeter(meter_params_)));
+  }
+  if (ramp_.enabled) {
+    ramp_index_ = s.allocateDiscreteVariable(
+        forces_index_, SimTK::Stage::Dynamics,
+        new SimTK::Value<LinearRamp>(LinearRamp{0, 0, ramp_.w_ref0, ramp_.w_ref0}));
   }
 }
 
@@ -190,11 +218,33 @@ bool DtcInductionMotor::isGridSwitchedOn(const SimTK::State& s) const {
 
 // ---- setup and commands ------------------------------------------------------------------
 
+LinearRamp& DtcInductionMotor::updRamp(SimTK::State& s) const {
+  return SimTK::Value<LinearRamp>::updDowncast(s.updDiscreteVariable(forces_index_, ramp_index_))
+      .upd();
+}
+
+const LinearRamp& DtcInductionMotor::getRamp(const SimTK::State& s) const {
+  return SimTK::Value<LinearRamp>::downcast(s.getDiscreteVariable(forces_index_, ramp_index_))
+      .get();
+}
+
 void DtcInductionMotor::setSpeedReference(SimTK::State& s, double w_ref) const {
   requireInverter("setSpeedReference");
   if (!std::isfinite(w_ref))
     throw std::invalid_argument("induction motor: speed reference must be finite, got " +
                                 formatValue(w_ref));
+  if (ramp_.enabled) updRamp(s) = LinearRamp{s.getTime(), s.getTime(), w_ref, w_ref};
+  commandSpeedReference(s, w_ref);
+}
+
+void DtcInductionMotor::setSpeedRamp(SimTK::State& s, double t0, double t1, double w1) const {
+  if (!ramp_.enabled)
+    throw std::logic_error("induction motor: setSpeedRamp needs the reference ramp");
+  LinearRamp& r = updRamp(s);
+  r = r.rampedTo(t0, t1, w1);
+}
+
+void DtcInductionMotor::commandSpeedReference(SimTK::State& s, double w_ref) const {
   const double w_m = getSpeed(s);
   DtcState& st = updDtcState(s);
   if (st.torque_mode) {

@@ -8,6 +8,7 @@
 
 #include "forces/dtc_controller.h"
 #include "forces/induction_machine.h"
+#include "forces/linear_ramp.h"
 #include "forces/rms_meter.h"
 #include "forces/z_derivatives.h"
 
@@ -80,12 +81,21 @@ class DtcInductionMotor : public SimTK::Force::Custom::Implementation, public ZD
     External       ///< the caller, by sampleController() every T_s in its own loop
   };
 
+  /// The drive's own scenario ramp of the speed reference (as IdealSpeedDrive has one): a
+  /// LinearRamp held as a discrete state and fed to the controller every T_speed by a
+  /// PeriodicEventHandler registered after the controller's sampler.
+  struct ReferenceRamp {
+    bool enabled = false;  ///< false: no ramp (setSpeedRamp refuses)
+    double w_ref0 = 0;     ///< value of the ramp before any command, rad/s
+  };
+
   /// Adds the motor fed by the DTC inverter. `motor` must have one mobility (a Pin about z).
   /// The speed reference starts at 0 rad/s; the fluxes at 0 (a demagnetized machine).
   static DtcInductionMotor& add(SimTK::GeneralForceSubsystem& forces,
                                 const SimTK::MobilizedBody& motor,
                                 const InductionMachineParams& machine, const DtcParams& dtc,
-                                Sampling sampling = Sampling::EventHandler);
+                                Sampling sampling = Sampling::EventHandler,
+                                const ReferenceRamp& ramp = ReferenceRamp{});
   /// Adds the motor on the grid, direct on line.
   static DtcInductionMotor& add(SimTK::GeneralForceSubsystem& forces,
                                 const SimTK::MobilizedBody& motor,
@@ -95,8 +105,15 @@ class DtcInductionMotor : public SimTK::Force::Custom::Implementation, public ZD
 
   /// Speed reference w_ref (rad/s) the rate limiter moves toward; selects speed control.
   /// Coming from torque control, the PI integral takes the present torque reference and the
-  /// ramped reference the present speed (bumpless). Inverter only.
+  /// ramped reference the present speed (bumpless). With a reference ramp, the ramp is held
+  /// constant at w_ref from now on. Inverter only.
   void setSpeedReference(SimTK::State& s, double w_ref) const;
+  /// Ramps the reference ramp from its value at t0 to w1 (rad/s) at t1 (s); the ramp feeds
+  /// the controller every T_speed while it runs and once after its end. Needs the reference
+  /// ramp (ReferenceRamp::enabled).
+  void setSpeedRamp(SimTK::State& s, double t0, double t1, double w1) const;
+  /// True when the element holds a reference ramp.
+  bool hasReferenceRamp() const { return ramp_.enabled; }
   /// Torque reference (N m, limited to +-T_max) with the speed loop off. Inverter only.
   void setTorqueReference(SimTK::State& s, double T_ref) const;
   /// Sets the four fluxes, Wb.
@@ -202,7 +219,13 @@ class DtcInductionMotor : public SimTK::Force::Custom::Implementation, public ZD
  private:
   DtcInductionMotor(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& motor,
                     const InductionMachineParams& machine, Supply supply, const DtcParams& dtc,
-                    const GridSupply& grid);
+                    const GridSupply& grid, const ReferenceRamp& ramp);
+  class RampUpdater;
+
+  /// The controller's speed command (what setSpeedReference does besides the ramp).
+  void commandSpeedReference(SimTK::State& s, double w_ref) const;
+  LinearRamp& updRamp(SimTK::State& s) const;
+  const LinearRamp& getRamp(const SimTK::State& s) const;
 
   void requireInverter(const char* what) const;
   double getSpeed(const SimTK::State& s) const;
@@ -219,6 +242,7 @@ class DtcInductionMotor : public SimTK::Force::Custom::Implementation, public ZD
   Supply supply_;
   DtcParams dtc_;
   GridSupply grid_;
+  ReferenceRamp ramp_;
   bool has_meter_ = false;
   RmsMeterParams meter_params_;
 
@@ -227,6 +251,7 @@ class DtcInductionMotor : public SimTK::Force::Custom::Implementation, public ZD
   mutable SimTK::DiscreteVariableIndex dtc_index_;
   mutable SimTK::DiscreteVariableIndex meter_index_;
   mutable SimTK::DiscreteVariableIndex grid_on_index_;
+  mutable SimTK::DiscreteVariableIndex ramp_index_;
 };
 
 }  // namespace shearer

@@ -45,49 +45,6 @@ GearMeshLaw meshLaw(const MeshParams& m, double eps, double c, bool switching) {
 
 }  // namespace
 
-/// The DTC controller takes a constant speed reference (and rate-limits it itself); a
-/// scenario's ramp is held here as a discrete state and fed to it every speed-loop period.
-class ReferenceRamp : public SimTK::Force::Custom::Implementation {
- public:
-  ReferenceRamp(const SimTK::GeneralForceSubsystem& forces, const DtcInductionMotor& motor,
-                double period, double w0)
-      : forces_(&forces), motor_(motor), period_(period), w0_(w0) {}
-  void realizeTopology(SimTK::State& s) const override {
-    index_ = forces_->allocateDiscreteVariable(
-        s, SimTK::Stage::Dynamics, new SimTK::Value<LinearRamp>(LinearRamp{0, 0, w0_, w0_}));
-  }
-  LinearRamp& upd(SimTK::State& s) const {
-    return SimTK::Value<LinearRamp>::downcast(forces_->updDiscreteVariable(s, index_)).upd();
-  }
-  const LinearRamp& get(const SimTK::State& s) const {
-    return SimTK::Value<LinearRamp>::downcast(forces_->getDiscreteVariable(s, index_)).get();
-  }
-  void calcForce(const SimTK::State&, SimTK::Vector_<SimTK::SpatialVec>&,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {}
-  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
-
-  class Updater : public SimTK::PeriodicEventHandler {
-   public:
-    explicit Updater(const ReferenceRamp& r) : SimTK::PeriodicEventHandler(r.period_), r_(r) {}
-    void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override {
-      const LinearRamp& ramp = r_.get(s);
-      // Only while a ramp runs (and once at its end), so a constant reference set
-      // elsewhere is not overwritten.
-      if (s.getTime() <= ramp.t1 + r_.period_)
-        r_.motor_.setSpeedReference(s, ramp.value(s.getTime()));
-    }
-
-   private:
-    const ReferenceRamp& r_;
-  };
-
- private:
-  const SimTK::GeneralForceSubsystem* forces_;
-  const DtcInductionMotor& motor_;
-  double period_, w0_;
-  mutable SimTK::DiscreteVariableIndex index_;
-};
-
 GoktanParams goktanParams(const DrumParams& d) {
   GoktanParams g;
   g.D = d.D;
@@ -294,10 +251,11 @@ void DriveTrain::build() {
   const InductionMachineParams mp = machineParams(mo);
   const DriveParams& d = model_.drive;
   if (drive_type_ == DriveType::Dtc) {
-    machine_ = &DtcInductionMotor::add(forces_, motor_, mp, dtcParams(d));
-    dtc_ramp_ = new ReferenceRamp(forces_, *machine_, d.T_speed, model_.op.w_m);
-    SimTK::Force::Custom(forces_, dtc_ramp_);
-    system_.addEventHandler(new ReferenceRamp::Updater(*dtc_ramp_));
+    DtcInductionMotor::ReferenceRamp ramp;
+    ramp.enabled = true;
+    ramp.w_ref0 = model_.op.w_m;
+    machine_ = &DtcInductionMotor::add(forces_, motor_, mp, dtcParams(d),
+                                       DtcInductionMotor::Sampling::EventHandler, ramp);
   } else {
     GridSupply g;
     g.V_line_rms = d.V_line;
@@ -325,7 +283,6 @@ RhsParts DriveTrain::rhsParts() const {
     p.custom.push_back(machine_);
     p.z_sources.push_back(machine_);
   }
-  if (dtc_ramp_) p.custom.push_back(dtc_ramp_);
   for (const SimTK::Force* f : {&static_torque_, &constant_load_})
     if (!f->isEmptyHandle()) p.others.push_back(*f);
   // The generalized mesh form applies mobility forces only; every other element does.
@@ -459,18 +416,12 @@ void DriveTrain::setAtRest(SimTK::State& s) const {
 
 void DriveTrain::setSpeedReference(SimTK::State& s, double w_ref) const {
   if (ideal_) ideal_->setSpeedReference(s, w_ref);
-  if (dtc_ramp_) {
-    dtc_ramp_->upd(s) = LinearRamp{s.getTime(), s.getTime(), w_ref, w_ref};
-    machine_->setSpeedReference(s, w_ref);
-  }
+  if (machine_ && machine_->hasReferenceRamp()) machine_->setSpeedReference(s, w_ref);
 }
 
 void DriveTrain::setSpeedRamp(SimTK::State& s, double t0, double t1, double w1) const {
   if (ideal_) ideal_->setSpeedRamp(s, t0, t1, w1);
-  if (dtc_ramp_) {
-    LinearRamp& r = dtc_ramp_->upd(s);
-    r = r.rampedTo(t0, t1, w1);
-  }
+  if (machine_ && machine_->hasReferenceRamp()) machine_->setSpeedRamp(s, t0, t1, w1);
 }
 
 double DriveTrain::getSpeedReference(const SimTK::State& s) const {

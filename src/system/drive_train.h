@@ -184,8 +184,6 @@ class DriveTrain {
   DriveType drive_type_ = DriveType::Ideal;
   /// Holds the motor torque during the static solve (disabled otherwise).
   SimTK::Force::MobilityConstantForce static_torque_;
-  /// Holds the DTC speed-reference ramp and feeds it to the controller.
-  class ReferenceRamp* dtc_ramp_ = nullptr;
   RunMonitor* monitor_ = nullptr;
   SimTK::Force::MobilityConstantForce constant_load_;
 };

@@ -536,3 +536,55 @@ TEST_CASE("Inverter commands on a grid motor are refused", "[motor]") {
   CHECK_THROWS_WITH(motor.getEstimatedTorque(s), Contains("inverter"));
   CHECK(motor.getEstimatedStatorFrequency(s) == kFrequency);
 }
+
+// ---- the reference ramp --------------------------------------------------------------------
+
+TEST_CASE("The inverter's reference ramp feeds the controller every T_speed", "[motor]") {
+  // Contract (forces/dtc_induction_motor.h, ReferenceRamp): while the ramp runs the speed
+  // reference is the ramp's value at the last speed-loop sample; after its end it holds the
+  // end value; setSpeedReference makes the ramp constant.
+  // The sample times are k T_speed in floating point: the ramp value there differs from the
+  // exact one by a few ulp of t times the slope.
+  constexpr double kSampleTimeTol = 1e-9;  // relative
+  const DtcParams d = defaultDrive();
+  const double w0 = 1350 * kRpm, w1 = 1400 * kRpm;
+  const double t0 = 10 * d.T_speed, t1 = 30 * d.T_speed;
+  Bench b;
+  b.addLoad(kRatedTorque);
+  DtcInductionMotor::ReferenceRamp ramp;
+  ramp.enabled = true;
+  ramp.w_ref0 = w0;
+  DtcInductionMotor& motor = DtcInductionMotor::add(
+      b.forces, b.rotor, defaultMotor(), d, DtcInductionMotor::Sampling::EventHandler, ramp);
+  REQUIRE(motor.hasReferenceRamp());
+  SimTK::State s = b.system.realizeTopology();
+  b.system.realizeModel(s);
+  motor.initializeAtOperatingPoint(s, w0, kRatedTorque);
+  motor.setSpeedRamp(s, t0, t1, w1);
+  Run r = startDtc(b, s, d.T_s);
+  // Half-way: the last speed-loop sample was at t = 20 T_speed, the middle of the ramp.
+  r.stepper->stepTo(20.5 * d.T_speed);
+  CHECK_THAT(motor.getSpeedReference(r.state()),
+             Catch::Matchers::WithinRel(0.5 * (w0 + w1), kSampleTimeTol));
+  // After the end: the end value, held.
+  r.stepper->stepTo(60.5 * d.T_speed);
+  CHECK(motor.getSpeedReference(r.state()) == w1);
+
+  SECTION("a constant reference is not overwritten by the finished ramp") {
+    SimTK::State s2 = r.state();
+    motor.setSpeedReference(s2, w0);
+    Run again = startDtc(b, s2, d.T_s);
+    again.stepper->stepTo(s2.getTime() + 5 * d.T_speed);
+    CHECK(motor.getSpeedReference(again.state()) == w0);
+  }
+}
+
+TEST_CASE("Without the reference ramp a ramp command is refused", "[motor]") {
+  Bench b;
+  DtcInductionMotor& motor =
+      DtcInductionMotor::add(b.forces, b.rotor, defaultMotor(), defaultDrive());
+  SimTK::State s = b.system.realizeTopology();
+  b.system.realizeModel(s);
+  CHECK_FALSE(motor.hasReferenceRamp());
+  CHECK_THROWS_WITH(motor.setSpeedRamp(s, 0, 1, 100), Contains("reference ramp"));
+}
