@@ -4,13 +4,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include "system/steady_state.h"
+
 namespace shearer {
 namespace {
 
-/// Relative step of the finite-difference Jacobian in the static solve, rad.
-constexpr double kStaticFdStep = 1e-9;
-/// Newton iterations of the static solve; it converges in 2-4 (linear springs).
-constexpr int kStaticIterations = 8;
 /// Below this drum speed the cutting torque fades out (a pick that does not move forward
 /// cuts nothing), rad/s.
 constexpr double kCuttingFadeSpeed = 0.01;
@@ -30,60 +28,7 @@ MeshParams stripped(MeshParams m, const BuildOptions& o) {
   return m;
 }
 
-GearMeshLaw meshLaw(const MeshParams& m, double eps, double c, bool switching) {
-  GearMeshLaw law;
-  law.k_single = m.k_single;
-  law.k_double = m.k_double;
-  if (!switching) law.k_single = law.k_double = meanMeshStiffness(m, eps);
-  law.eps = eps;
-  law.c = c;
-  law.e_a = m.e_a;
-  law.e_phase = m.e_phase;
-  law.backlash = m.backlash;
-  return law;
-}
-
 }  // namespace
-
-GoktanParams goktanParams(const DrumParams& d) {
-  GoktanParams g;
-  g.D = d.D;
-  g.N_l = d.N_l;
-  g.m_l = d.m_l;
-  g.alpha_a = d.alpha_a;
-  g.psi = d.psi;
-  g.rear = d.position == DrumPosition::Rear;
-  g.H = d.H;
-  return g;
-}
-
-InductionMachineParams machineParams(const MotorParams& mo) {
-  InductionMachineParams mp;
-  mp.R_s = mo.R_s;
-  mp.R_r = mo.R_r;
-  mp.L_ls = mo.L_ls;
-  mp.L_lr = mo.L_lr;
-  mp.L_m = mo.L_m;
-  mp.p = mo.p;
-  return mp;
-}
-
-DtcParams dtcParams(const DriveParams& d) {
-  DtcParams dp;
-  dp.V_dc = d.V_dc;
-  dp.T_s = d.T_s;
-  dp.T_speed = d.T_speed;
-  dp.d_psi = d.d_psi;
-  dp.d_T = d.d_T;
-  dp.psi_ref = d.psi_ref;
-  dp.w_base = d.w_base;
-  dp.Kp = d.Kp;
-  dp.Ki = d.Ki;
-  dp.T_max = d.T_max;
-  dp.ramp_max = d.ramp_max;
-  dp.true_flux = d.true_flux;
-  return dp;
-}
 
 DriveTrain::DriveTrain(const Model& model, const BuildOptions& options)
     : model_(model), opt_(options), matter_(system_), forces_(system_) {
@@ -149,7 +94,7 @@ void DriveTrain::build() {
     ge.gear1_absolute = true;
     ge.gear2_absolute = false;
     sp_.push_back(&GearMesh::add(forces_, sun_, planets_[n], carrier_,
-                                 meshLaw(sp, geom_.eps_sp, c_sp, opt_.switching), ge,
+                                 gearMeshLaw(sp, geom_.eps_sp, c_sp, opt_.switching), ge,
                                  opt_.mesh_form));
     GearMeshGeometry gi = ge;
     gi.internal = true;
@@ -157,7 +102,7 @@ void DriveTrain::build() {
     gi.z_1 = pl.z_r;
     gi.gamma = geom_.gamma_r[n];
     rp_.push_back(&GearMesh::add(forces_, ring_, planets_[n], carrier_,
-                                 meshLaw(rp, geom_.eps_rp, c_rp, opt_.switching), gi,
+                                 gearMeshLaw(rp, geom_.eps_rp, c_rp, opt_.switching), gi,
                                  opt_.mesh_form));
   }
   // Explicit parallel stages on fixed axes.
@@ -185,7 +130,8 @@ void DriveTrain::build() {
     g.c_2 = SimTK::Vec2(p2->x, p2->y);
     const double c = meshDamping(m, eps, p1->J, g.r_b1, p2->J, g.r_b2);
     stage_meshes_.push_back(&GearMesh::add(forces_, b1, b2, matter_.getGround(),
-                                           meshLaw(m, eps, c, opt_.switching), g, opt_.mesh_form));
+                                           gearMeshLaw(m, eps, c, opt_.switching), g,
+                                           opt_.mesh_form));
     stage_gears_.push_back(b1);
   }
   if (opt_.switching && opt_.switch_stops) {
@@ -202,13 +148,7 @@ void DriveTrain::build() {
     }
   }
   // Shafts and ring support.
-  auto shaftLaw = [&](const ShaftParams& sh) {
-    ShaftCouplingLaw law;
-    law.k = sh.k;
-    law.c = opt_.damping ? sh.c : 0.0;
-    law.ratio = sh.ratio;
-    return law;
-  };
+  auto shaftLaw = [&](const ShaftParams& sh) { return shaftCouplingLaw(sh, opt_.damping); };
   input_ = &ShaftCoupling::add(forces_, bodyByLink(model_.input_shaft.from),
                                bodyByLink(model_.input_shaft.to), shaftLaw(model_.input_shaft));
   output_ = &ShaftCoupling::add(forces_, bodyByLink(model_.output_shaft.from),
@@ -237,33 +177,22 @@ void DriveTrain::build() {
 
   // Drive.
   if (!opt_.drive) return;
-  static_torque_ = SimTK::Force::MobilityConstantForce(forces_, motor_, 0, 0.0);
-  static_torque_.setDisabledByDefault(true);
+  static_torque_ = addStaticTorque(forces_, motor_);
   drive_type_ = opt_.use_model_drive ? model_.drive.type : DriveType::Ideal;
   if (drive_type_ == DriveType::Ideal) {
-    IdealDriveLaw law;
-    law.Kp = model_.drive.ideal_Kp;
-    law.Ki = model_.drive.ideal_Ki;
-    law.T_max = model_.drive.T_max;
-    ideal_ = &IdealSpeedDrive::add(forces_, motor_, law, model_.op.w_m);
+    ideal_ = &IdealSpeedDrive::add(forces_, motor_, idealDriveLaw(model_.drive), model_.op.w_m);
     return;
   }
   const InductionMachineParams mp = machineParams(mo);
   const DriveParams& d = model_.drive;
   if (drive_type_ == DriveType::Dtc) {
-    DtcInductionMotor::ReferenceRamp ramp;
+    DtcReferenceRamp ramp;
     ramp.enabled = true;
     ramp.w_ref0 = model_.op.w_m;
     machine_ = &DtcInductionMotor::add(forces_, motor_, mp, dtcParams(d),
                                        DtcInductionMotor::Sampling::EventHandler, ramp);
   } else {
-    GridSupply g;
-    g.V_line_rms = d.V_line;
-    g.f = d.f_grid;
-    g.connection =
-        d.connection == Connection::Star ? WindingConnection::Star : WindingConnection::Delta;
-    g.t_on = d.t_on;
-    machine_ = &DtcInductionMotor::add(forces_, motor_, mp, g);
+    machine_ = &DtcInductionMotor::add(forces_, motor_, mp, gridSupply(d));
   }
 }
 
@@ -297,100 +226,16 @@ SimTK::State DriveTrain::makeState() {
   return s;
 }
 
-SimTK::Vector DriveTrain::rollingSpeeds(const SimTK::State& s, double w_m) const {
-  SimTK::Vector u(s.getNU(), 0.0);
-  std::vector<double> w_stage(stage_bodies_.size(), 0.0);
-  auto speedOf = [&](const std::string& link) {
-    if (link == model_.motor.body.link) return w_m;
-    for (std::size_t i = 0; i < stage_links_.size(); ++i)
-      if (stage_links_[i] == link) return w_stage[i];
-    throw std::invalid_argument("no speed for link " + link);
-  };
-  for (const SpurStageParams& st : model_.stages) {
-    const double w1 = speedOf(st.driver);
-    for (std::size_t i = 0; i < stage_links_.size(); ++i)
-      if (stage_links_[i] == st.driven) w_stage[i] = -w1 * st.z_1 / st.z_2;
-  }
-  const double w_s = speedOf(model_.input_shaft.from) / model_.input_shaft.ratio;
-  const double w_c = w_s / geom_.ratio;
-  const PlanetaryParams& pl = model_.planetary;
-  const double w_p = -static_cast<double>(pl.z_s) / pl.z_p * (w_s - w_c);
-  u[motor_.getFirstUIndex(s)] = w_m;
-  for (std::size_t i = 0; i < stage_bodies_.size(); ++i)
-    u[stage_bodies_[i].getFirstUIndex(s)] = w_stage[i];
-  u[sun_.getFirstUIndex(s)] = w_s;
-  u[carrier_.getFirstUIndex(s)] = w_c;
-  for (const auto& p : planets_) u[p.getFirstUIndex(s)] = w_p;
-  u[ring_.getFirstUIndex(s)] = 0.0;
-  u[drum_.getFirstUIndex(s)] = w_c / model_.output_shaft.ratio;
-  return u;
-}
-
 void DriveTrain::setSteadyRolling(SimTK::State& s, double w_m) const {
   s.setTime(0);
   s.updQ() = 0;
-  s.updU() = rollingSpeeds(s, w_m);
+  s.updU() = shearer::rollingSpeeds(*this, s, w_m);
   setSpeedReference(s, w_m);
   if (load_) {
     load_->clearHistory();
     const_cast<GoktanDrumLoad*>(load_)->setPreHistorySpeed(w_m / totalRatio(model_));
   }
-  // Unknowns: every q but the drum's (it fixes the rigid rotation) and the drive integral.
-  const int nq = s.getNQ();
-  const int drum_q = drum_.getFirstQIndex(s);
-  std::vector<int> qs;
-  for (int i = 0; i < nq; ++i)
-    if (i != drum_q) qs.push_back(i);
-  const int n = static_cast<int>(qs.size()) + (opt_.drive ? 1 : 0);
-  auto residual = [&](SimTK::State& st) {
-    system_.realize(st, SimTK::Stage::Acceleration);
-    return SimTK::Vector(st.getUDot());
-  };
-  // The motor torque is an unknown held by the static-torque element; the drive itself
-  // gives none during the solve (ideal: zero integral and error; machine: no flux) and is
-  // set to deliver it afterwards.
-  const bool driven = opt_.drive;
-  if (driven) {
-    static_torque_.enable(s);
-    static_torque_.setForce(s, 0.0);
-    if (ideal_) ideal_->setIntegral(s, 0.0);
-    if (machine_) machine_->setFluxes(s, MachineFluxes{});
-  }
-  auto perturb = [&](SimTK::State& st, int j, double d) {
-    if (j < n - 1)
-      st.updQ()[qs[j]] += d;
-    else
-      static_torque_.setForce(st, static_torque_.getForce(st) + d);
-  };
-  for (int it = 0; it < kStaticIterations; ++it) {
-    const SimTK::Vector r0 = residual(s);
-    if (r0.normInf() < 1e-9) break;
-    SimTK::Matrix J(s.getNU(), n);
-    for (int j = 0; j < n; ++j) {
-      SimTK::State sp = s;
-      const double d = j < n - 1 ? kStaticFdStep : 1e-3;
-      perturb(sp, j, d);
-      J(j) = (residual(sp) - r0) / d;
-    }
-    SimTK::FactorQTZ qtz(J);
-    SimTK::Vector dx;
-    const SimTK::Vector rhs = -r0;
-    qtz.solve(rhs, dx);
-    for (int j = 0; j < n; ++j) perturb(s, j, dx[j]);
-  }
-  if (driven) {
-    const double T_m = static_torque_.getForce(s);
-    static_torque_.disable(s);
-    if (ideal_ && ideal_->getLaw().Ki > 0) ideal_->setIntegral(s, T_m / ideal_->getLaw().Ki);
-    if (machine_) {
-      system_.realize(s, SimTK::Stage::Model);
-      if (drive_type_ == DriveType::Dtc)
-        machine_->initializeAtOperatingPoint(s, w_m, T_m);
-      else
-        machine_->initializeGridSteadyState(s, w_m);
-    }
-  }
-  system_.realize(s, SimTK::Stage::Acceleration);
+  solveStaticEquilibrium(*this, static_torque_, s, w_m);
 }
 
 void DriveTrain::setAtRest(SimTK::State& s) const {
@@ -405,9 +250,9 @@ void DriveTrain::setAtRest(SimTK::State& s) const {
     // deeper chips and the load stalls the motor. The haul stays off until the drive has
     // reached the operating speed (at its rate limit, or 0.5 s for the ideal drive), then
     // ramps to the operating haul speed over 0.5 s.
-    const double ramp = drive_type_ == DriveType::Dtc && model_.drive.ramp_max > 0
-                            ? model_.op.w_m / model_.drive.ramp_max
-                            : 0.5;
+    const double ramp_max = dtcParams(model_.drive).ramp_max;
+    const double ramp =
+        drive_type_ == DriveType::Dtc && ramp_max > 0 ? model_.op.w_m / ramp_max : 0.5;
     load_->setHaulRamp(s, 0, 0, 0);
     load_->setHaulRamp(s, ramp + kHaulStartDelay, ramp + kHaulStartDelay + kHaulStartRamp,
                        model_.op.v_q);
@@ -529,14 +374,14 @@ namespace shearer {
 
 double DriveTrain::equivalentInertia() const {
   SimTK::State s = system_.realizeTopology();
-  s.updU() = rollingSpeeds(s, 1.0);
+  s.updU() = shearer::rollingSpeeds(*this, s, 1.0);
   system_.realize(s, SimTK::Stage::Velocity);
   return 2.0 * matter_.calcKineticEnergy(s);
 }
 
 double DriveTrain::noLoadCurrent() const {
   const double L_s = model_.motor.L_ls + model_.motor.L_m;
-  return L_s > 0 ? model_.drive.psi_ref / L_s / std::sqrt(2.0) : 0.0;
+  return L_s > 0 ? dtcParams(model_.drive).psi_ref / L_s / std::sqrt(2.0) : 0.0;
 }
 
 }  // namespace shearer

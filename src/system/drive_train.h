@@ -17,6 +17,7 @@
 #include "forces/shaft_coupling.h"
 #include "model/gear_geometry.h"
 #include "model/model.h"
+#include "system/force_params.h"
 #include "system/mesh_switch_stops.h"
 #include "system/operator_rhs.h"
 #include "system/run_monitor.h"
@@ -45,11 +46,6 @@ struct BuildOptions {
   bool switch_stops = true;
 };
 
-/// The induction machine data of a model's motor element.
-InductionMachineParams machineParams(const MotorParams& motor);
-/// The DTC inverter data of a model's drive element (type dtc).
-DtcParams dtcParams(const DriveParams& drive);
-
 /// The assembled drive train and named access to its parts and signals (SI units).
 class DriveTrain {
  public:
@@ -62,6 +58,8 @@ class DriveTrain {
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
   const SimTK::GeneralForceSubsystem& forces() const { return forces_; }
   const Model& model() const { return model_; }
+  /// The build options the train was made with.
+  const BuildOptions& options() const { return opt_; }
   const PlanetaryGeometry& geometry() const { return geom_; }
   int planets() const { return model_.planetary.N; }
 
@@ -160,8 +158,6 @@ class DriveTrain {
   SimTK::MobilizedBody addPin(SimTK::MobilizedBody& parent, const BodyParams& b, double x,
                               double y);
   const SimTK::MobilizedBody& bodyByLink(const std::string& link) const;
-  /// Rolling speeds of every mobility for motor speed w_m, rad/s.
-  SimTK::Vector rollingSpeeds(const SimTK::State& s, double w_m) const;
 
   Model model_;
   BuildOptions opt_;
@@ -182,13 +178,11 @@ class DriveTrain {
   const IdealSpeedDrive* ideal_ = nullptr;
   DtcInductionMotor* machine_ = nullptr;
   DriveType drive_type_ = DriveType::Ideal;
-  /// Holds the motor torque during the static solve (disabled otherwise).
+  /// Holds the motor torque during the static solve (system/steady_state.h; disabled
+  /// otherwise).
   SimTK::Force::MobilityConstantForce static_torque_;
   RunMonitor* monitor_ = nullptr;
   SimTK::Force::MobilityConstantForce constant_load_;
 };
-
-/// GoktanParams of a model's drum.
-GoktanParams goktanParams(const DrumParams& d);
 
 }  // namespace shearer

@@ -1,0 +1,86 @@
+#include "system/force_params.h"
+
+#include "model/gear_geometry.h"
+
+namespace shearer {
+
+InductionMachineParams machineParams(const MotorParams& mo) {
+  InductionMachineParams mp;
+  mp.R_s = mo.R_s;
+  mp.R_r = mo.R_r;
+  mp.L_ls = mo.L_ls;
+  mp.L_lr = mo.L_lr;
+  mp.L_m = mo.L_m;
+  mp.p = mo.p;
+  return mp;
+}
+
+DtcParams dtcParams(const DriveParams& d) {
+  DtcParams dp;
+  dp.V_dc = d.V_dc;
+  dp.T_s = d.T_s;
+  dp.T_speed = d.T_speed;
+  dp.d_psi = d.d_psi;
+  dp.d_T = d.d_T;
+  dp.psi_ref = d.psi_ref;
+  dp.w_base = d.w_base;
+  dp.Kp = d.Kp;
+  dp.Ki = d.Ki;
+  dp.T_max = d.T_max;
+  dp.ramp_max = d.ramp_max;
+  dp.true_flux = d.true_flux;
+  return dp;
+}
+
+GridSupply gridSupply(const DriveParams& d) {
+  GridSupply g;
+  g.V_line_rms = d.V_line;
+  g.f = d.f_grid;
+  g.connection =
+      d.connection == Connection::Star ? WindingConnection::Star : WindingConnection::Delta;
+  g.t_on = d.t_on;
+  return g;
+}
+
+IdealDriveLaw idealDriveLaw(const DriveParams& d) {
+  IdealDriveLaw law;
+  law.Kp = d.ideal_Kp;
+  law.Ki = d.ideal_Ki;
+  law.T_max = d.T_max;
+  return law;
+}
+
+GoktanParams goktanParams(const DrumParams& d) {
+  GoktanParams g;
+  g.D = d.D;
+  g.N_l = d.N_l;
+  g.m_l = d.m_l;
+  g.alpha_a = d.alpha_a;
+  g.psi = d.psi;
+  g.rear = d.position == DrumPosition::Rear;
+  g.H = d.H;
+  return g;
+}
+
+GearMeshLaw gearMeshLaw(const MeshParams& m, double eps, double c, bool switching) {
+  GearMeshLaw law;
+  law.k_single = m.k_single;
+  law.k_double = m.k_double;
+  if (!switching) law.k_single = law.k_double = meanMeshStiffness(m, eps);
+  law.eps = eps;
+  law.c = c;
+  law.e_a = m.e_a;
+  law.e_phase = m.e_phase;
+  law.backlash = m.backlash;
+  return law;
+}
+
+ShaftCouplingLaw shaftCouplingLaw(const ShaftParams& sh, bool damping) {
+  ShaftCouplingLaw law;
+  law.k = sh.k;
+  law.c = damping ? sh.c : 0.0;
+  law.ratio = sh.ratio;
+  return law;
+}
+
+}  // namespace shearer
