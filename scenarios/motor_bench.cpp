@@ -2,10 +2,10 @@
 // a motor parameter set: a direct-on-line start or a DTC run, the load constant, linear or
 // quadratic in speed, extra inertia on the rotor.
 //
-// The bench is its own small Simbody system: one rotor body on a Pin about z (J_m from the
-// model or --J, plus --load-inertia, rigidly coupled), the DtcInductionMotor force element
-// (forces/dtc_induction_motor.h), a BenchLoad (forces/bench_load.h) and the RunMonitor the
-// run loop needs. Motor and drive data come from --model; the flags override them.
+// The bench is its own small Simbody system, built by MotorBench (system/motor_bench.h): one
+// rotor body on a Pin about z (J_m from the model or --J, plus --load-inertia), the motor
+// element, a BenchLoad and the RunMonitor the run loop needs. Motor and drive data come from
+// --model; the flags override them. This file holds the flags, the run and the report.
 //
 // Outputs in --out:
 //   timeseries.csv  one row per output sample:
@@ -23,6 +23,8 @@
 //     f_s_Hz (estimated stator frequency).
 //   summary.json    the resolved scenario and motor data, how the run ended, and the key
 //     figures (see writeResults below).
+#include "system/motor_bench.h"
+
 #include <Simbody.h>
 #include <unistd.h>
 
@@ -36,43 +38,23 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
-#include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "forces/bench_load.h"
-#include "forces/dtc_induction_motor.h"
+#include "forces/constants.h"
 #include "model/model.h"
 #include "model/model_io.h"
 #include "scenario_common.h"
 #include "sim/recorder.h"
 #include "sim/simulation.h"
-#include "system/run_monitor.h"
 
 namespace shearer {
 namespace {
 
-constexpr double kPi = 3.141592653589793;
-constexpr double kRpm = 2 * kPi / 60;  // rad/s per r/min
-
-/// Largest integrator step under the DTC, s: two RK3 steps per 20 us sample, the step the
-/// drive-train scenarios use (docs/pitfalls.md #11). The step is T_s divided into equal parts.
-constexpr double kDtcMaxStep = 10e-6;
-/// Integrator steps per supply period direct on line (20 us at 50 Hz): RK3's relative
-/// error per period is then of order (2 pi / 1000)^3 = 2.5e-7, far below what a parameter
-/// check can see.
-constexpr double kDolStepsPerPeriod = 1000;
-/// Largest integrator step direct on line, s (the 50 Hz value).
-constexpr double kDolMaxStep = 20e-6;
-/// The constant load's standstill band (BenchLoadParams::w_smooth), rad/s: about 1 r/min,
-/// widened when needed so the band's time constant J w_smooth / T_L spans at least
-/// kSmoothSteps integrator steps (explicit RK3 stays stable far below its limit).
-constexpr double kLoadSmoothSpeed = 0.1;
-constexpr double kSmoothSteps = 10;
 /// The run stops as a runaway when |w_m| exceeds this multiple of the largest speed the
 /// scenario can ask for (synchronous speed, reference, base speed).
 constexpr double kRunawayFactor = 2.0;
@@ -90,14 +72,7 @@ constexpr double kStalledSpeed = 0.1;
 /// every other sample (its time resolution is reported).
 constexpr std::size_t kHistoryCapacity = 1 << 20;
 
-std::string formatValue(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
-// ---- flags and the resolved scenario -----------------------------------------------------
+// ---- flags -----------------------------------------------------------------------------
 
 /// The motor_bench flags as given (units as on the command line).
 struct BenchFlags {
@@ -127,26 +102,6 @@ struct BenchFlags {
 struct GivenFlags {
   CLI::Option *R_s, *R_r, *L_ls, *L_lr, *L_m, *poles, *J, *supply, *v_line, *frequency, *connection,
       *switch_on, *speed_ref, *ramp, *load_torque, *load_speed;
-};
-
-/// Everything the run uses, resolved from the model and the flags. SI units.
-struct BenchScenario {
-  BenchFlags flags;
-  std::string model_name;
-  InductionMachineParams machine;
-  double J_m = 0;      ///< rotor inertia, kg m^2
-  double J_load = 0;   ///< extra load inertia on the rotor, kg m^2
-  double I_rated = 0;  ///< rated RMS current of the model, A (0: unknown)
-  double T_rated = 0;  ///< P_rated / synchronous speed at the rated frequency, N m
-  bool dtc = true;     ///< DTC inverter (true) or direct on line
-  DtcParams drive;     ///< inverter data (DTC)
-  GridSupply grid;     ///< grid data (DOL)
-  double w_ref = 0;    ///< DTC speed reference applied at t_on, rad/s
-  double t_on = 0;     ///< switch-on time, s
-  BenchLoadParams load;
-  double step = 0;   ///< fixed integrator step, s
-  double w_max = 0;  ///< largest speed the scenario asks for, rad/s (the runaway guard's base)
-  double J_total() const { return J_m + J_load; }
 };
 
 void addFlags(CLI::App& app, BenchFlags& f, GivenFlags& g) {
@@ -229,126 +184,43 @@ void rejectForeignFlags(bool dtc, const GivenFlags& g) {
                                   (dtc ? "dol" : "dtc") + " only");
 }
 
-BenchScenario resolve(const BenchFlags& f, const GivenFlags& g, const Model& m) {
-  BenchScenario sc;
-  sc.flags = f;
-  sc.model_name = m.name;
-  const MotorParams& mo = m.motor;
-  const DriveParams& d = m.drive;
-  InductionMachineParams& mp = sc.machine;
-  mp = machineParams(mo);
-  mp.R_s = given(g.R_s) ? f.R_s : mo.R_s;
-  mp.R_r = given(g.R_r) ? f.R_r : mo.R_r;
-  mp.L_ls = given(g.L_ls) ? f.L_ls : mo.L_ls;
-  mp.L_lr = given(g.L_lr) ? f.L_lr : mo.L_lr;
-  mp.L_m = given(g.L_m) ? f.L_m : mo.L_m;
-  if (given(g.poles) && f.poles % 2 != 0)
-    throw std::invalid_argument("motor data: --poles (2 p) must be even, got " +
-                                std::to_string(f.poles));
-  mp.p = given(g.poles) ? f.poles / 2 : mo.p;
-  mp.validate();
-  sc.J_m = given(g.J) ? f.J : mo.body.J;
-  sc.J_load = f.load_inertia;
-  if (!(sc.J_total() > 0))
-    throw std::invalid_argument("motor data: rotor plus load inertia must be > 0 kg m^2, got " +
-                                formatValue(sc.J_total()));
-  sc.I_rated = mo.I_rated;
-  const double w_sync_rated = 2 * kPi * mo.f_rated / mp.p;
-  sc.T_rated = mo.P_rated > 0 && w_sync_rated > 0 ? mo.P_rated / w_sync_rated : 0.0;
-
-  sc.dtc = given(g.supply) ? f.supply == "dtc" : d.type != DriveType::Dol;
-  rejectForeignFlags(sc.dtc, g);
-  sc.t_on = given(g.switch_on) ? f.switch_on : (sc.dtc ? 0.0 : d.t_on);
-  double w_max = 0;  // largest speed the scenario asks for, rad/s
-  if (sc.dtc) {
-    DtcParams& dp = sc.drive;
-    dp = dtcParams(d);
-    if (given(g.ramp)) dp.ramp_max = f.ramp * kRpm;
-    dp.validate();
-    sc.w_ref = given(g.speed_ref) ? f.speed_ref * kRpm : m.op.w_m;
-    sc.step = dp.T_s / std::ceil(dp.T_s / kDtcMaxStep * (1 - 1e-9));
-    w_max = std::max({std::abs(sc.w_ref), dp.w_base});
-  } else {
-    GridSupply& gs = sc.grid;
-    gs.V_line_rms = given(g.v_line) ? f.v_line : (d.V_line > 0 ? d.V_line : mo.V_rated);
-    gs.f = given(g.frequency) ? f.frequency : d.f_grid;
-    const bool delta =
-        given(g.connection) ? f.connection == "delta" : d.connection == Connection::Delta;
-    gs.connection = delta ? WindingConnection::Delta : WindingConnection::Star;
-    gs.t_on = sc.t_on;
-    gs.validate();
-    sc.step = std::min(kDolMaxStep, 1.0 / (kDolStepsPerPeriod * gs.f));
-    w_max = 2 * kPi * gs.f / mp.p;
-  }
-  sc.load.kind = parseBenchLoadKind(f.load);
-  sc.load.T_L = given(g.load_torque) ? f.load_torque : sc.T_rated;
-  sc.load.w_L = given(g.load_speed) ? f.load_speed * kRpm : m.op.w_m;
-  if (!(sc.load.w_L > 0)) sc.load.w_L = w_max;
-  sc.load.w_smooth =
-      std::max(kLoadSmoothSpeed, kSmoothSteps * sc.step * sc.load.T_L / sc.J_total());
-  sc.load.validate();
-  sc.w_max = w_max;
-  return sc;
+/// The bench overrides the given flags make (r/min converted to rad/s).
+MotorBenchOverrides overridesOf(const BenchFlags& f, const GivenFlags& g) {
+  MotorBenchOverrides o;
+  auto take = [](const CLI::Option* opt, std::optional<double>& to, double v) {
+    if (given(opt)) to = v;
+  };
+  take(g.R_s, o.R_s, f.R_s);
+  take(g.R_r, o.R_r, f.R_r);
+  take(g.L_ls, o.L_ls, f.L_ls);
+  take(g.L_lr, o.L_lr, f.L_lr);
+  take(g.L_m, o.L_m, f.L_m);
+  if (given(g.poles)) o.poles = f.poles;
+  take(g.J, o.J_m, f.J);
+  if (given(g.supply)) o.dtc = f.supply == "dtc";
+  take(g.v_line, o.V_line, f.v_line);
+  take(g.frequency, o.f_grid, f.frequency);
+  if (given(g.connection))
+    o.connection = f.connection == "delta" ? WindingConnection::Delta : WindingConnection::Star;
+  take(g.switch_on, o.t_on, f.switch_on);
+  take(g.speed_ref, o.w_ref, f.speed_ref * kRadPerSPerRpm);
+  take(g.ramp, o.ramp_max, f.ramp * kRadPerSPerRpm);
+  o.load = parseBenchLoadKind(f.load);
+  take(g.load_torque, o.T_L, f.load_torque);
+  take(g.load_speed, o.w_L, f.load_speed * kRadPerSPerRpm);
+  o.J_load = f.load_inertia;
+  return o;
 }
 
-// ---- the bench system ----------------------------------------------------------------------
+// ---- the recorded columns --------------------------------------------------------------------
 
-/// Steps the DTC speed reference to w_ref at t_on (when t_on > 0).
-class SpeedReferenceStep : public SimTK::ScheduledEventHandler {
- public:
-  SpeedReferenceStep(const DtcInductionMotor& motor, double t_on, double w_ref)
-      : motor_(motor), t_on_(t_on), w_ref_(w_ref) {}
-  SimTK::Real getNextEventTime(const SimTK::State& s, bool includeCurrentTime) const override {
-    const double t = s.getTime();
-    return (t < t_on_ || (includeCurrentTime && t == t_on_)) ? t_on_ : SimTK::Infinity;
-  }
-  void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override {
-    motor_.setSpeedReference(s, w_ref_);
-  }
-
- private:
-  const DtcInductionMotor& motor_;
-  double t_on_, w_ref_;
-};
-
-/// The rotor on its Pin, the motor, the load and the run monitor.
-struct Bench {
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter{system};
-  SimTK::GeneralForceSubsystem forces{system};
-  SimTK::MobilizedBody::Pin rotor;
-  const DtcInductionMotor* motor = nullptr;
-  const BenchLoad* load = nullptr;
-  RunMonitor* monitor = nullptr;
-
-  explicit Bench(const BenchScenario& sc)
-      : rotor(matter.Ground(), SimTK::Transform(),
-              // Only the polar inertia matters on a Pin about z; transverse values keep it valid.
-              SimTK::Body::Rigid(SimTK::MassProperties(
-                  1.0, SimTK::Vec3(0),
-                  SimTK::Inertia(0.6 * sc.J_total(), 0.6 * sc.J_total(), sc.J_total()))),
-              SimTK::Transform()) {
-    if (sc.dtc) {
-      motor = &DtcInductionMotor::add(forces, rotor, sc.machine, sc.drive);
-      if (sc.t_on > 0) system.addEventHandler(new SpeedReferenceStep(*motor, sc.t_on, sc.w_ref));
-    } else {
-      motor = &DtcInductionMotor::add(forces, rotor, sc.machine, sc.grid);
-    }
-    load = &BenchLoad::add(forces, rotor, sc.load);
-    monitor = new RunMonitor();
-    system.addEventReporter(monitor);  // before any State is made (simulate() needs it)
-  }
-  double speed(const SimTK::State& s) const { return rotor.getOneU(s, 0); }
-  double kineticEnergy(const SimTK::State& s) const { return matter.calcKineticEnergy(s); }
-};
-
-std::vector<Column> benchColumns(const Bench& b, bool dtc) {
-  const DtcInductionMotor& m = *b.motor;
+std::vector<Column> benchColumns(const MotorBench& b, bool dtc) {
+  const DtcInductionMotor& m = b.motor();
   std::vector<Column> c;
   c.push_back({"time_s", [](const SimTK::State& s) { return s.getTime(); }});
-  c.push_back({"n_m_rpm", [&b](const SimTK::State& s) { return b.speed(s) / kRpm; }});
+  c.push_back({"n_m_rpm", [&b](const SimTK::State& s) { return b.speed(s) / kRadPerSPerRpm; }});
   c.push_back({"T_e_Nm", [&m](const SimTK::State& s) { return m.calcTorque(s); }});
-  c.push_back({"T_load_Nm", [&b](const SimTK::State& s) { return -b.load->calcTorque(s); }});
+  c.push_back({"T_load_Nm", [&b](const SimTK::State& s) { return -b.load().calcTorque(s); }});
   c.push_back({"i_a_A", [&m](const SimTK::State& s) { return m.calcPhaseCurrents(s).a; }});
   c.push_back({"i_b_A", [&m](const SimTK::State& s) { return m.calcPhaseCurrents(s).b; }});
   c.push_back({"i_c_A", [&m](const SimTK::State& s) { return m.calcPhaseCurrents(s).c; }});
@@ -371,8 +243,9 @@ std::vector<Column> benchColumns(const Bench& b, bool dtc) {
     c.push_back({"S_a", [&m](const SimTK::State& s) { return double(m.getSwitches(s).S_a); }});
     c.push_back({"S_b", [&m](const SimTK::State& s) { return double(m.getSwitches(s).S_b); }});
     c.push_back({"S_c", [&m](const SimTK::State& s) { return double(m.getSwitches(s).S_c); }});
-    c.push_back(
-        {"n_ref_rpm", [&m](const SimTK::State& s) { return m.getRampedSpeedReference(s) / kRpm; }});
+    c.push_back({"n_ref_rpm", [&m](const SimTK::State& s) {
+                   return m.getRampedSpeedReference(s) / kRadPerSPerRpm;
+                 }});
     c.push_back(
         {"f_s_Hz", [&m](const SimTK::State& s) { return m.getEstimatedStatorFrequency(s); }});
   }
@@ -436,8 +309,7 @@ nlohmann::json nullIfNan(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
 }
 
-nlohmann::json scenarioJson(const BenchScenario& sc) {
-  const BenchFlags& f = sc.flags;
+nlohmann::json scenarioJson(const MotorBenchSpec& sc, const BenchFlags& f) {
   const InductionMachineParams& m = sc.machine;
   nlohmann::json j;
   j["software"] = {{"name", "shearer-sim"}, {"version", SHEARER_VERSION}};
@@ -463,13 +335,13 @@ nlohmann::json scenarioJson(const BenchScenario& sc) {
                   {"d_psi_Wb", d.d_psi},
                   {"d_T_Nm", d.d_T},
                   {"psi_ref_Wb", d.psi_ref},
-                  {"n_base_rpm", d.w_base / kRpm},
+                  {"n_base_rpm", d.w_base / kRadPerSPerRpm},
                   {"Kp_Nms_rad", d.Kp},
                   {"Ki_Nm_rad", d.Ki},
                   {"T_max_Nm", d.T_max},
-                  {"ramp_rpm_s", d.ramp_max / kRpm},
+                  {"ramp_rpm_s", d.ramp_max / kRadPerSPerRpm},
                   {"flux_source", d.true_flux ? "true flux" : "estimator"},
-                  {"n_ref_rpm", sc.w_ref / kRpm}};
+                  {"n_ref_rpm", sc.w_ref / kRadPerSPerRpm}};
   } else {
     const GridSupply& g = sc.grid;
     j["drive"] = {{"V_line_V", g.V_line_rms},
@@ -483,8 +355,8 @@ nlohmann::json scenarioJson(const BenchScenario& sc) {
   j["load"] = {{"kind", toString(sc.load.kind)},
                {"exponent", sc.load.exponent()},
                {"T_L_Nm", sc.load.T_L},
-               {"n_L_rpm", sc.load.w_L / kRpm},
-               {"standstill_band_rpm", sc.load.w_smooth / kRpm},
+               {"n_L_rpm", sc.load.w_L / kRadPerSPerRpm},
+               {"standstill_band_rpm", sc.load.w_smooth / kRadPerSPerRpm},
                {"J_load_kg_m2", sc.J_load}};
   return j;
 }
@@ -503,13 +375,13 @@ int main(int argc, char** argv) {
     std::vector<std::string> warnings;
     const Model model = loadModel(f.model_path, &warnings);
     for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
-    const BenchScenario sc = resolve(f, g, model);
+    const MotorBenchOverrides overrides = overridesOf(f, g);
+    rejectForeignFlags(motorBenchUsesDtc(model, overrides), g);
+    const MotorBenchSpec sc = resolveMotorBench(model, overrides);
 
-    Bench bench(sc);
-    const DtcInductionMotor& motor = *bench.motor;
-    SimTK::State s = bench.system.realizeTopology();
-    bench.system.realizeModel(s);
-    if (sc.dtc && !(sc.t_on > 0)) motor.setSpeedReference(s, sc.w_ref);
+    MotorBench bench(sc);
+    const DtcInductionMotor& motor = bench.motor();
+    SimTK::State s = bench.makeState();
 
     std::filesystem::create_directories(f.out);
     CsvRecorder csv(f.out + "/timeseries.csv", benchColumns(bench, sc.dtc));
@@ -524,7 +396,7 @@ int main(int argc, char** argv) {
     hooks.output_period = 1.0 / f.output_rate;
     hooks.progress = isatty(2) != 0;
     hooks.output = [&](const SimTK::State& st) {
-      bench.system.realize(st, SimTK::Stage::Acceleration);
+      bench.system().realize(st, SimTK::Stage::Acceleration);
       csv.write(st);
       const std::vector<double>& r = csv.lastRow();
       const double t = st.getTime();
@@ -549,13 +421,13 @@ int main(int argc, char** argv) {
         if (!std::isfinite(st.getY()[i]))
           return "non-finite state at t = " + std::to_string(st.getTime()) + " s";
       if (std::abs(bench.speed(st)) > w_guard)
-        return "runaway: speed " + std::to_string(bench.speed(st) / kRpm) +
+        return "runaway: speed " + std::to_string(bench.speed(st) / kRadPerSPerRpm) +
                " r/min at t = " + std::to_string(st.getTime()) + " s";
       return {};
     };
     installStopSignalHandlers();
     const auto cpu0 = std::clock();
-    const RunResult res = simulate(bench.system, *bench.monitor, s, f.duration,
+    const RunResult res = simulate(bench.system(), bench.monitor(), s, f.duration,
                                    IntegratorSettings{"rk3", sc.step}, hooks);
     const double cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
     csv.flush();
@@ -577,13 +449,13 @@ int main(int argc, char** argv) {
                               ? Tw.rms_fluct / std::abs(Tw.mean)
                               : std::numeric_limits<double>::quiet_NaN();
     // Energy: E_in = E_cu + W_mag + KE + W_load (everything starts at zero).
-    bench.system.realize(s, SimTK::Stage::Acceleration);
+    bench.system().realize(s, SimTK::Stage::Acceleration);
     const double E_in = motor.getInputEnergy(s), E_cu = motor.getCopperLossEnergy(s);
     const double W_mag = motor.calcMagneticEnergy(s), KE = bench.kineticEnergy(s);
-    const double W_load = bench.load->getAbsorbedEnergy(s);
+    const double W_load = bench.load().getAbsorbedEnergy(s);
     const double residual = E_in - E_cu - W_mag - KE - W_load;
 
-    nlohmann::json j = scenarioJson(sc);
+    nlohmann::json j = scenarioJson(sc, f);
     j["run"] = {
         {"ended_by", res.ended_by}, {"completed", res.completed},
         {"t_end_s", res.t_end},     {"wall_s", res.wall_s},
@@ -591,7 +463,7 @@ int main(int argc, char** argv) {
         {"steps", res.steps},       {"realizations", res.realizations},
         {"rows", csv.rows()},       {"timeseries", "timeseries.csv"}};
     nlohmann::json r;
-    r["final_speed_rpm"] = w_final / kRpm;
+    r["final_speed_rpm"] = w_final / kRadPerSPerRpm;
     r["final_i_rms_A"] = nullIfNan(i_rms_final);
     r["i_s_peak_max_A"] = ip.max;
     r["i_s_peak_max_time_s"] = ip.t_max;
@@ -637,7 +509,7 @@ int main(int argc, char** argv) {
     if (sc.load.kind != BenchLoadKind::None) std::printf(" %.0f N m", sc.load.T_L);
     std::printf(", %s at t = %.4g s (wall %.2f s, CPU %.2f s)\n", res.ended_by.c_str(), res.t_end,
                 res.wall_s, cpu_s);
-    std::printf("  %-30s %12.2f r/min\n", "final speed", w_final / kRpm);
+    std::printf("  %-30s %12.2f r/min\n", "final speed", w_final / kRadPerSPerRpm);
     std::printf("  %-30s %12.2f A\n", "final i_rms", i_rms_final);
     std::printf("  %-30s %12.1f A at %.4f s", "peak |i_s| (winding peak)", ip.max, ip.t_max);
     if (std::isfinite(peak_ratio)) std::printf(" (%.2f x rated peak)", peak_ratio);
