@@ -107,7 +107,7 @@ DtcInductionMotor::DtcInductionMotor(const SimTK::GeneralForceSubsystem& forces,
                                      const SimTK::MobilizedBody& motor,
                                      const InductionMachineParams& machine, Supply supply,
                                      const DtcParams& dtc, const GridSupply& grid,
-                                     const ReferenceRamp& ramp)
+                                     const DtcReferenceRamp& ramp)
     : forces_index_(forces.getMySubsystemIndex()),
       motor_(motor),
       machine_(machine),
@@ -132,7 +132,7 @@ DtcInductionMotor& DtcInductionMotor::add(SimTK::GeneralForceSubsystem& forces,
                                           const SimTK::MobilizedBody& motor,
                                           const InductionMachineParams& machine,
                                           const DtcParams& dtc, Sampling sampling,
-                                          const ReferenceRamp& ramp) {
+                                          const DtcReferenceRamp& ramp) {
   auto* impl =
       new DtcInductionMotor(forces, motor, machine, Supply::Inverter, dtc, GridSupply{}, ramp);
   SimTK::Force::Custom(forces, impl);
@@ -148,7 +148,7 @@ DtcInductionMotor& DtcInductionMotor::add(SimTK::GeneralForceSubsystem& forces,
                                           const InductionMachineParams& machine,
                                           const GridSupply& grid) {
   auto* impl = new DtcInductionMotor(forces, motor, machine, Supply::Grid, DtcParams{}, grid,
-                                     ReferenceRamp{});
+                                     DtcReferenceRamp{});
   SimTK::Force::Custom(forces, impl);
   if (grid.T_meter > 0) forces.updSystem().addEventHandler(new MotorSampler(*impl, grid.T_meter));
   if (grid.t_on > 0) forces.updSystem().addEventHandler(new GridSwitchOn(*impl, grid.t_on));

@@ -43,6 +43,14 @@ struct GridSupply {
   double calcWindingVoltageAngleAtSwitchOn() const;
 };
 
+/// The drive's own scenario ramp of the speed reference (as IdealSpeedDrive has one): a
+/// LinearRamp held as a discrete state and fed to the controller every T_speed by a
+/// PeriodicEventHandler registered after the controller's sampler.
+struct DtcReferenceRamp {
+  bool enabled = false;  ///< false: no ramp (setSpeedRamp refuses)
+  double w_ref0 = 0;     ///< value of the ramp before any command, rad/s
+};
+
 /// Induction motor driving one Pin mobilizer, as a Force::Custom.
 ///
 /// State: z = (psi_s_alpha, psi_s_beta, psi_r_alpha, psi_r_beta) in Wb (docs/theory.md section 5),
@@ -81,21 +89,13 @@ class DtcInductionMotor : public SimTK::Force::Custom::Implementation, public ZD
     External       ///< the caller, by sampleController() every T_s in its own loop
   };
 
-  /// The drive's own scenario ramp of the speed reference (as IdealSpeedDrive has one): a
-  /// LinearRamp held as a discrete state and fed to the controller every T_speed by a
-  /// PeriodicEventHandler registered after the controller's sampler.
-  struct ReferenceRamp {
-    bool enabled = false;  ///< false: no ramp (setSpeedRamp refuses)
-    double w_ref0 = 0;     ///< value of the ramp before any command, rad/s
-  };
-
   /// Adds the motor fed by the DTC inverter. `motor` must have one mobility (a Pin about z).
   /// The speed reference starts at 0 rad/s; the fluxes at 0 (a demagnetized machine).
   static DtcInductionMotor& add(SimTK::GeneralForceSubsystem& forces,
                                 const SimTK::MobilizedBody& motor,
                                 const InductionMachineParams& machine, const DtcParams& dtc,
                                 Sampling sampling = Sampling::EventHandler,
-                                const ReferenceRamp& ramp = ReferenceRamp{});
+                                const DtcReferenceRamp& ramp = DtcReferenceRamp{});
   /// Adds the motor on the grid, direct on line.
   static DtcInductionMotor& add(SimTK::GeneralForceSubsystem& forces,
                                 const SimTK::MobilizedBody& motor,
@@ -110,7 +110,7 @@ class DtcInductionMotor : public SimTK::Force::Custom::Implementation, public ZD
   void setSpeedReference(SimTK::State& s, double w_ref) const;
   /// Ramps the reference ramp from its value at t0 to w1 (rad/s) at t1 (s); the ramp feeds
   /// the controller every T_speed while it runs and once after its end. Needs the reference
-  /// ramp (ReferenceRamp::enabled).
+  /// ramp (DtcReferenceRamp::enabled).
   void setSpeedRamp(SimTK::State& s, double t0, double t1, double w1) const;
   /// True when the element holds a reference ramp.
   bool hasReferenceRamp() const { return ramp_.enabled; }
@@ -219,7 +219,7 @@ class DtcInductionMotor : public SimTK::Force::Custom::Implementation, public ZD
  private:
   DtcInductionMotor(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& motor,
                     const InductionMachineParams& machine, Supply supply, const DtcParams& dtc,
-                    const GridSupply& grid, const ReferenceRamp& ramp);
+                    const GridSupply& grid, const DtcReferenceRamp& ramp);
   class RampUpdater;
 
   /// The controller's speed command (what setSpeedReference does besides the ramp).
@@ -242,7 +242,7 @@ class DtcInductionMotor : public SimTK::Force::Custom::Implementation, public ZD
   Supply supply_;
   DtcParams dtc_;
   GridSupply grid_;
-  ReferenceRamp ramp_;
+  DtcReferenceRamp ramp_;
   bool has_meter_ = false;
   RmsMeterParams meter_params_;
 

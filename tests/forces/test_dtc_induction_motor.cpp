@@ -540,7 +540,7 @@ TEST_CASE("Inverter commands on a grid motor are refused", "[motor]") {
 // ---- the reference ramp --------------------------------------------------------------------
 
 TEST_CASE("The inverter's reference ramp feeds the controller every T_speed", "[motor]") {
-  // Contract (forces/dtc_induction_motor.h, ReferenceRamp): while the ramp runs the speed
+  // Contract (forces/dtc_induction_motor.h, DtcReferenceRamp): while the ramp runs the speed
   // reference is the ramp's value at the last speed-loop sample; after its end it holds the
   // end value; setSpeedReference makes the ramp constant.
   // The sample times are k T_speed in floating point: the ramp value there differs from the
@@ -551,7 +551,7 @@ TEST_CASE("The inverter's reference ramp feeds the controller every T_speed", "[
   const double t0 = 10 * d.T_speed, t1 = 30 * d.T_speed;
   Bench b;
   b.addLoad(kRatedTorque);
-  DtcInductionMotor::ReferenceRamp ramp;
+  DtcReferenceRamp ramp;
   ramp.enabled = true;
   ramp.w_ref0 = w0;
   DtcInductionMotor& motor = DtcInductionMotor::add(
