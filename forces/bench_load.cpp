@@ -2,21 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
+#include "forces/param_checks.h"
+
 namespace shearer {
-
-namespace {
-
-std::string formatValue(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
-}  // namespace
 
 std::string toString(BenchLoadKind kind) {
   switch (kind) {
@@ -41,15 +31,9 @@ BenchLoadKind parseBenchLoadKind(const std::string& name) {
 }
 
 void BenchLoadParams::validate() const {
-  if (!(T_L >= 0) || !std::isfinite(T_L))
-    throw std::invalid_argument("bench load: load torque T_L must be >= 0 N m, got " +
-                                formatValue(T_L));
-  if (!(w_L > 0) || !std::isfinite(w_L))
-    throw std::invalid_argument("bench load: load speed w_L must be > 0 rad/s, got " +
-                                formatValue(w_L));
-  if (!(w_smooth > 0) || !std::isfinite(w_smooth))
-    throw std::invalid_argument("bench load: standstill band w_smooth must be > 0 rad/s, got " +
-                                formatValue(w_smooth));
+  checks::requireNonNegative("bench load", "load torque T_L", "N m", T_L);
+  checks::requirePositive("bench load", "load speed w_L", "rad/s", w_L);
+  checks::requirePositive("bench load", "standstill band w_smooth", "rad/s", w_smooth);
 }
 
 int BenchLoadParams::exponent() const {

@@ -2,63 +2,49 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "forces/constants.h"
+#include "forces/param_checks.h"
 
 namespace shearer {
 
 namespace {
 
-constexpr double kPi = 3.141592653589793;
-
-std::string formatValue(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
-[[noreturn]] void reject(const std::string& what, double v) {
-  throw std::invalid_argument("DTC: " + what + ", got " + formatValue(v));
-}
-
-void requirePositive(const char* name, const char* unit, double v) {
-  if (!(v > 0) || !std::isfinite(v)) reject(std::string(name) + " must be > 0 " + unit, v);
-}
-
-void requireNonNegative(const char* name, const char* unit, double v) {
-  if (!(v >= 0) || !std::isfinite(v)) reject(std::string(name) + " must be >= 0 " + unit, v);
-}
+constexpr const char* kOwner = "DTC";
 
 // Wraps an angle difference into (-pi, pi].
 double wrapAngle(double a) {
-  while (a > kPi) a -= 2 * kPi;
-  while (a <= -kPi) a += 2 * kPi;
+  while (a > kPi) a -= kTwoPi;
+  while (a <= -kPi) a += kTwoPi;
   return a;
 }
 
 }  // namespace
 
 void DtcParams::validate() const {
-  requirePositive("DC-link voltage V_dc", "V", V_dc);
-  requirePositive("sample period T_s", "s", T_s);
-  requirePositive("speed-loop period T_speed", "s", T_speed);
+  checks::requirePositive(kOwner, "DC-link voltage V_dc", "V", V_dc);
+  checks::requirePositive(kOwner, "sample period T_s", "s", T_s);
+  checks::requirePositive(kOwner, "speed-loop period T_speed", "s", T_speed);
   if (T_speed < T_s)
-    reject("speed-loop period T_speed must be >= T_s = " + formatValue(T_s) + " s", T_speed);
+    checks::reject(kOwner,
+                   "speed-loop period T_speed must be >= T_s = " + checks::formatValue(T_s) + " s",
+                   T_speed);
   const double n = T_speed / T_s;
   if (std::abs(n - std::round(n)) > 1e-6 * n)
-    reject(
-        "speed-loop period T_speed must be an integer multiple of T_s = " + formatValue(T_s) + " s",
-        T_speed);
-  requirePositive("flux band d_psi", "Wb", d_psi);
-  requirePositive("torque band d_T", "N m", d_T);
-  requirePositive("flux reference psi_ref", "Wb", psi_ref);
-  requirePositive("base speed w_base", "rad/s", w_base);
-  requireNonNegative("speed PI gain Kp", "N m s/rad", Kp);
-  requireNonNegative("speed PI gain Ki", "N m/rad", Ki);
-  requirePositive("torque limit T_max", "N m", T_max);
-  requirePositive("speed-reference rate limit ramp_max", "rad/s^2", ramp_max);
+    checks::reject(kOwner,
+                   "speed-loop period T_speed must be an integer multiple of T_s = " +
+                       checks::formatValue(T_s) + " s",
+                   T_speed);
+  checks::requirePositive(kOwner, "flux band d_psi", "Wb", d_psi);
+  checks::requirePositive(kOwner, "torque band d_T", "N m", d_T);
+  checks::requirePositive(kOwner, "flux reference psi_ref", "Wb", psi_ref);
+  checks::requirePositive(kOwner, "base speed w_base", "rad/s", w_base);
+  checks::requireNonNegative(kOwner, "speed PI gain Kp", "N m s/rad", Kp);
+  checks::requireNonNegative(kOwner, "speed PI gain Ki", "N m/rad", Ki);
+  checks::requirePositive(kOwner, "torque limit T_max", "N m", T_max);
+  checks::requirePositive(kOwner, "speed-reference rate limit ramp_max", "rad/s^2", ramp_max);
 }
 
 int DtcParams::speedLoopDivider() const {

@@ -1,9 +1,11 @@
 #include "forces/induction_machine.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "forces/constants.h"
+#include "forces/param_checks.h"
 
 namespace shearer {
 
@@ -11,20 +13,7 @@ namespace {
 
 using Complex = std::complex<double>;
 
-constexpr double kTwoPi = 6.283185307179586;
-
-std::string formatValue(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
-void requirePositive(const char* name, const char* unit, double v) {
-  if (!(v > 0) || !std::isfinite(v))
-    throw std::invalid_argument(std::string("induction machine: ") + name + " must be > 0 " + unit +
-                                ", got " + formatValue(v));
-}
+constexpr const char* kOwner = "induction machine";
 
 AlphaBeta toAlphaBeta(const Complex& x) {
   return {x.real(), x.imag()};
@@ -49,11 +38,11 @@ double magnitude(const AlphaBeta& x) {
 }
 
 void InductionMachineParams::validate() const {
-  requirePositive("stator resistance R_s", "ohm", R_s);
-  requirePositive("rotor resistance R_r", "ohm", R_r);
-  requirePositive("stator leakage inductance L_ls", "H", L_ls);
-  requirePositive("rotor leakage inductance L_lr", "H", L_lr);
-  requirePositive("magnetizing inductance L_m", "H", L_m);
+  checks::requirePositive(kOwner, "stator resistance R_s", "ohm", R_s);
+  checks::requirePositive(kOwner, "rotor resistance R_r", "ohm", R_r);
+  checks::requirePositive(kOwner, "stator leakage inductance L_ls", "H", L_ls);
+  checks::requirePositive(kOwner, "rotor leakage inductance L_lr", "H", L_lr);
+  checks::requirePositive(kOwner, "magnetizing inductance L_m", "H", L_m);
   if (p < 1)
     throw std::invalid_argument("induction machine: pole pairs p must be >= 1, got " +
                                 std::to_string(p));
@@ -111,7 +100,7 @@ EquivalentCircuitPoint calcEquivalentCircuit(const InductionMachineParams& m, do
   m.validate();
   if (!(f_e > 0))
     throw std::invalid_argument("equivalent circuit: frequency f_e must be > 0 Hz, got " +
-                                formatValue(f_e));
+                                checks::formatValue(f_e));
   const Complex j(0, 1);
   const double w_e = kTwoPi * f_e;
   const Complex Z_m = j * w_e * m.L_m;
@@ -143,7 +132,7 @@ double solveSlipForTorque(const InductionMachineParams& m, double V_ph_rms, doub
                           double T_e) {
   if (!(T_e >= 0) || !std::isfinite(T_e))
     throw std::invalid_argument("equivalent circuit: torque must be >= 0 N m, got " +
-                                formatValue(T_e));
+                                checks::formatValue(T_e));
   // Pull-out slip by golden-section search on (0, 1]; torque is unimodal in slip there.
   double a = 1e-9, b = 1.0;
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
@@ -158,8 +147,9 @@ double solveSlipForTorque(const InductionMachineParams& m, double V_ph_rms, doub
   const double s_po = 0.5 * (a + b);
   const double T_po = calcEquivalentCircuit(m, V_ph_rms, f_e, s_po).T_e;
   if (T_e > T_po)
-    throw std::invalid_argument("equivalent circuit: torque " + formatValue(T_e) +
-                                " N m exceeds the pull-out torque " + formatValue(T_po) + " N m");
+    throw std::invalid_argument("equivalent circuit: torque " + checks::formatValue(T_e) +
+                                " N m exceeds the pull-out torque " + checks::formatValue(T_po) +
+                                " N m");
   double lo = 0.0, hi = s_po;
   for (int it = 0; it < 200; ++it) {
     const double mid = 0.5 * (lo + hi);
@@ -176,7 +166,7 @@ MachineSteadyState calcSteadyStateAtFlux(const InductionMachineParams& m, double
   m.validate();
   if (!(psi_s_mag > 0) || !std::isfinite(psi_s_mag))
     throw std::invalid_argument("steady state: stator flux must be > 0 Wb, got " +
-                                formatValue(psi_s_mag));
+                                checks::formatValue(psi_s_mag));
   // At constant stator flux the torque rises with slip frequency up to the pull-out value at
   // w_sl = R_r / (sigma L_r); solve |T_e| on that branch by bisection, then restore the sign.
   const double w_po = m.R_r / (m.sigma() * m.L_r());
@@ -184,9 +174,9 @@ MachineSteadyState calcSteadyStateAtFlux(const InductionMachineParams& m, double
   const double T_po = torqueAtSlipFrequency(m, psi_s_mag, w_po, i_s, i_r);
   const double T_abs = std::abs(T_e);
   if (T_abs > T_po)
-    throw std::invalid_argument("steady state: torque " + formatValue(T_e) +
-                                " N m exceeds the pull-out torque " + formatValue(T_po) +
-                                " N m at stator flux " + formatValue(psi_s_mag) + " Wb");
+    throw std::invalid_argument("steady state: torque " + checks::formatValue(T_e) +
+                                " N m exceeds the pull-out torque " + checks::formatValue(T_po) +
+                                " N m at stator flux " + checks::formatValue(psi_s_mag) + " Wb");
   double lo = 0.0, hi = w_po;
   for (int it = 0; it < 200; ++it) {
     const double mid = 0.5 * (lo + hi);

@@ -2,30 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "forces/constants.h"
+#include "forces/param_checks.h"
 
 namespace shearer {
 
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
+constexpr const char* kOwner = "RMS meter";
 // Largest window the meter will allocate (80 MB of history would be a setup error).
 constexpr long kMaxWindowSamples = 10000000;
-
-std::string formatValue(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
-void requirePositive(const char* name, const char* unit, double v) {
-  if (!(v > 0) || !std::isfinite(v))
-    throw std::invalid_argument(std::string("RMS meter: ") + name + " must be > 0 " + unit +
-                                ", got " + formatValue(v));
-}
 
 }  // namespace
 
@@ -52,18 +41,20 @@ double ButterworthLowPass::step(double r) {
 }
 
 void RmsMeterParams::validate() const {
-  requirePositive("sample period T_sample", "s", T_sample);
-  requirePositive("lowest frequency f_min", "Hz", f_min);
-  requirePositive("fixed window T_window_fixed", "s", T_window_fixed);
-  requirePositive("filter corner f_filter", "Hz", f_filter);
+  checks::requirePositive(kOwner, "sample period T_sample", "s", T_sample);
+  checks::requirePositive(kOwner, "lowest frequency f_min", "Hz", f_min);
+  checks::requirePositive(kOwner, "fixed window T_window_fixed", "s", T_window_fixed);
+  checks::requirePositive(kOwner, "filter corner f_filter", "Hz", f_filter);
   if (T_window_fixed < T_sample)
     throw std::invalid_argument("RMS meter: fixed window T_window_fixed must be >= T_sample = " +
-                                formatValue(T_sample) + " s, got " + formatValue(T_window_fixed));
+                                checks::formatValue(T_sample) + " s, got " +
+                                checks::formatValue(T_window_fixed));
   const double n = std::max(1.0 / (f_min * T_sample), T_window_fixed / T_sample);
   if (n > kMaxWindowSamples)
-    throw std::invalid_argument("RMS meter: window of " + formatValue(n) +
-                                " samples is too long; raise f_min (got " + formatValue(f_min) +
-                                " Hz) or T_sample (got " + formatValue(T_sample) + " s)");
+    throw std::invalid_argument("RMS meter: window of " + checks::formatValue(n) +
+                                " samples is too long; raise f_min (got " +
+                                checks::formatValue(f_min) + " Hz) or T_sample (got " +
+                                checks::formatValue(T_sample) + " s)");
 }
 
 RmsMeter::RmsMeter(const RmsMeterParams& params) : params_(params) {
