@@ -214,8 +214,8 @@ MotorBenchOverrides overridesOf(const BenchFlags& f, const GivenFlags& g) {
 
 // ---- the recorded columns --------------------------------------------------------------------
 
-std::vector<Column> benchColumns(const MotorBench& b, bool dtc) {
-  const DtcInductionMotor& m = b.motor();
+std::vector<Column> benchColumns(const MotorBench& b) {
+  const InductionMotorElement& m = b.motor();
   std::vector<Column> c;
   c.push_back({"time_s", [](const SimTK::State& s) { return s.getTime(); }});
   c.push_back({"n_m_rpm", [&b](const SimTK::State& s) { return b.speed(s) / kRadPerSPerRpm; }});
@@ -234,20 +234,20 @@ std::vector<Column> benchColumns(const MotorBench& b, bool dtc) {
   c.push_back({"P_in_W", [&m](const SimTK::State& s) { return m.calcInputPower(s); }});
   c.push_back({"P_cu_W", [&m](const SimTK::State& s) { return m.calcCopperLoss(s); }});
   c.push_back({"P_mech_W", [&m](const SimTK::State& s) { return m.calcMechanicalPower(s); }});
-  if (dtc) {
+  if (const DtcInductionMotor* d = b.dtcMotor()) {
     c.push_back(
-        {"psi_est_Wb", [&m](const SimTK::State& s) { return m.getEstimatedFluxMagnitude(s); }});
-    c.push_back({"T_est_Nm", [&m](const SimTK::State& s) { return m.getEstimatedTorque(s); }});
-    c.push_back({"T_ref_Nm", [&m](const SimTK::State& s) { return m.getTorqueReference(s); }});
-    c.push_back({"sector", [&m](const SimTK::State& s) { return double(m.getSector(s)); }});
-    c.push_back({"S_a", [&m](const SimTK::State& s) { return double(m.getSwitches(s).S_a); }});
-    c.push_back({"S_b", [&m](const SimTK::State& s) { return double(m.getSwitches(s).S_b); }});
-    c.push_back({"S_c", [&m](const SimTK::State& s) { return double(m.getSwitches(s).S_c); }});
-    c.push_back({"n_ref_rpm", [&m](const SimTK::State& s) {
-                   return m.getRampedSpeedReference(s) / kRadPerSPerRpm;
+        {"psi_est_Wb", [d](const SimTK::State& s) { return d->getEstimatedFluxMagnitude(s); }});
+    c.push_back({"T_est_Nm", [d](const SimTK::State& s) { return d->getEstimatedTorque(s); }});
+    c.push_back({"T_ref_Nm", [d](const SimTK::State& s) { return d->getTorqueReference(s); }});
+    c.push_back({"sector", [d](const SimTK::State& s) { return double(d->getSector(s)); }});
+    c.push_back({"S_a", [d](const SimTK::State& s) { return double(d->getSwitches(s).S_a); }});
+    c.push_back({"S_b", [d](const SimTK::State& s) { return double(d->getSwitches(s).S_b); }});
+    c.push_back({"S_c", [d](const SimTK::State& s) { return double(d->getSwitches(s).S_c); }});
+    c.push_back({"n_ref_rpm", [d](const SimTK::State& s) {
+                   return d->getRampedSpeedReference(s) / kRadPerSPerRpm;
                  }});
     c.push_back(
-        {"f_s_Hz", [&m](const SimTK::State& s) { return m.getEstimatedStatorFrequency(s); }});
+        {"f_s_Hz", [d](const SimTK::State& s) { return d->getEstimatedStatorFrequency(s); }});
   }
   return c;
 }
@@ -380,11 +380,12 @@ int main(int argc, char** argv) {
     const MotorBenchSpec sc = resolveMotorBench(model, overrides);
 
     MotorBench bench(sc);
-    const DtcInductionMotor& motor = bench.motor();
+    const InductionMotorElement& motor = bench.motor();
+    const DtcInductionMotor* dtc = bench.dtcMotor();
     SimTK::State s = bench.makeState();
 
     std::filesystem::create_directories(f.out);
-    CsvRecorder csv(f.out + "/timeseries.csv", benchColumns(bench, sc.dtc));
+    CsvRecorder csv(f.out + "/timeseries.csv", benchColumns(bench));
     const int col_i_peak = csv.find("i_s_peak_A"), col_T = csv.find("T_e_Nm");
     const int col_n = csv.find("n_m_rpm"), col_irms = csv.find("i_rms_A");
     const int col_psi = csv.find("psi_s_Wb");
@@ -405,7 +406,7 @@ int main(int argc, char** argv) {
       acc.history.add(t, bench.speed(st));
       if (t >= t_window) {
         if (!acc.window_started && sc.dtc) {
-          const DtcState& c = motor.getDtcState(st);
+          const DtcState& c = dtc->getDtcState(st);
           acc.window_samples = c.counted_samples;
           acc.window_transitions = totalTransitions(c);
         }
@@ -482,11 +483,11 @@ int main(int argc, char** argv) {
                           {"torque_ripple_rms_fraction", nullIfNan(ripple)}};
     double f_sw_window = std::numeric_limits<double>::quiet_NaN();
     if (sc.dtc) {
-      const DtcState& c = motor.getDtcState(s);
-      r["mean_switching_frequency_Hz"] = motor.getMeanSwitchingFrequency(s);
-      r["leg_switching_frequency_Hz"] = {motor.getLegSwitchingFrequency(s, 0),
-                                         motor.getLegSwitchingFrequency(s, 1),
-                                         motor.getLegSwitchingFrequency(s, 2)};
+      const DtcState& c = dtc->getDtcState(s);
+      r["mean_switching_frequency_Hz"] = dtc->getMeanSwitchingFrequency(s);
+      r["leg_switching_frequency_Hz"] = {dtc->getLegSwitchingFrequency(s, 0),
+                                         dtc->getLegSwitchingFrequency(s, 1),
+                                         dtc->getLegSwitchingFrequency(s, 2)};
       const long n = c.counted_samples - acc.window_samples;
       if (acc.window_started && n > 0)
         f_sw_window = double(totalTransitions(c) - acc.window_transitions) / 3.0 / 2.0 /
@@ -524,7 +525,7 @@ int main(int argc, char** argv) {
     std::printf("\n");
     if (sc.dtc)
       std::printf("  %-30s %12.0f Hz (last quarter %.0f Hz)\n", "mean switching frequency",
-                  motor.getMeanSwitchingFrequency(s), f_sw_window);
+                  dtc->getMeanSwitchingFrequency(s), f_sw_window);
     std::printf("  %-30s %12.3g of E_in\n", "energy balance residual",
                 E_in != 0 ? residual / std::abs(E_in) : 0.0);
     std::printf("results in %s/ (timeseries.csv, summary.json)\n", f.out.c_str());

@@ -340,8 +340,7 @@ RecordedRun runAndRecord(ScenarioRun& run, const CommonOptions& o, double stats_
   const int c_alpha = csv.find("alpha_d_rad_s2"), c_irms = csv.find("i_rms_A");
   const int c_nref = csv.find("n_ref_rpm"), c_nm = csv.find("n_m_rpm");
   SimTK::MultibodySystem& sys = run.train->system();
-  const DtcInductionMotor* dtc = run.train->inductionMotor();
-  if (dtc && dtc->getSupply() != DtcInductionMotor::Supply::Inverter) dtc = nullptr;
+  const DtcInductionMotor* dtc = run.train->dtcMotor();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   DriveFollowParams follow_params;
   follow_params.t_from = stats_from;

@@ -96,30 +96,29 @@ std::string checkOverspeed(const DriveTrain& train, const SimTK::State& s, doubl
 }
 
 double fluxReference(const DriveTrain& train, const SimTK::State& s) {
-  const DtcInductionMotor* m = train.inductionMotor();
-  if (!m) return 0;
-  if (m->getSupply() == DtcInductionMotor::Supply::Inverter) {
-    const DtcParams& d = m->getDtcParams();
+  if (const DtcInductionMotor* dtc = train.dtcMotor()) {
+    const DtcParams& d = dtc->getDtcParams();
     return calcFluxReference(d.psi_ref, d.w_base, train.motorSpeed(s));
   }
+  const GridInductionMotor* m = train.gridMotor();
+  if (!m) return 0;
   const GridSupply& g = m->getGridSupply();
-  if (!m->isGridSwitchedOn(s)) return 0;
+  if (!m->isSwitchedOn(s)) return 0;
   return g.calcWindingVoltagePeak() / (2 * kPi * g.f);
 }
 
 double fluxStartupTime(const DriveTrain& train) {
-  const DtcInductionMotor* m = train.inductionMotor();
+  const InductionMotorElement* m = train.inductionMotor();
   if (!m) return 0;
   const InductionMachineParams& p = m->getMachineParams();
   const double tau = p.sigma() * p.L_s() / p.R_s;
-  const double t_on =
-      m->getSupply() == DtcInductionMotor::Supply::Grid ? m->getGridSupply().t_on : 0.0;
+  const double t_on = train.gridMotor() ? train.gridMotor()->getGridSupply().t_on : 0.0;
   return t_on + std::max(kStartupMin, kStartupTimeConstants * tau);
 }
 
 std::string checkStatorFlux(const DriveTrain& train, const SimTK::State& s, double flux_low,
                             double flux_high) {
-  const DtcInductionMotor* m = train.inductionMotor();
+  const InductionMotorElement* m = train.inductionMotor();
   if (!m) return {};
   const double ref = fluxReference(train, s);
   if (!(ref > 0)) return {};

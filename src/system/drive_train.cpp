@@ -189,10 +189,12 @@ void DriveTrain::build() {
     DtcReferenceRamp ramp;
     ramp.enabled = true;
     ramp.w_ref0 = model_.op.w_m;
-    machine_ = &DtcInductionMotor::add(forces_, motor_, mp, dtcParams(d),
-                                       DtcInductionMotor::Sampling::EventHandler, ramp);
+    dtc_ = &DtcInductionMotor::add(forces_, motor_, mp, dtcParams(d),
+                                   DtcInductionMotor::Sampling::EventHandler, ramp);
+    machine_ = dtc_;
   } else {
-    machine_ = &DtcInductionMotor::add(forces_, motor_, mp, gridSupply(d));
+    grid_ = &GridInductionMotor::add(forces_, motor_, mp, gridSupply(d));
+    machine_ = grid_;
   }
 }
 
@@ -261,17 +263,17 @@ void DriveTrain::setAtRest(SimTK::State& s) const {
 
 void DriveTrain::setSpeedReference(SimTK::State& s, double w_ref) const {
   if (ideal_) ideal_->setSpeedReference(s, w_ref);
-  if (machine_ && machine_->hasReferenceRamp()) machine_->setSpeedReference(s, w_ref);
+  if (dtc_) dtc_->setSpeedReference(s, w_ref);
 }
 
 void DriveTrain::setSpeedRamp(SimTK::State& s, double t0, double t1, double w1) const {
   if (ideal_) ideal_->setSpeedRamp(s, t0, t1, w1);
-  if (machine_ && machine_->hasReferenceRamp()) machine_->setSpeedRamp(s, t0, t1, w1);
+  if (dtc_) dtc_->setSpeedRamp(s, t0, t1, w1);
 }
 
 double DriveTrain::getSpeedReference(const SimTK::State& s) const {
   if (ideal_) return ideal_->getSpeedReference(s);
-  if (machine_ && drive_type_ == DriveType::Dtc) return machine_->getRampedSpeedReference(s);
+  if (dtc_) return dtc_->getRampedSpeedReference(s);
   return std::numeric_limits<double>::quiet_NaN();
 }
 

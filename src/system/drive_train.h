@@ -12,7 +12,9 @@
 #include "forces/dtc_induction_motor.h"
 #include "forces/gear_mesh.h"
 #include "forces/goktan_drum_load.h"
+#include "forces/grid_induction_motor.h"
 #include "forces/ideal_speed_drive.h"
+#include "forces/induction_motor_element.h"
 #include "forces/ring_support.h"
 #include "forces/shaft_coupling.h"
 #include "model/gear_geometry.h"
@@ -96,8 +98,13 @@ class DriveTrain {
   const RingSupport& ringSupport() const { return *ring_support_; }
   const GoktanDrumLoad* drumLoad() const { return load_; }
   const IdealSpeedDrive* idealDrive() const { return ideal_; }
-  /// The induction motor (DTC or direct on line), or nullptr with the ideal drive.
-  const DtcInductionMotor* inductionMotor() const { return machine_; }
+  /// The induction motor, whatever its supply (its signals), or nullptr with the ideal drive.
+  const InductionMotorElement* inductionMotor() const { return machine_; }
+  /// The induction motor on the DTC inverter (its commands and controller signals), or
+  /// nullptr with another drive.
+  const DtcInductionMotor* dtcMotor() const { return dtc_; }
+  /// The induction motor on the grid, direct on line, or nullptr with another drive.
+  const GridInductionMotor* gridMotor() const { return grid_; }
   /// The drive actually built.
   DriveType driveType() const { return drive_type_; }
   /// The periodic hook a run loop uses (added at build time, before any state exists).
@@ -176,7 +183,9 @@ class DriveTrain {
   const RingSupport* ring_support_ = nullptr;
   GoktanDrumLoad* load_ = nullptr;
   const IdealSpeedDrive* ideal_ = nullptr;
-  DtcInductionMotor* machine_ = nullptr;
+  const InductionMotorElement* machine_ = nullptr;
+  const DtcInductionMotor* dtc_ = nullptr;
+  const GridInductionMotor* grid_ = nullptr;
   DriveType drive_type_ = DriveType::Ideal;
   /// Holds the motor torque during the static solve (system/steady_state.h; disabled
   /// otherwise).

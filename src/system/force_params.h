@@ -7,6 +7,7 @@
 #include "forces/dtc_induction_motor.h"
 #include "forces/gear_mesh.h"
 #include "forces/goktan_drum_load.h"
+#include "forces/grid_induction_motor.h"
 #include "forces/ideal_speed_drive.h"
 #include "forces/induction_machine.h"
 #include "forces/shaft_coupling.h"

@@ -120,11 +120,13 @@ MotorBench::MotorBench(const MotorBenchSpec& spec)
       forces_(system_),
       rotor_(matter_.Ground(), SimTK::Transform(), rotorBody(spec.J_total()), SimTK::Transform()) {
   if (spec_.dtc) {
-    motor_ = &DtcInductionMotor::add(forces_, rotor_, spec_.machine, spec_.drive);
+    dtc_ = &DtcInductionMotor::add(forces_, rotor_, spec_.machine, spec_.drive);
+    motor_ = dtc_;
     if (spec_.t_on > 0)
-      system_.addEventHandler(new SpeedReferenceStep(*motor_, spec_.t_on, spec_.w_ref));
+      system_.addEventHandler(new SpeedReferenceStep(*dtc_, spec_.t_on, spec_.w_ref));
   } else {
-    motor_ = &DtcInductionMotor::add(forces_, rotor_, spec_.machine, spec_.grid);
+    grid_ = &GridInductionMotor::add(forces_, rotor_, spec_.machine, spec_.grid);
+    motor_ = grid_;
   }
   load_ = &BenchLoad::add(forces_, rotor_, spec_.load);
   monitor_ = new RunMonitor();
@@ -134,7 +136,7 @@ MotorBench::MotorBench(const MotorBenchSpec& spec)
 SimTK::State MotorBench::makeState() const {
   SimTK::State s = system_.realizeTopology();
   system_.realizeModel(s);
-  if (spec_.dtc && !(spec_.t_on > 0)) motor_->setSpeedReference(s, spec_.w_ref);
+  if (dtc_ && !(spec_.t_on > 0)) dtc_->setSpeedReference(s, spec_.w_ref);
   return s;
 }
 

@@ -12,7 +12,9 @@
 #include "forces/bench_load.h"
 #include "forces/dtc_controller.h"
 #include "forces/dtc_induction_motor.h"
+#include "forces/grid_induction_motor.h"
 #include "forces/induction_machine.h"
+#include "forces/induction_motor_element.h"
 #include "model/model.h"
 #include "system/run_monitor.h"
 
@@ -45,19 +47,19 @@ struct MotorBenchOverrides {
 
 /// Everything a bench run uses, resolved from the model and the overrides. SI units.
 struct MotorBenchSpec {
-  std::string model_name;
-  InductionMachineParams machine;
-  double J_m = 0;      ///< rotor inertia, kg m^2
-  double J_load = 0;   ///< extra load inertia on the rotor, kg m^2
-  double I_rated = 0;  ///< rated RMS current of the model, A (0: unknown)
-  double T_rated = 0;  ///< P_rated / synchronous speed at the rated frequency, N m
-  bool dtc = true;     ///< DTC inverter (true) or direct on line
-  DtcParams drive;     ///< inverter data (DTC)
-  GridSupply grid;     ///< grid data (DOL)
-  double w_ref = 0;    ///< DTC speed reference applied at t_on, rad/s
-  double t_on = 0;     ///< switch-on time, s
-  BenchLoadParams load;
-  double step = 0;   ///< fixed integrator step, s
+  std::string model_name;          ///< the model's name
+  InductionMachineParams machine;  ///< the machine data (ohm, H, pole pairs)
+  double J_m = 0;                  ///< rotor inertia, kg m^2
+  double J_load = 0;               ///< extra load inertia on the rotor, kg m^2
+  double I_rated = 0;              ///< rated RMS current of the model, A (0: unknown)
+  double T_rated = 0;              ///< P_rated / synchronous speed at the rated frequency, N m
+  bool dtc = true;                 ///< DTC inverter (true) or direct on line
+  DtcParams drive;                 ///< inverter data (DTC)
+  GridSupply grid;                 ///< grid data (DOL)
+  double w_ref = 0;                ///< DTC speed reference applied at t_on, rad/s
+  double t_on = 0;                 ///< switch-on time, s
+  BenchLoadParams load;            ///< the load law (N m, rad/s)
+  double step = 0;                 ///< fixed integrator step, s
   double w_max = 0;  ///< largest speed the scenario asks for, rad/s (a runaway guard's base)
   /// Rotor plus load inertia, kg m^2.
   double J_total() const { return J_m + J_load; }
@@ -80,11 +82,18 @@ class MotorBench {
   MotorBench(const MotorBench&) = delete;
   MotorBench& operator=(const MotorBench&) = delete;
 
+  /// The resolved spec the bench was built from.
   const MotorBenchSpec& spec() const { return spec_; }
+  /// The bench's Simbody system (the rotor, the motor, the load, the monitor).
   SimTK::MultibodySystem& system() { return system_; }
+  /// The bench's Simbody system, read-only.
   const SimTK::MultibodySystem& system() const { return system_; }
-  /// The motor element (owned by the system).
-  const DtcInductionMotor& motor() const { return *motor_; }
+  /// The motor element, whatever its supply (owned by the system).
+  const InductionMotorElement& motor() const { return *motor_; }
+  /// The motor on the DTC inverter, or nullptr direct on line.
+  const DtcInductionMotor* dtcMotor() const { return dtc_; }
+  /// The motor on the grid, or nullptr on the inverter.
+  const GridInductionMotor* gridMotor() const { return grid_; }
   /// The load element (owned by the system).
   const BenchLoad& load() const { return *load_; }
   /// The periodic hook a run loop uses (added at build time, before any state exists).
@@ -104,7 +113,9 @@ class MotorBench {
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
   SimTK::MobilizedBody::Pin rotor_;
-  const DtcInductionMotor* motor_ = nullptr;
+  const InductionMotorElement* motor_ = nullptr;
+  const DtcInductionMotor* dtc_ = nullptr;
+  const GridInductionMotor* grid_ = nullptr;
   const BenchLoad* load_ = nullptr;
   RunMonitor* monitor_ = nullptr;
 };

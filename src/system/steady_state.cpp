@@ -79,7 +79,7 @@ void solveStaticEquilibrium(const DriveTrain& train,
   // gives none during the solve (ideal: zero integral and error; machine: no flux) and is
   // set to deliver it afterwards.
   const IdealSpeedDrive* ideal = train.idealDrive();
-  const DtcInductionMotor* machine = train.inductionMotor();
+  const InductionMotorElement* machine = train.inductionMotor();
   if (driven) {
     static_torque.enable(s);
     static_torque.setForce(s, 0.0);
@@ -114,10 +114,10 @@ void solveStaticEquilibrium(const DriveTrain& train,
     if (ideal && ideal->getLaw().Ki > 0) ideal->setIntegral(s, T_m / ideal->getLaw().Ki);
     if (machine) {
       system.realize(s, SimTK::Stage::Model);
-      if (train.driveType() == DriveType::Dtc)
-        machine->initializeAtOperatingPoint(s, w_m, T_m);
+      if (const DtcInductionMotor* dtc = train.dtcMotor())
+        dtc->initializeAtOperatingPoint(s, w_m, T_m);
       else
-        machine->initializeGridSteadyState(s, w_m);
+        train.gridMotor()->initializeSteadyState(s, w_m);
     }
   }
   system.realize(s, SimTK::Stage::Acceleration);

@@ -1,4 +1,5 @@
-// Simbody adapter of the induction motor (forces/dtc_induction_motor.h) on a bench: the motor
+// Simbody adapters of the induction motor (forces/induction_motor_element.h, on the grid
+// forces/grid_induction_motor.h, on the DTC inverter forces/dtc_induction_motor.h) on a bench: the motor
 // body alone on a Pin about z, J_m = 8 kg m^2, with a constant load torque or a prescribed
 // speed. Direct on line against the equivalent circuit and the energy balance; DTC closed loop
 // (speed step, flux band, torque step, torque limit); State snapshots; contracts.
@@ -14,6 +15,7 @@
 #include <utility>
 
 #include "forces/dtc_induction_motor.h"
+#include "forces/grid_induction_motor.h"
 
 using namespace shearer;
 using Catch::Matchers::Contains;
@@ -162,7 +164,7 @@ TEST_CASE("DOL steady state at five slips matches the equivalent circuit", "[mot
     Bench b;
     GridSupply g = starGrid();
     g.T_meter = 0;  // no meter: the fastest run
-    DtcInductionMotor& motor = DtcInductionMotor::add(b.forces, b.rotor, m, g);
+    GridInductionMotor& motor = GridInductionMotor::add(b.forces, b.rotor, m, g);
     SimTK::Motion::Steady(b.rotor, (1 - slip) * w_sync);
     SimTK::State s = b.system.realizeTopology();
     Run r = startGrid(b, s, 1e-7);
@@ -196,7 +198,7 @@ TEST_CASE("DOL start on J_m closes the energy balance", "[motor]") {
                                         // speed oscillation has not quite died out
   Bench b;
   const InductionMachineParams m = defaultMotor();
-  DtcInductionMotor& motor = DtcInductionMotor::add(b.forces, b.rotor, m, starGrid());
+  GridInductionMotor& motor = GridInductionMotor::add(b.forces, b.rotor, m, starGrid());
   SimTK::State s = b.system.realizeTopology();
   Run r = startGrid(b, s, 1e-6);
   double i_peak = 0, P_cu_min = 0;
@@ -236,11 +238,11 @@ TEST_CASE("Delta on the line-to-line voltage equals star on the phase voltage", 
     g.connection = c;
     if (c == WindingConnection::Delta) g.V_line_rms = kLineVoltage / std::sqrt(3.0);
     g.phase_on = 0.7;
-    DtcInductionMotor& motor = DtcInductionMotor::add(b.forces, b.rotor, m, g);
+    GridInductionMotor& motor = GridInductionMotor::add(b.forces, b.rotor, m, g);
     SimTK::Motion::Steady(b.rotor, w_m);
     SimTK::State s = b.system.realizeTopology();
     b.system.realizeModel(s);
-    motor.initializeGridSteadyState(s, w_m);
+    motor.initializeSteadyState(s, w_m);
     Run r = startGrid(b, s, 1e-7);
     double i_line_peak = 0;
     advance(r, 0.04, 1e-4, [&](const SimTK::State& st) {
@@ -259,15 +261,15 @@ TEST_CASE("DOL supply switches on at t_on", "[motor]") {
   Bench b;
   GridSupply g = starGrid();
   g.t_on = 0.01;
-  DtcInductionMotor& motor = DtcInductionMotor::add(b.forces, b.rotor, defaultMotor(), g);
+  GridInductionMotor& motor = GridInductionMotor::add(b.forces, b.rotor, defaultMotor(), g);
   SimTK::State s = b.system.realizeTopology();
   Run r = startGrid(b, s, 1e-6);
   advance(r, 0.02, 1e-3, [&](const SimTK::State& st) {
     if (st.getTime() < g.t_on - 1e-9) {
-      CHECK_FALSE(motor.isGridSwitchedOn(st));
+      CHECK_FALSE(motor.isSwitchedOn(st));
       CHECK(motor.calcStatorCurrentMagnitude(st) < kZeroCurrent);
     } else if (st.getTime() > g.t_on + 1e-9) {
-      CHECK(motor.isGridSwitchedOn(st));
+      CHECK(motor.isSwitchedOn(st));
       CHECK(motor.calcStatorCurrentMagnitude(st) > 100);
     }
   });
@@ -511,7 +513,7 @@ TEST_CASE("The adapter rejects bad motor and drive data naming the value", "[mot
   }
   SECTION("zero poles") {
     m.p = 0;
-    CHECK_THROWS_WITH(DtcInductionMotor::add(b.forces, b.rotor, m, starGrid()),
+    CHECK_THROWS_WITH(GridInductionMotor::add(b.forces, b.rotor, m, starGrid()),
                       Contains("pole pairs") && Contains("got 0"));
   }
   SECTION("T_s not positive") {
@@ -522,19 +524,37 @@ TEST_CASE("The adapter rejects bad motor and drive data naming the value", "[mot
   SECTION("grid voltage not positive") {
     GridSupply g = starGrid();
     g.V_line_rms = -1140;
-    CHECK_THROWS_WITH(DtcInductionMotor::add(b.forces, b.rotor, m, g),
+    CHECK_THROWS_WITH(GridInductionMotor::add(b.forces, b.rotor, m, g),
                       Contains("V_line_rms") && Contains("-1140"));
   }
 }
 
-TEST_CASE("Inverter commands on a grid motor are refused", "[motor]") {
-  Bench b;
-  DtcInductionMotor& motor = DtcInductionMotor::add(b.forces, b.rotor, defaultMotor(), starGrid());
-  SimTK::State s = b.system.realizeTopology();
-  b.system.realizeModel(s);
-  CHECK_THROWS_AS(motor.setSpeedReference(s, 100), std::logic_error);
-  CHECK_THROWS_WITH(motor.getEstimatedTorque(s), Contains("inverter"));
-  CHECK(motor.getEstimatedStatorFrequency(s) == kFrequency);
+TEST_CASE("Both supplies share one machine law", "[motor]") {
+  // Equivalence: the machine state and law live in the common element; with the same
+  // fluxes and speed the inverter and the grid motor give the same torque, currents and
+  // energies, bit for bit. The inverter's line currents are its winding currents.
+  const InductionMachineParams m = defaultMotor();
+  const double w_m = 1350 * kRpm;
+  Bench bd, bg;
+  const DtcInductionMotor& dtc = DtcInductionMotor::add(bd.forces, bd.rotor, m, defaultDrive());
+  const GridInductionMotor& grid = GridInductionMotor::add(bg.forces, bg.rotor, m, starGrid());
+  SimTK::State sd = bd.system.realizeTopology();
+  bd.system.realizeModel(sd);
+  SimTK::State sg = bg.system.realizeTopology();
+  bg.system.realizeModel(sg);
+  grid.initializeSteadyState(sg, w_m);
+  dtc.setFluxes(sd, grid.getFluxes(sg));
+  bd.rotor.setOneU(sd, 0, w_m);
+  const InductionMotorElement& a = dtc;
+  const InductionMotorElement& g = grid;
+  CHECK(a.calcTorque(sd) == g.calcTorque(sg));
+  CHECK(a.calcStatorCurrentMagnitude(sd) == g.calcStatorCurrentMagnitude(sg));
+  CHECK(a.calcCopperLoss(sd) == g.calcCopperLoss(sg));
+  CHECK(a.calcMagneticEnergy(sd) == g.calcMagneticEnergy(sg));
+  CHECK(a.calcMechanicalPower(sd) == g.calcMechanicalPower(sg));
+  CHECK(a.calcLineCurrents(sd).a == a.calcPhaseCurrents(sd).a);
+  CHECK(a.calcLineCurrents(sd).c == a.calcPhaseCurrents(sd).c);
+  CHECK(grid.getGridSupply().f == kFrequency);
 }
 
 // ---- the reference ramp --------------------------------------------------------------------

@@ -13,6 +13,7 @@
 
 #include "forces/bench_load.h"
 #include "forces/dtc_induction_motor.h"
+#include "forces/grid_induction_motor.h"
 #include "model/gear_geometry.h"
 #include "support/sim_helpers.h"
 #include "support/test_models.h"
@@ -98,7 +99,7 @@ TEST_CASE("DOL start onto a quadratic load settles where the equivalent circuit 
   GridSupply g;
   g.V_line_rms = model.drive.V_line;
   g.f = model.drive.f_grid;
-  const DtcInductionMotor& motor = DtcInductionMotor::add(forces, rotor, m, g);
+  const GridInductionMotor& motor = GridInductionMotor::add(forces, rotor, m, g);
   BenchLoadParams lp;
   lp.kind = BenchLoadKind::Quadratic;
   lp.T_L = kLoad;
@@ -157,8 +158,8 @@ TEST_CASE("Drive train with the DTC motor holds 1350 rpm from the steady state",
   const Model& model = shearerModel();
   DriveTrain train(model, modelDrive());
   REQUIRE(train.driveType() == DriveType::Dtc);
-  REQUIRE(train.inductionMotor() != nullptr);
-  const DtcInductionMotor& motor = *train.inductionMotor();
+  REQUIRE(train.dtcMotor() != nullptr);
+  const DtcInductionMotor& motor = *train.dtcMotor();
   SimTK::State s = train.makeState();
   const double w_op = model.op.w_m;
   train.setSteadyRolling(s, w_op);
@@ -203,7 +204,7 @@ TEST_CASE("Drive train with the DTC motor starts from rest and reaches 1350 rpm"
                                              // about 0.001 Wb)
   const Model& model = shearerModel();
   DriveTrain train(model, modelDrive());
-  const DtcInductionMotor& motor = *train.inductionMotor();
+  const DtcInductionMotor& motor = *train.dtcMotor();
   SimTK::State s = train.makeState();
   train.setAtRest(s);
   train.setHaulRamp(s, 0, 0, 0);
@@ -249,7 +250,7 @@ TEST_CASE("Drive train with the DTC motor closes its energy balance", "[motor]")
   b.switching = false;
   b.profile_error = false;
   DriveTrain train(model, b);
-  const DtcInductionMotor& motor = *train.inductionMotor();
+  const DtcInductionMotor& motor = *train.dtcMotor();
   SimTK::State s = train.makeState();
   train.setSteadyRolling(s, model.op.w_m);
   const double E0 = train.kineticEnergy(s) + train.potentialEnergy(s) + motor.calcMagneticEnergy(s);

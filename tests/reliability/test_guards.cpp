@@ -80,7 +80,7 @@ TEST_CASE("The overspeed guard trips above its limit and defaults to 1.3 x the o
 
 TEST_CASE("The flux guard sees collapse and runaway against the DTC reference", "[reliability]") {
   Steady st(shearerModel());
-  const DtcInductionMotor& motor = *st.train.inductionMotor();
+  const InductionMotorElement& motor = *st.train.inductionMotor();
   const DriveParams& d = shearerModel().drive;
   // 1350 r/min is below the 1500 r/min base speed: the reference is psi_ref itself.
   CHECK_THAT(fluxReference(st.train, st.s), WithinRel(d.psi_ref, kFormulaRel));
