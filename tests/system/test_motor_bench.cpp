@@ -1,0 +1,123 @@
+// The motor bench builder (system/motor_bench.h) and the parameter mapping it uses
+// (system/force_params.h): the model's data reach the bench unless overridden, the
+// integrator step and the load defaults follow their stated rules, bad data is refused
+// naming the value, and the built system holds the rotor, the motor on its supply and the
+// load, the motor at rest and demagnetized.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "forces/constants.h"
+#include "support/test_models.h"
+#include "system/force_params.h"
+#include "system/motor_bench.h"
+
+using namespace shearer;
+using namespace shearer::test;
+using Catch::Matchers::Contains;
+using Catch::Matchers::WithinRel;
+
+namespace {
+// Steps and bands are a few products and quotients of the data: round-off only.
+constexpr double kExact = 1e-12;
+}  // namespace
+
+TEST_CASE("The parameter mapping copies the model's motor and grid data", "[system]") {
+  const Model& m = shearerModel();
+  const InductionMachineParams mp = machineParams(m.motor);
+  CHECK(mp.R_s == m.motor.R_s);
+  CHECK(mp.L_m == m.motor.L_m);
+  CHECK(mp.p == m.motor.p);
+  DriveParams d = m.drive;
+  d.connection = Connection::Delta;
+  d.t_on = 0.25;
+  const GridSupply g = gridSupply(d);
+  CHECK(g.V_line_rms == d.V_line);
+  CHECK(g.f == d.f_grid);
+  CHECK(g.connection == WindingConnection::Delta);
+  CHECK(g.t_on == 0.25);
+  const DtcParams dp = dtcParams(m.drive);
+  CHECK(dp.T_s == m.drive.T_s);
+  CHECK(dp.ramp_max == m.drive.ramp_max);
+  CHECK(idealDriveLaw(m.drive).T_max == m.drive.T_max);
+}
+
+TEST_CASE("The motor bench resolves the model's data and the overrides", "[system]") {
+  const Model& m = shearerModel();
+  SECTION("DTC: the sample period in equal steps of at most 10 us") {
+    MotorBenchOverrides o;
+    o.dtc = true;
+    o.R_r = 0.05;
+    o.w_ref = 100.0;
+    const MotorBenchSpec sc = resolveMotorBench(m, o);
+    CHECK(sc.dtc);
+    CHECK(sc.machine.R_r == 0.05);
+    CHECK(sc.machine.R_s == m.motor.R_s);
+    CHECK(sc.w_ref == 100.0);
+    const double parts = std::ceil(sc.drive.T_s / 10e-6 * (1 - 1e-9));
+    CHECK_THAT(sc.step, WithinRel(sc.drive.T_s / parts, kExact));
+    CHECK(sc.step <= 10e-6 * (1 + kExact));
+    // The load speed defaults to the operating point, the torque to the rated torque
+    // P_rated / (2 pi f_rated / p).
+    CHECK(sc.load.w_L == m.op.w_m);
+    const double w_sync = kTwoPi * m.motor.f_rated / m.motor.p;
+    CHECK_THAT(sc.T_rated, WithinRel(m.motor.P_rated / w_sync, kExact));
+  }
+  SECTION(
+      "Direct on line: 1000 steps per period, at most 20 us; the largest speed is "
+      "synchronous") {
+    MotorBenchOverrides o;
+    o.dtc = false;
+    o.f_grid = 60.0;
+    o.connection = WindingConnection::Delta;
+    o.poles = 6;
+    const MotorBenchSpec sc = resolveMotorBench(m, o);
+    CHECK_FALSE(sc.dtc);
+    CHECK(sc.machine.p == 3);
+    CHECK(sc.grid.connection == WindingConnection::Delta);
+    CHECK_THAT(sc.step, WithinRel(1.0 / (1000 * 60.0), kExact));
+    CHECK_THAT(sc.w_max, WithinRel(kTwoPi * 60.0 / 3, kExact));
+  }
+  SECTION("the constant load's standstill band spans ten steps") {
+    MotorBenchOverrides o;
+    o.dtc = true;
+    o.load = BenchLoadKind::Constant;
+    o.T_L = 1e5;
+    o.J_load = 2.0;
+    const MotorBenchSpec sc = resolveMotorBench(m, o);
+    const double band = 10 * sc.step * o.T_L.value() / sc.J_total();
+    CHECK_THAT(sc.load.w_smooth, WithinRel(std::max(0.1, band), kExact));
+    CHECK(sc.J_total() == m.motor.body.J + 2.0);
+  }
+  SECTION("bad data is refused naming the value") {
+    MotorBenchOverrides o;
+    o.poles = 3;
+    CHECK_THROWS_WITH(resolveMotorBench(m, o), Contains("poles") && Contains("got 3"));
+    o.poles.reset();
+    o.L_m = 0.0;
+    CHECK_THROWS_WITH(resolveMotorBench(m, o), Contains("L_m must be > 0 H, got 0"));
+    o.L_m.reset();
+    o.J_m = 0.0;
+    CHECK_THROWS_WITH(resolveMotorBench(m, o), Contains("inertia") && Contains("got 0"));
+  }
+}
+
+TEST_CASE("The motor bench builds the rotor, the motor on its supply and the load", "[system]") {
+  const Model& m = shearerModel();
+  for (bool dtc : {true, false}) {
+    CAPTURE(dtc);
+    MotorBenchOverrides o;
+    o.dtc = dtc;
+    o.load = BenchLoadKind::Quadratic;
+    MotorBench bench(resolveMotorBench(m, o));
+    CHECK((bench.dtcMotor() != nullptr) == dtc);
+    CHECK((bench.gridMotor() != nullptr) == !dtc);
+    const SimTK::State s = bench.makeState();
+    bench.system().realize(s, SimTK::Stage::Acceleration);
+    CHECK(bench.speed(s) == 0);
+    CHECK(bench.kineticEnergy(s) == 0);
+    CHECK(bench.motor().calcTorque(s) == 0);
+    CHECK(bench.load().calcTorque(s) == 0);
+    // On the inverter with no later switch-on, the reference is set at t = 0.
+    if (dtc) CHECK(bench.dtcMotor()->getSpeedReference(s) == bench.spec().w_ref);
+  }
+}
