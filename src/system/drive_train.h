@@ -12,11 +12,14 @@
 #include "forces/dtc_induction_motor.h"
 #include "forces/gear_mesh.h"
 #include "forces/goktan_drum_load.h"
+#include "forces/grid_induction_motor.h"
 #include "forces/ideal_speed_drive.h"
+#include "forces/induction_motor_element.h"
 #include "forces/ring_support.h"
 #include "forces/shaft_coupling.h"
 #include "model/gear_geometry.h"
 #include "model/model.h"
+#include "system/force_params.h"
 #include "system/mesh_switch_stops.h"
 #include "system/operator_rhs.h"
 #include "system/run_monitor.h"
@@ -45,11 +48,6 @@ struct BuildOptions {
   bool switch_stops = true;
 };
 
-/// The induction machine data of a model's motor element.
-InductionMachineParams machineParams(const MotorParams& motor);
-/// The DTC inverter data of a model's drive element (type dtc).
-DtcParams dtcParams(const DriveParams& drive);
-
 /// The assembled drive train and named access to its parts and signals (SI units).
 class DriveTrain {
  public:
@@ -62,6 +60,8 @@ class DriveTrain {
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
   const SimTK::GeneralForceSubsystem& forces() const { return forces_; }
   const Model& model() const { return model_; }
+  /// The build options the train was made with.
+  const BuildOptions& options() const { return opt_; }
   const PlanetaryGeometry& geometry() const { return geom_; }
   int planets() const { return model_.planetary.N; }
 
@@ -98,8 +98,13 @@ class DriveTrain {
   const RingSupport& ringSupport() const { return *ring_support_; }
   const GoktanDrumLoad* drumLoad() const { return load_; }
   const IdealSpeedDrive* idealDrive() const { return ideal_; }
-  /// The induction motor (DTC or direct on line), or nullptr with the ideal drive.
-  const DtcInductionMotor* inductionMotor() const { return machine_; }
+  /// The induction motor, whatever its supply (its signals), or nullptr with the ideal drive.
+  const InductionMotorElement* inductionMotor() const { return machine_; }
+  /// The induction motor on the DTC inverter (its commands and controller signals), or
+  /// nullptr with another drive.
+  const DtcInductionMotor* dtcMotor() const { return dtc_; }
+  /// The induction motor on the grid, direct on line, or nullptr with another drive.
+  const GridInductionMotor* gridMotor() const { return grid_; }
   /// The drive actually built.
   DriveType driveType() const { return drive_type_; }
   /// The periodic hook a run loop uses (added at build time, before any state exists).
@@ -160,8 +165,6 @@ class DriveTrain {
   SimTK::MobilizedBody addPin(SimTK::MobilizedBody& parent, const BodyParams& b, double x,
                               double y);
   const SimTK::MobilizedBody& bodyByLink(const std::string& link) const;
-  /// Rolling speeds of every mobility for motor speed w_m, rad/s.
-  SimTK::Vector rollingSpeeds(const SimTK::State& s, double w_m) const;
 
   Model model_;
   BuildOptions opt_;
@@ -180,17 +183,15 @@ class DriveTrain {
   const RingSupport* ring_support_ = nullptr;
   GoktanDrumLoad* load_ = nullptr;
   const IdealSpeedDrive* ideal_ = nullptr;
-  DtcInductionMotor* machine_ = nullptr;
+  const InductionMotorElement* machine_ = nullptr;
+  const DtcInductionMotor* dtc_ = nullptr;
+  const GridInductionMotor* grid_ = nullptr;
   DriveType drive_type_ = DriveType::Ideal;
-  /// Holds the motor torque during the static solve (disabled otherwise).
+  /// Holds the motor torque during the static solve (system/steady_state.h; disabled
+  /// otherwise).
   SimTK::Force::MobilityConstantForce static_torque_;
-  /// Holds the DTC speed-reference ramp and feeds it to the controller.
-  class ReferenceRamp* dtc_ramp_ = nullptr;
   RunMonitor* monitor_ = nullptr;
   SimTK::Force::MobilityConstantForce constant_load_;
 };
-
-/// GoktanParams of a model's drum.
-GoktanParams goktanParams(const DrumParams& d);
 
 }  // namespace shearer
