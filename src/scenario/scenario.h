@@ -1,13 +1,15 @@
 // Scenarios: named, documented schedules of ramps and seam changes, and the controllers of
 // the closed-loop and coordinated schemes, applied to a DriveTrain by Simbody event
 // handlers (scheduled events start ramps; a triggered event fires on the filtered RMS
-// current; periodic events run the supervisory controllers).
+// current; periodic events run the supervisory laws of scenario/supervisor_law.h, whose
+// memory is a discrete variable of the State).
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "scenario/supervisor_law.h"
 #include "system/drive_train.h"
 
 namespace shearer {
@@ -29,33 +31,6 @@ struct SeamEvent {
 struct Phase {
   std::string name;
   double t0 = 0, t1 = 0;  ///< s
-};
-
-/// Supervisory control on top of the drive: none (scheduled scenario), the paper's Fig. 8
-/// current feedback (closed_loop), or the coordinated drum/haul scheme.
-enum class Supervisor { None, NaiveScheme1, NaiveScheme2, Coordinated };
-
-/// Settings of the supervisory controllers. Speeds in rad/s, haul in m/s, currents in A.
-struct SupervisorParams {
-  Supervisor kind = Supervisor::None;
-  double t_arm = 0;        ///< controller active from this time, s
-  double I_allow = 0;      ///< allowable filtered RMS current, A
-  double w_max = 0;        ///< motor speed limit, rad/s
-  double raise_rate = 0;   ///< naive scheme 1: speed-reference rate while i_rms > I_allow, rad/s^2
-  double period = 1e-3;    ///< controller period, s
-  double step_rel = 0.10;  ///< naive scheme 2: speed raise per cycle, relative
-  double phase_s = 1.0;    ///< naive scheme 2 / coordinated: duration of each ramp, s
-  double v_low = 0;        ///< naive scheme 2: reduced haul speed, m/s
-  double J_total = 0;      ///< coordinated: inertia on the motor axis, kg m^2
-  double margin = 0.97;    ///< coordinated: aim at this fraction of the allowable torque
-};
-
-/// Stages of the coordinated supervisor.
-enum class CoordinatedStage {
-  Watching,    ///< not triggered yet: the load estimate runs, nothing is commanded
-  MakingRoom,  ///< haul dipped; waiting until load + acceleration torque fit the cap
-  Raising,     ///< speed reference rising toward the target, haul tied to the speed
-  Holding      ///< at the target: haul restored (or held where the speed limit needs it)
 };
 
 /// A scenario: everything it schedules, in SI units.
@@ -100,22 +75,28 @@ Scenario makeCoordinated(const Model& m, double I_allow, double raise_rate, doub
 /// The scenario as JSON (SI units, keys with units), for summary.json.
 nlohmann::json toJson(const Scenario& s);
 
-/// What the supervisory controller did, for the summary (filled during the run).
-struct SupervisorLog {
-  double t_trigger = -1;  ///< first time i_rms crossed I_allow after arming, s (-1: never)
-  double t_limit = -1;    ///< first time the speed reference reached w_max, s (-1: never)
-  double w_ref_max = 0;   ///< highest speed reference commanded, rad/s
-  double w_target = 0;    ///< coordinated: latest target speed of the load estimate, rad/s
-  double T_load_est = 0;  ///< coordinated: latest load estimate at full haul, N m (motor side)
-  double T_allow = 0;     ///< coordinated: torque at the allowable current, N m
-  double v_min = 0;       ///< coordinated: lowest haul speed commanded, m/s
-  CoordinatedStage stage = CoordinatedStage::Watching;  ///< coordinated: stage at the end
-  int cycles = 0;                                       ///< naive scheme 2 cycles started
+class SupervisorMemoryElement;
+
+/// An attached scenario's handle on its supervisor: the supervisor's memory is a discrete
+/// variable of the train's states (a copied State is a full snapshot), read here from any
+/// state of the system the scenario was attached to. Valid while the train lives.
+class AttachedScenario {
+ public:
+  /// What the supervisor did up to state s (default values for Supervisor::None).
+  SupervisorLog log(const SimTK::State& s) const;
+  /// The supervisor's whole memory in state s.
+  const SupervisorState& supervisorState(const SimTK::State& s) const;
+
+ private:
+  friend AttachedScenario attachScenario(DriveTrain& train, const Scenario& scenario);
+  const SupervisorMemoryElement* memory_ = nullptr;
 };
 
-/// Adds the scenario's event handlers to the train's system. Call before the state is
-/// made (DriveTrain::makeState). Returns the supervisor's log (owned by the system).
-const SupervisorLog& attachScenario(DriveTrain& train, const Scenario& scenario);
+/// Adds the scenario's event handlers, and the element that keeps the supervisor's memory
+/// in the State, to the train's system. Call before the state is made
+/// (DriveTrain::makeState). The handle reads the supervisor's log from a state, e.g. the
+/// final state of the run.
+AttachedScenario attachScenario(DriveTrain& train, const Scenario& scenario);
 
 /// Torque at filtered RMS current I (A) for a machine carrying T0 (N m) at I0 (A), with
 /// the no-load (magnetizing) RMS current I_nl (A): the torque-producing current is the
