@@ -104,9 +104,9 @@ endif()
 
 # ---- scenarios/: one executable per scenario ----------------------------------------------
 file(GLOB SHEARER_SCENARIO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.cpp)
-list(FILTER SHEARER_SCENARIO_SOURCES EXCLUDE REGEX "_common\\.cpp$")
-add_library(shearer_scenario_common STATIC ${PROJECT_SOURCE_DIR}/scenarios/scenario_common.cpp
-  ${PROJECT_SOURCE_DIR}/scenarios/scheme_common.cpp)
+list(FILTER SHEARER_SCENARIO_SOURCES EXCLUDE REGEX "(_common|/cli)\\.cpp$")
+add_library(shearer_scenario_common STATIC ${PROJECT_SOURCE_DIR}/scenarios/cli.cpp
+  ${PROJECT_SOURCE_DIR}/scenarios/scenario_common.cpp ${PROJECT_SOURCE_DIR}/scenarios/scheme_common.cpp)
 target_link_libraries(shearer_scenario_common PUBLIC shearer CLI11::CLI11)
 target_include_directories(shearer_scenario_common PUBLIC ${PROJECT_SOURCE_DIR}/scenarios)
 target_compile_options(shearer_scenario_common PRIVATE ${SHEARER_WARNINGS})

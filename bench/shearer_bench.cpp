@@ -33,11 +33,12 @@
 #include <thread>
 #include <vector>
 
+#include "forces/constants.h"
 #include "model/gear_geometry.h"
 #include "model/model_io.h"
 #include "reference/reference_model.h"
 #include "scenario/scenario.h"
-#include "scenario_common.h"
+#include "sim/run.h"
 #include "sim/simulation.h"
 #include "system/drive_train.h"
 
@@ -143,7 +144,7 @@ Measure runScenario(const Case& c) {
   }
   run.state = run.train->makeState();
   run.train->setSteadyRolling(run.state, run.model.op.w_m);
-  CommonOptions o;
+  RunOptions o;
   o.out = c.out;
   o.duration = c.duration;
   o.output_rate = c.output_rate;
@@ -156,7 +157,7 @@ Measure runScenario(const Case& c) {
   const StatsWindow peak{"peak", c.scheme ? sc.t_change : w.t0, c.duration};
   const double cpu1 = threadCpuSeconds(), wall1 = wallSeconds();
   // No traces in memory: the benchmark measures the streaming run, flat in memory.
-  const RecordedRun rec = runAndRecord(run, o, w.t0, {w, peak}, /*keep_traces=*/false);
+  const RecordedRun rec = runAndRecord(run, o, w.t0, {w, peak});
   m.cpu_s = threadCpuSeconds() - cpu1;
   m.wall_s = wallSeconds() - wall1;
   m.setup_cpu_s = cpu1 - cpu0;
@@ -296,7 +297,7 @@ Model withPlanets(const Model& base, int N) {
   }
   p.N = N;
   p.planet_angles.clear();
-  for (int n = 0; n < N; ++n) p.planet_angles.push_back(2.0 * M_PI * n / N);
+  for (int n = 0; n < N; ++n) p.planet_angles.push_back(kTwoPi * n / N);
   validateModel(m);
   return m;
 }

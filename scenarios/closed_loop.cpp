@@ -19,6 +19,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "forces/constants.h"
 #include "scheme_common.h"
 
 int main(int argc, char** argv) {
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
           const double T_allow = md.motor.I_rated > 0 ? allowableTorque(t, I_allow) : T_hard;
           w_required = w_op * std::sqrt(T_hard / T_allow);
           Scenario sc =
-              makeClosedLoop(md, kind, I_allow, rate_rpm_s * 2 * M_PI / 60, t.equivalentInertia(),
+              makeClosedLoop(md, kind, I_allow, rate_rpm_s * 2 * kPi / 60, t.equivalentInertia(),
                              t_harden, f.rise_pct / 100, o.duration);
           sc.seam.front().sigma_t = sigma_soft;
           sc.seam.back().sigma_t = sigma_hard;
@@ -87,7 +88,7 @@ int main(int argc, char** argv) {
       printMetrics("closed loop, scheme " + scheme, m);
       return kExitStopped;
     }
-    const double rpm = 60 / (2 * M_PI);
+    const double rpm = kRpmPerRadPerS;
     const double n_final = j["statistics"]["n_m_rpm"]["max"].get<double>();
     const double n_limit = j["scenario"]["definition"]["supervisor"]["n_max_rpm"].get<double>();
     j["closed_loop"] = {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "forces/constants.h"
 #include "scheme_common.h"
 
 int main(int argc, char** argv) {
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
         [&](const DriveTrain& t, double I_allow) {
           const double w0 = t.model().op.w_m;
           const double rate =
-              rate_rpm_s > 0 ? rate_rpm_s * 2 * M_PI / 60 : f.rise_pct / 100 * w0 / f.ramp_s;
+              rate_rpm_s > 0 ? rate_rpm_s * 2 * kPi / 60 : f.rise_pct / 100 * w0 / f.ramp_s;
           return makeCoordinated(t.model(), I_allow, rate, t.equivalentInertia(), f.t_change,
                                  f.rise_pct / 100, o.duration);
         },

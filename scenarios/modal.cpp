@@ -13,6 +13,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "forces/constants.h"
 #include "model/gear_geometry.h"
 #include "model/model_io.h"
 #include "scenario_common.h"
@@ -21,7 +22,6 @@ namespace {
 
 using namespace shearer;
 
-constexpr double kRadPerSToRpm = 60.0 / (2.0 * M_PI);
 /// Two modes belong to one band when their single- and double-tooth frequencies agree to this
 /// relative difference (repeated planet modes), -.
 constexpr double kSameBandRel = 1e-6;
@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
     std::printf(
         "Campbell diagram: drum %.1f-%.1f r/min (operating %.1f r/min, f_mesh %.2f Hz there), "
         "orders %d-%d, %zu crossings (single and double contact)\n",
-        w_lo * kRadPerSToRpm, w_hi * kRadPerSToRpm, w_op * kRadPerSToRpm, fm_op, k1, k2,
+        w_lo * kRpmPerRadPerS, w_hi * kRpmPerRadPerS, w_op * kRpmPerRadPerS, fm_op, k1, k2,
         crossings.size());
     std::printf("  %-8s %-12s %-19s %-21s %s\n", "modes", "kind", "band (single-double)",
                 "orders in speed range", "orders in the band at the operating speed");
@@ -288,10 +288,10 @@ int main(int argc, char** argv) {
                     {"condition", c.condition},
                     {"order", c.order},
                     {"f_hz", c.f_hz},
-                    {"drum_speed_rpm", c.w_d * kRadPerSToRpm}});
-    j["campbell"] = {{"drum_speed_operating_rpm", w_op * kRadPerSToRpm},
-                     {"drum_speed_range_rpm", {w_lo * kRadPerSToRpm, w_hi * kRadPerSToRpm}},
-                     {"f_mesh_hz_per_rpm", meshFrequencyHz(model, 1.0 / kRadPerSToRpm)},
+                    {"drum_speed_rpm", c.w_d * kRpmPerRadPerS}});
+    j["campbell"] = {{"drum_speed_operating_rpm", w_op * kRpmPerRadPerS},
+                     {"drum_speed_range_rpm", {w_lo * kRpmPerRadPerS, w_hi * kRpmPerRadPerS}},
+                     {"f_mesh_hz_per_rpm", meshFrequencyHz(model, 1.0 / kRpmPerRadPerS)},
                      {"f_mesh_operating_hz", fm_op},
                      {"orders", {k1, k2}},
                      {"bands", jb},

@@ -51,7 +51,7 @@
 #include "scenario_common.h"
 #include "sim/recorder.h"
 #include "sim/simulation.h"
-#include "system/run_monitor.h"
+#include "sim/run_monitor.h"
 
 namespace shearer {
 namespace {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "forces/constants.h"
 #include "scenario_common.h"
 
 int main(int argc, char** argv) {
@@ -19,10 +20,11 @@ int main(int argc, char** argv) {
   return guardedMain("steady_cut", [&] {
     ScenarioRun run = prepareRun(o);
     writeResolvedModel(run, o);
+    // No traces in memory: memory stays flat however long the run.
     RecordedRun rec =
-        runAndRecord(run, o, std::min(settle, 0.5 * o.duration), {}, /*keep_traces=*/false);
+        runAndRecord(run, o, std::min(settle, 0.5 * o.duration), {}, {}, {}, scenarioObservers(o));
     nlohmann::json j = summaryBase("steady_cut", o, run, rec);
-    j["operating_point"] = {{"n_m_rpm", run.model.op.w_m * 60 / (2 * M_PI)},
+    j["operating_point"] = {{"n_m_rpm", run.model.op.w_m * 60 / (2 * kPi)},
                             {"v_q_m_min", run.model.op.v_q * 60},
                             {"seam", run.model.op.hard ? "hard" : "soft"},
                             {"M_d_goktan_Nm", run.train->operatingLoad()}};

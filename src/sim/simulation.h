@@ -7,8 +7,8 @@
 #include <functional>
 #include <string>
 
+#include "sim/run_monitor.h"
 #include "system/operator_rhs.h"
-#include "system/run_monitor.h"
 
 namespace shearer {
 
@@ -17,14 +17,9 @@ namespace shearer {
 ///
 /// Default: classic "rk4" at 20 us, one step per DTC sample (the scenarios' 25 kHz output
 /// rows fall on every second step end), with the steps ending at the mesh-stiffness switches
-/// (system/mesh_switch_stops.h). Measured on the 6 s scheme 1 (bench/README.md): against RK3
-/// at 5 us, and against itself at 10 us, the drum-load mean, the peak filtered RMS current,
-/// the sun-planet mesh-force RMS and the drum-shaft torque ripple agree to 0.001 %, at 20 %
-/// fewer force evaluations than RK3 at 10 us. RK3 at 20 us is not converged: the torque
-/// ripple after the speed rise changes by 11 % (at 1485 r/min mesh orders near 137 excite
-/// the 5 kHz sun mode, which RK3 damps numerically by about (w h)^4 / 24 per step, 0.65 % at
-/// 20 us; RK4's error there is of order (w h)^6 / 144, 4e-4 %).
-/// tests/sim/test_integrator_convergence.cpp checks the halving.
+/// (system/mesh_switch_stops.h). Why, with the measurements: bench/README.md, "The
+/// integrator settings, and why"; tests/sim/test_integrator_convergence.cpp checks that the
+/// default converges as the step is halved.
 ///
 /// Methods of the fixed-step loop in simulation.cpp, each over Simbody's realize() of the
 /// whole system (force evaluations per step):

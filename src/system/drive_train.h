@@ -19,7 +19,7 @@
 #include "model/model.h"
 #include "system/mesh_switch_stops.h"
 #include "system/operator_rhs.h"
-#include "system/run_monitor.h"
+#include "sim/run_monitor.h"
 
 namespace shearer {
 

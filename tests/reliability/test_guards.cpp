@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "forces/constants.h"
 #include "sim/guards.h"
 #include "support/test_models.h"
 
@@ -14,7 +15,6 @@ using namespace shearer::test;
 
 namespace {
 
-constexpr double kRpm = M_PI / 30.0;
 // Formulas evaluated in another order than the code's: a few ulps.
 constexpr double kFormulaRel = 1e-12;
 
@@ -111,7 +111,7 @@ TEST_CASE("On the grid the flux reference is the winding voltage over the grid f
   m.drive.t_on = 0;
   Steady st(m);
   // Star: sqrt(2) V_line / sqrt(3) / (2 pi f).
-  const double expected = std::sqrt(2.0 / 3.0) * m.drive.V_line / (2 * M_PI * m.drive.f_grid);
+  const double expected = std::sqrt(2.0 / 3.0) * m.drive.V_line / (kTwoPi * m.drive.f_grid);
   CHECK_THAT(fluxReference(st.train, st.s), WithinRel(expected, kFormulaRel));
 }
 

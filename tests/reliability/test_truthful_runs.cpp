@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/drive_follow.h"
+#include "sim/drive_follow.h"
 #include "reliability/run_files.h"
 #include "support/test_models.h"
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "forces/constants.h"
 #include "scheme_common.h"
 #include "support/test_models.h"
 
@@ -16,7 +17,6 @@ using namespace shearer::test;
 
 namespace {
 
-constexpr double kRpm = 2 * M_PI / 60;
 /// Naive scheme 1's speed-reference rate while i_rms is high, r/min/s: fast enough to run
 /// away (scenarios/closed_loop.cpp gives the arithmetic), and the coordinated scheme's rate.
 constexpr double kRateRpmS = 200;
@@ -42,8 +42,8 @@ ClosedRun runClosed(const std::string& name, Supervisor kind, double duration,
   r.summary = runScheme(
       o, f,
       [&](const DriveTrain& t, double I) {
-        Scenario sc = makeClosedLoop(t.model(), kind, I, kRateRpmS * kRpm, t.equivalentInertia(),
-                                     1.0, 0.10, duration);
+        Scenario sc = makeClosedLoop(t.model(), kind, I, kRateRpmS * kRadPerSPerRpm,
+                                     t.equivalentInertia(), 1.0, 0.10, duration);
         if (sigma_soft > 0) sc.seam.front().sigma_t = sigma_soft;
         if (sigma_hard > 0) sc.seam.back().sigma_t = sigma_hard;
         return sc;
@@ -76,7 +76,7 @@ TEST_CASE("The rated point draws the rated current at the rated torque", "[scena
   const RatedPoint r = calcRatedPoint(shearerModel());
   CHECK_THAT(r.I, Catch::Matchers::WithinRel(shearerModel().motor.I_rated, kCurrentRel));
   CHECK_THAT(r.T, Catch::Matchers::WithinRel(1938.0, kFigureRel));
-  CHECK_THAT(r.w / kRpm, Catch::Matchers::WithinRel(1488.0, kFigureRel));
+  CHECK_THAT(r.w / kRadPerSPerRpm, Catch::Matchers::WithinRel(1488.0, kFigureRel));
   // At the rated current itself the allowable torque is the rated torque.
   const DriveTrain t(shearerModel(), BuildOptions{});
   CHECK_THAT(allowableTorque(t, r.I), Catch::Matchers::WithinRel(r.T, kCurrentRel));
@@ -92,7 +92,7 @@ TEST_CASE("Closed loop on the default model: coordinated meets the objective and
   const ClosedRun r1 = runClosed("closed1", Supervisor::NaiveScheme1, 2.2);
   const ClosedRun r2 = runClosed("closed2", Supervisor::NaiveScheme2, 5.5);
   const ClosedRun rc = runClosed("closedc", Supervisor::Coordinated, 2.6);
-  const double n_limit = 1.1 * shearerModel().op.w_m / kRpm;
+  const double n_limit = 1.1 * shearerModel().op.w_m / kRadPerSPerRpm;
   INFO("time above allowable: scheme 1 "
        << r1.m.time_above_allow << " s, scheme 2 " << r2.m.time_above_allow << " s, coordinated "
        << rc.m.time_above_allow << " s; peaks " << r1.m.i_peak << ", " << r2.m.i_peak << ", "

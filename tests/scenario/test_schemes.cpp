@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "forces/constants.h"
 #include "scheme_common.h"
 #include "support/test_models.h"
 
@@ -191,7 +192,7 @@ void checkIndependentFigures(const Run& r1, const Run& r2) {
   const double J = train.equivalentInertia();
   const double ratio = totalRatio(model);
   const double w0 = model.op.w_m, w1 = 1.1 * w0, t0 = 1.0, t1 = 2.0;
-  const double spacing = 2 * M_PI / model.drum.m_l;
+  const double spacing = kTwoPi / model.drum.m_l;
   auto drumAngle = [&](double t) {  // drum angle from t = 0 along the scheduled ramp, rad
     const double tr = std::clamp(t, t0, t1);
     double th = w0 * tr + 0.5 * (w1 - w0) / (t1 - t0) * (tr - t0) * (tr - t0);

@@ -1,17 +1,12 @@
-#include "analysis/drive_follow.h"
+#include "sim/drive_follow.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "sim/format.h"
 
 namespace shearer {
 namespace {
-
-std::string fixed(double v, int digits) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
 
 SpeedCheck makeCheck(double t, const std::string& what, double sum_ref, double sum_m, long n,
                      double margin) {
@@ -35,7 +30,7 @@ DriveFollowMonitor::DriveFollowMonitor(std::vector<double> ramp_ends, double d_T
     Window w;
     w.t0 = t - p_.window_s;
     w.t1 = t;
-    w.what = "after the speed ramp, at " + fixed(t, 2) + " s";
+    w.what = "after the speed ramp, at " + formatFixed(t, 2) + " s";
     windows_.push_back(w);
   }
 }
@@ -82,8 +77,8 @@ DriveFollowReport DriveFollowMonitor::finish(double t_end, bool completed) const
       sm += row.n_m;
     }
     r.checks.push_back(makeCheck(tail_.back().t,
-                                 "at the end of the run, " + fixed(tail_.back().t, 2) + " s", sr,
-                                 sm, static_cast<long>(tail_.size()), p_.lag_margin_rel));
+                                 "at the end of the run, " + formatFixed(tail_.back().t, 2) + " s",
+                                 sr, sm, static_cast<long>(tail_.size()), p_.lag_margin_rel));
   }
   r.torque_deficit_s = deficit_total_;
   r.t_first_deficit = first_deficit_;
@@ -97,16 +92,18 @@ DriveFollowReport DriveFollowMonitor::finish(double t_end, bool completed) const
   std::string lines;
   for (const SpeedCheck& c : r.checks)
     if (!c.ok)
-      lines += "the motor speed lags its reference " + c.what + ": " + fixed(c.n_m_rpm, 1) +
-               " r/min against " + fixed(c.n_ref_rpm, 1) + " r/min (" + fixed(100 * c.lag_rel, 1) +
-               " %, margin " + fixed(100 * p_.lag_margin_rel, 1) + " %)\n";
+      lines += "the motor speed lags its reference " + c.what + ": " + formatFixed(c.n_m_rpm, 1) +
+               " r/min against " + formatFixed(c.n_ref_rpm, 1) + " r/min (" +
+               formatFixed(100 * c.lag_rel, 1) + " %, margin " +
+               formatFixed(100 * p_.lag_margin_rel, 1) + " %)\n";
   if (r.torque_deficit_s > 0)
     lines += "the inverter ran out of voltage: the torque stayed more than " +
-             fixed(p_.torque_deficit_bands * d_T_, 0) + " N m below its reference for " +
-             fixed(r.torque_deficit_s, 3) + " s from t = " + fixed(r.t_first_deficit, 3) +
-             " s (largest shortfall " + fixed(r.torque_deficit_max_Nm, 0) +
-             " N m); the torque reference sat at its limit " + fixed(T_max_, 0) + " N m for " +
-             fixed(r.torque_limit_s, 3) + " s\n";
+             formatFixed(p_.torque_deficit_bands * d_T_, 0) + " N m below its reference for " +
+             formatFixed(r.torque_deficit_s, 3) +
+             " s from t = " + formatFixed(r.t_first_deficit, 3) + " s (largest shortfall " +
+             formatFixed(r.torque_deficit_max_Nm, 0) +
+             " N m); the torque reference sat at its limit " + formatFixed(T_max_, 0) +
+             " N m for " + formatFixed(r.torque_limit_s, 3) + " s\n";
   r.followed = lines.empty();
   if (!lines.empty()) lines.pop_back();
   r.warning = lines;

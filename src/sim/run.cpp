@@ -1,0 +1,252 @@
+#include "sim/run.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "forces/constants.h"
+#include "model/gear_geometry.h"
+#include "model/model_io.h"
+#include "sim/columns.h"
+#include "sim/format.h"
+#include "sim/guards.h"
+
+namespace shearer {
+
+ScenarioRun prepareRun(const RunOptions& o, const std::function<void(DriveTrain&)>& attach) {
+  ScenarioRun run;
+  std::vector<std::string> warnings;
+  run.model = loadModel(o.model_path, &warnings);
+  for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+  // Operating-point overrides: the resolved model written next to the results carries them.
+  if (o.drum_speed_rpm > 0)
+    run.model.op.w_m = o.drum_speed_rpm / kRpmPerRadPerS * totalRatio(run.model);
+  if (o.haul_speed_m_min > 0) run.model.op.v_q = o.haul_speed_m_min / 60.0;
+  BuildOptions b;
+  b.seed = o.seed;
+  b.use_model_drive = o.drive == "model";
+  if (o.drive == "ideal") b.use_model_drive = false;
+  b.mesh_form = o.mesh_form == "spatial" ? MeshForceForm::Spatial : MeshForceForm::Generalized;
+  run.train = std::make_unique<DriveTrain>(run.model, b);
+  if (attach) attach(*run.train);
+  run.state = run.train->makeState();
+  if (o.start == "steady")
+    run.train->setSteadyRolling(run.state, run.model.op.w_m);
+  else
+    run.train->setAtRest(run.state);
+  return run;
+}
+
+const ColumnStats& RecordedRun::at(const std::string& window, const std::string& name) const {
+  for (std::size_t w = 0; w < windows.size(); ++w) {
+    if (windows[w].name != window) continue;
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return window_stats[w][i];
+  }
+  throw std::out_of_range("no statistics for " + name + " in window " + window);
+}
+
+const std::vector<double>& RecordedRun::trace(const std::string& name) const {
+  for (std::size_t i = 0; i < trace_names.size(); ++i)
+    if (trace_names[i] == name) return traces[i];
+  throw std::out_of_range("no trace of " + name + " was kept");
+}
+
+RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_from,
+                         const std::vector<StatsWindow>& windows,
+                         const std::vector<std::string>& traces,
+                         const std::vector<double>& ramp_ends,
+                         const std::vector<RunObserverFactory>& observers) {
+  // Each trace is a CSV column (its index in the row) or an optional column (evaluated).
+  const std::vector<Column> columns = standardColumns(*run.train);
+  const std::vector<Column> optional = optionalColumns(*run.train);
+  struct TraceSource {
+    int csv = -1;                 ///< index in the CSV row, -1: optional
+    const Column* get = nullptr;  ///< the optional column
+  };
+  std::vector<TraceSource> sources;
+  for (const std::string& name : traces) {
+    TraceSource src;
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      if (columns[i].name == name) src.csv = static_cast<int>(i);
+    for (const Column& c : optional)
+      if (src.csv < 0 && c.name == name) src.get = &c;
+    if (src.csv < 0 && !src.get)
+      throw std::invalid_argument("no signal '" + name + "' to keep as a trace");
+    sources.push_back(src);
+  }
+  std::filesystem::create_directories(o.out);
+  RecordedRun rec;
+  // Until the caller writes its summary, the folder says the run is going on: a run
+  // killed outright leaves this, and a reader can tell it from a finished one.
+  {
+    nlohmann::json running = summaryBase(o.scenario, o, run, rec);
+    running["run"]["ended_by"] = "running";
+    for (const char* k : {"statistics", "drive"}) running.erase(k);
+    writeSummary(running, o);
+  }
+  rec.windows = windows;
+  rec.csv_path = o.out + "/timeseries.csv";
+  rec.trace_names = traces;
+  rec.traces.resize(traces.size());
+  CsvRecorder csv(rec.csv_path, columns);
+  std::vector<RunningStats> acc(csv.columns().size());
+  std::vector<std::vector<RunningStats>> wacc(windows.size(),
+                                              std::vector<RunningStats>(csv.columns().size()));
+  const int c_nref = csv.find("n_ref_rpm"), c_nm = csv.find("n_m_rpm");
+  SimTK::MultibodySystem& sys = run.train->system();
+  const DtcInductionMotor* dtc = run.train->inductionMotor();
+  if (dtc && dtc->getSupply() != DtcInductionMotor::Supply::Inverter) dtc = nullptr;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  DriveFollowParams follow_params;
+  follow_params.t_from = stats_from;
+  DriveFollowMonitor follow(ramp_ends, dtc ? dtc->getDtcParams().d_T : nan,
+                            dtc ? dtc->getDtcParams().T_max : nan, follow_params);
+  std::vector<std::unique_ptr<RunObserver>> watching;
+  for (const RunObserverFactory& make : observers)
+    if (auto w = make(run)) watching.push_back(std::move(w));
+  RunHooks hooks;
+  hooks.output_period = 1.0 / o.output_rate;
+  hooks.progress = o.progress;
+  hooks.output = [&](const SimTK::State& s) {
+    sys.realize(s, SimTK::Stage::Acceleration);
+    csv.write(s);
+    const double t = s.getTime();
+    const std::vector<double>& row = csv.lastRow();
+    if (t >= stats_from)
+      for (std::size_t i = 0; i < acc.size(); ++i) acc[i].add(t, row[i]);
+    for (std::size_t w = 0; w < windows.size(); ++w)
+      if (t >= windows[w].t0 && t <= windows[w].t1)
+        for (std::size_t i = 0; i < row.size(); ++i) wacc[w][i].add(t, row[i]);
+    if (dtc) {
+      const DtcState& st = dtc->getDtcState(s);
+      follow.add(t, row[c_nref], row[c_nm], st.T_ref, st.T_est);
+    } else {
+      follow.add(t, row[c_nref], row[c_nm], nan, nan);
+    }
+    if (!sources.empty()) {
+      rec.t.push_back(t);
+      for (std::size_t k = 0; k < sources.size(); ++k)
+        rec.traces[k].push_back(sources[k].csv >= 0 ? row[sources[k].csv] : sources[k].get->get(s));
+    }
+    for (const auto& w : watching) w->row(s);
+  };
+  // Runtime guards (src/sim/guards.h): the first diagnosis stops the run and is kept.
+  GuardLimits limits = defaultGuardLimits();
+  if (o.overspeed_rpm > 0) limits.overspeed = o.overspeed_rpm / kRpmPerRadPerS;
+  RunGuards guards(*run.train, limits);
+  hooks.guard = [&guards, &sys](const SimTK::State& s) {
+    sys.realize(s, SimTK::Stage::Velocity);
+    return guards.check(s);
+  };
+  installStopSignalHandlers();
+  const auto wall_start = std::chrono::steady_clock::now();
+  try {
+    std::unique_ptr<OperatorRhs> rhs;
+    if (o.rhs == "operator")
+      rhs = std::make_unique<OperatorRhs>(sys, run.train->rhsParts(), run.state);
+    rec.result = simulate(sys, run.train->monitor(), run.state, o.duration,
+                          IntegratorSettings{o.integrator, o.step, rhs.get()}, hooks);
+  } catch (const std::exception& e) {
+    // The integrator gave up inside a step (a NaN in a realization, a failed step) before
+    // a check could see it: the run ends there, at its last recorded row, like a guard.
+    rec.result = RunResult{};
+    rec.result.t_end = csv.rows() > 0 ? csv.lastRow().front() : 0.0;
+    rec.result.ended_by = "guard: integrator failed: " + oneLine(e.what());
+    rec.result.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  }
+  csv.flush();
+  for (const auto& w : watching) {
+    nlohmann::json j = w->finish();
+    if (!j.is_null()) rec.observed[w->key()] = std::move(j);
+  }
+  if (!rec.result.completed)
+    std::cerr << "run stopped at t = " << rec.result.t_end << " s: " << rec.result.ended_by << "\n";
+  rec.drive = follow.finish(rec.result.t_end, rec.result.completed);
+  if (!rec.drive.followed) {
+    std::istringstream lines(rec.drive.warning);
+    for (std::string line; std::getline(lines, line);)
+      std::cerr << "warning: the drive did not follow: " << line << "\n";
+  }
+  for (std::size_t i = 0; i < acc.size(); ++i) {
+    rec.names.push_back(csv.columns()[i].name);
+    rec.stats.push_back(acc[i].get());
+  }
+  for (const auto& w : wacc) {
+    rec.window_stats.emplace_back();
+    for (const auto& a : w) rec.window_stats.back().push_back(a.get());
+  }
+  return rec;
+}
+
+nlohmann::json summaryBase(const std::string& scenario, const RunOptions& o, const ScenarioRun& run,
+                           const RecordedRun& rec) {
+  nlohmann::json j;
+  j["software"] = {{"name", "shearer-sim"}, {"version", SHEARER_VERSION}};
+  j["scenario"] = {{"name", scenario},
+                   {"model", o.model_path},
+                   {"duration_s", o.duration},
+                   {"seed", o.seed},
+                   {"output_rate_Hz", o.output_rate},
+                   {"step_s", o.step},
+                   {"integrator", o.integrator},
+                   {"rhs", o.rhs},
+                   {"start", o.start},
+                   {"mesh_form", o.mesh_form}};
+  j["model"] = {{"name", run.model.name},
+                {"planets", run.model.planetary.N},
+                {"total_ratio", totalRatio(run.model)},
+                {"resolved_file", "model_resolved.urdf"}};
+  j["run"] = {{"ended_by", rec.result.ended_by},
+              {"completed", rec.result.completed},
+              {"t_end_s", rec.result.t_end},
+              {"wall_s", rec.result.wall_s},
+              {"wall_per_sim_s", rec.result.t_end > 0 ? rec.result.wall_s / rec.result.t_end : 0},
+              {"steps", rec.result.steps},
+              {"realizations", rec.result.realizations},
+              {"timeseries", "timeseries.csv"}};
+  nlohmann::json st;
+  for (std::size_t i = 0; i < rec.names.size(); ++i) {
+    const ColumnStats& c = rec.stats[i];
+    st[rec.names[i]] = {{"mean", c.mean}, {"rms_fluct", c.rms_fluct}, {"min", c.min},
+                        {"max", c.max},   {"t_min", c.t_min},         {"t_max", c.t_max}};
+  }
+  j["statistics"] = st;
+  for (const auto& [key, value] : rec.observed.items()) j[key] = value;
+  nlohmann::json checks = nlohmann::json::array();
+  for (const SpeedCheck& c : rec.drive.checks)
+    checks.push_back({{"t_s", c.t_s},
+                      {"what", c.what},
+                      {"n_ref_rpm", c.n_ref_rpm},
+                      {"n_m_rpm", c.n_m_rpm},
+                      {"lag_rel", c.lag_rel},
+                      {"ok", c.ok}});
+  j["drive"] = {{"followed_reference", rec.drive.followed},
+                {"speed_checks", checks},
+                {"torque_deficit_s", rec.drive.torque_deficit_s},
+                {"torque_deficit_max_Nm", rec.drive.torque_deficit_max_Nm},
+                {"torque_limit_s", rec.drive.torque_limit_s},
+                {"warning", rec.drive.warning}};
+  return j;
+}
+
+void writeResolvedModel(const ScenarioRun& run, const RunOptions& o) {
+  std::filesystem::create_directories(o.out);
+  std::ofstream(o.out + "/model_resolved.urdf") << writeModel(run.model);
+}
+
+void writeSummary(const nlohmann::json& j, const RunOptions& o) {
+  const std::string path = o.out + "/summary.json", tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << j.dump(2) << "\n";
+    if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace shearer
