@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/drive_follow.h"
 #include "reliability/run_files.h"
+#include "sim/drive_follow.h"
 #include "support/test_models.h"
 
 using Catch::Matchers::Contains;

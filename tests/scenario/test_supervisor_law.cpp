@@ -57,7 +57,8 @@ SupervisorInputs reading(double t, double i_rms) {
 
 }  // namespace
 
-TEST_CASE("Supervisor: nothing before arming; armed above I_allow is a trigger", "[supervisor]") {
+TEST_CASE("Supervisor: nothing before arming, and armed above I_allow is a trigger",
+          "[supervisor]") {
   const SupervisorLawParams p = lawParams(Supervisor::NaiveScheme1);
   SupervisorState st = initialSupervisorState(p);
   const SupervisorCommands early = stepSupervisor(p, st, reading(kTArm - kPeriod, 2 * kIAllow));
