@@ -16,7 +16,7 @@
 #include "forces/induction_machine.h"
 #include "forces/induction_motor_element.h"
 #include "model/model.h"
-#include "system/run_monitor.h"
+#include "sim/run_monitor.h"
 
 namespace shearer {
 
