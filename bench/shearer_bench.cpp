@@ -186,13 +186,13 @@ Measure runDynamics(const Case& c) {
   std::unique_ptr<OperatorRhs> rhs;
   IntegratorSettings integ = c.integ;
   if (c.rhs == "operator") {
-    rhs = std::make_unique<OperatorRhs>(train.system(), train.rhsParts(), s);
+    rhs = std::make_unique<OperatorRhs>(train.getSystem(), train.calcRhsParts(), s);
     integ.rhs = rhs.get();
   }
   const double cpu1 = threadCpuSeconds(), wall1 = wallSeconds();
   RunHooks hooks;
   hooks.progress = false;
-  const RunResult r = simulate(train.system(), train.monitor(), s, c.duration, integ, hooks);
+  const RunResult r = simulate(train.updSystem(), train.updMonitor(), s, c.duration, integ, hooks);
   m.cpu_s = threadCpuSeconds() - cpu1;
   m.wall_s = wallSeconds() - wall1;
   m.setup_cpu_s = cpu1 - cpu0;

@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     nlohmann::json j = runScheme(
         o, f,
         [&](const DriveTrain& t, double I_allow) {
-          const Model& md = t.model();
+          const Model& md = t.getModel();
           const Supervisor kind = scheme == "1"   ? Supervisor::NaiveScheme1
                                   : scheme == "2" ? Supervisor::NaiveScheme2
                                                   : Supervisor::Coordinated;
@@ -71,14 +71,14 @@ int main(int argc, char** argv) {
           // the operating point, referred to the motor, scaled as M ~ w^-2 to the torque the
           // allowable current carries (from the motor's rated point).
           const double T_hard =
-              t.operatingLoad() *
+              t.calcOperatingLoad() *
               (sigma_hard / (md.op.hard ? md.coal.sigma_t_hard : md.coal.sigma_t_soft)) /
               totalRatio(md);
           const double T_allow = md.motor.I_rated > 0 ? allowableTorque(t, I_allow) : T_hard;
           w_required = w_op * std::sqrt(T_hard / T_allow);
           Scenario sc =
-              makeClosedLoop(md, kind, I_allow, rate_rpm_s * 2 * kPi / 60, t.equivalentInertia(),
-                             t_harden, f.rise_pct / 100, o.duration);
+              makeClosedLoop(md, kind, I_allow, rate_rpm_s * 2 * kPi / 60,
+                             t.calcEquivalentInertia(), t_harden, f.rise_pct / 100, o.duration);
           sc.seam.front().sigma_t = sigma_soft;
           sc.seam.back().sigma_t = sigma_hard;
           return sc;

@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
         sj = runScheme(
             oi, f,
             [&](const DriveTrain& t, double) {
-              return makeScheme1(t.model(), f.rise_pct / 100, f.t_change, f.ramp_s, o.duration);
+              return makeScheme1(t.getModel(), f.rise_pct / 100, f.t_change, f.ramp_s, o.duration);
             },
             &c.m);
       } else if (item == "2") {
@@ -151,8 +151,8 @@ int main(int argc, char** argv) {
         sj = runScheme(
             oi, f,
             [&](const DriveTrain& t, double) {
-              const double low = f.haul_low > 0 ? f.haul_low / 60 / t.model().op.v_q : 2.0 / 3.0;
-              return makeScheme2(t.model(), f.rise_pct / 100, low, f.t_change, f.ramp_s,
+              const double low = f.haul_low > 0 ? f.haul_low / 60 / t.getModel().op.v_q : 2.0 / 3.0;
+              return makeScheme2(t.getModel(), f.rise_pct / 100, low, f.t_change, f.ramp_s,
                                  o.duration);
             },
             &c.m);
@@ -162,9 +162,9 @@ int main(int argc, char** argv) {
         sj = runScheme(
             oi, f,
             [&](const DriveTrain& t, double I_allow) {
-              const double rate = f.rise_pct / 100 * t.model().op.w_m / f.ramp_s;
-              return makeCoordinated(t.model(), I_allow, rate, t.equivalentInertia(), f.t_change,
-                                     f.rise_pct / 100, o.duration);
+              const double rate = f.rise_pct / 100 * t.getModel().op.w_m / f.ramp_s;
+              return makeCoordinated(t.getModel(), I_allow, rate, t.calcEquivalentInertia(),
+                                     f.t_change, f.rise_pct / 100, o.duration);
             },
             &c.m);
       }

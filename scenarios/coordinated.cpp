@@ -26,10 +26,10 @@ int main(int argc, char** argv) {
     const nlohmann::json j = runScheme(
         o, f,
         [&](const DriveTrain& t, double I_allow) {
-          const double w0 = t.model().op.w_m;
+          const double w0 = t.getModel().op.w_m;
           const double rate =
               rate_rpm_s > 0 ? rate_rpm_s * 2 * kPi / 60 : f.rise_pct / 100 * w0 / f.ramp_s;
-          return makeCoordinated(t.model(), I_allow, rate, t.equivalentInertia(), f.t_change,
+          return makeCoordinated(t.getModel(), I_allow, rate, t.calcEquivalentInertia(), f.t_change,
                                  f.rise_pct / 100, o.duration);
         },
         &m);

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
     const nlohmann::json j = runScheme(
         o, f,
         [&](const DriveTrain& t, double) {
-          return makeScheme1(t.model(), f.rise_pct / 100, f.t_change, f.ramp_s, o.duration);
+          return makeScheme1(t.getModel(), f.rise_pct / 100, f.t_change, f.ramp_s, o.duration);
         },
         &m);
     printMetrics("scheme 1", m);

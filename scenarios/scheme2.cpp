@@ -17,8 +17,8 @@ int main(int argc, char** argv) {
     const nlohmann::json j = runScheme(
         o, f,
         [&](const DriveTrain& t, double) {
-          return makeScheme2(t.model(), f.rise_pct / 100,
-                             f.haul_low > 0 ? f.haul_low / 60 / t.model().op.v_q : 2.0 / 3.0,
+          return makeScheme2(t.getModel(), f.rise_pct / 100,
+                             f.haul_low > 0 ? f.haul_low / 60 / t.getModel().op.v_q : 2.0 / 3.0,
                              f.t_change, f.ramp_s, o.duration);
         },
         &m);

@@ -185,7 +185,7 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
   std::optional<AttachedScenario> attached;
   double I_allow = f.I_allow;
   ScenarioRun run = prepareRun(o, [&](DriveTrain& t) {
-    if (I_allow <= 0) I_allow = t.model().motor.I_rated;
+    if (I_allow <= 0) I_allow = t.getModel().motor.I_rated;
     sc = factory(t, I_allow);
     sc.duration = o.duration;
     attached = attachScenario(t, sc);
@@ -193,7 +193,7 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
   // A run that ends before the scheme starts shows nothing of it, and a change inside the
   // start-up transient has no steady "before": refuse both now.
   const double t_min = minimumSchemeDuration(sc);
-  const bool have_current = run.train->inductionMotor() != nullptr;
+  const bool have_current = run.train->getInductionMotor() != nullptr;
   if (!(sc.t_change > sc.t_settle))
     throw InputError("--t-change " + formatFixed(sc.t_change, 3) +
                      " s lies inside the start-up transient, which ends at " +

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
     j["operating_point"] = {{"n_m_rpm", run.model.op.w_m * 60 / (2 * kPi)},
                             {"v_q_m_min", run.model.op.v_q * 60},
                             {"seam", run.model.op.hard ? "hard" : "soft"},
-                            {"M_d_goktan_Nm", run.train->operatingLoad()}};
+                            {"M_d_goktan_Nm", run.train->calcOperatingLoad()}};
     writeSummary(j, o);
     const auto& st = j["statistics"];
     std::cout << "steady_cut on " << run.model.name << " (" << rec.result.ended_by << ", "

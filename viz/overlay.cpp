@@ -64,11 +64,11 @@ Overlay makeOverlay(const DriveTrain& train, const SimTK::State& s, const std::s
   constexpr double kRpm = 60.0 / (2 * M_PI);
   Overlay o;
   o.t = s.getTime();
-  o.n_motor_rpm = train.motorSpeed(s) * kRpm;
-  o.n_drum_rpm = train.drumSpeed(s) * kRpm;
-  o.M_d_kNm = train.cuttingTorque(s) / 1000.0;
-  o.i_rms_A = train.rmsCurrent(s);
-  o.i_allow_A = std::isnan(i_allow_A) ? train.model().motor.I_rated : i_allow_A;
+  o.n_motor_rpm = train.getMotorSpeed(s) * kRpm;
+  o.n_drum_rpm = train.getDrumSpeed(s) * kRpm;
+  o.M_d_kNm = train.calcCuttingTorque(s) / 1000.0;
+  o.i_rms_A = train.getFilteredRmsCurrent(s);
+  o.i_allow_A = std::isnan(i_allow_A) ? train.getModel().motor.I_rated : i_allow_A;
   o.phase = phase;
   return o;
 }

@@ -32,7 +32,7 @@ Timed runOnce(const shearer::Model& model, const shearer::BuildOptions& bo, doub
   const double setup_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::string phase =
-      train.driveType() == DriveType::Ideal ? "steady rolling, ideal drive" : "steady rolling";
+      train.getDriveType() == DriveType::Ideal ? "steady rolling, ideal drive" : "steady rolling";
   RunHooks hooks;
   hooks.progress = progress;
   // Output at a whole fraction of the frame period, no longer than 0.1 ms: the reporter's
@@ -44,7 +44,7 @@ Timed runOnce(const shearer::Model& model, const shearer::BuildOptions& bo, doub
   };
   Timed out;
   out.setup_s = setup_s;
-  out.result = simulate(train.system(), train.monitor(), s, duration, integ, hooks);
+  out.result = simulate(train.updSystem(), train.updMonitor(), s, duration, integ, hooks);
   const auto t1 = std::chrono::steady_clock::now();
   recorder.finish();
   out.finish_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();

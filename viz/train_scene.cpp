@@ -160,9 +160,9 @@ const SceneItem& TrainScene::item(const std::string& name) const {
 }
 
 void TrainScene::buildPlanetary(const DriveTrain& train) {
-  const Model& model = train.model();
+  const Model& model = train.getModel();
   const PlanetaryParams& pl = model.planetary;
-  const PlanetaryGeometry& g = train.geometry();
+  const PlanetaryGeometry& g = train.getGeometry();
   const double fw = pl.face_width;
   const double gap = kAxialGap * fw;
   const Vec3 axis(pl.carrier.x, pl.carrier.y, 0);
@@ -176,7 +176,7 @@ void TrainScene::buildPlanetary(const DriveTrain& train) {
   const double r_rim = rootRadius(fr) + kRingRim * pl.module;
 
   // Load scale: the mesh force at the operating point, from the drum load through the stage.
-  double M_d = train.operatingLoad();
+  double M_d = train.calcOperatingLoad();
   if (!(M_d > 0)) M_d = model.drive.T_max * std::abs(totalRatio(model));
   const double T_sun = M_d / g.ratio;
   const double F_planet = std::max(1.0, T_sun / (pl.N * g.r_bs));
@@ -191,10 +191,10 @@ void TrainScene::buildPlanetary(const DriveTrain& train) {
       addTube(*x, Transform(), 0.0, 1.6 * kShaftRadius * rootRadius(fs), 0.5 * fw - gap,
               0.5 * fw + 1.5 * gap, x == &m ? 48 : 12);
     phases_.push_back({"sun", 0.0});
-    addItem(Part::Sun, "sun", train.sun(), m, rotZ(0.0), kSunColor, 0.5,
+    addItem(Part::Sun, "sun", train.getSunBody(), m, rotZ(0.0), kSunColor, 0.5,
             {axis, tipRadius(fs), -0.5 * fw, 0.5 * fw + 1.5 * gap}, c);
-    addMarker(Part::Sun, "sun", train.sun(), 0.0, 0.72 * rootRadius(fs), kMarkerSize * pl.module,
-              0.5 * fw);
+    addMarker(Part::Sun, "sun", train.getSunBody(), 0.0, 0.72 * rootRadius(fs),
+              kMarkerSize * pl.module, 0.5 * fw);
   }
   // Planets on the carrier: each phased to mesh the sun.
   double theta_p0 = 0;
@@ -208,9 +208,9 @@ void TrainScene::buildPlanetary(const DriveTrain& train) {
     addGear(m, fp, kBoreClearance * r_pin, -0.5 * fw, 0.5 * fw);
     addTube(c, Transform(), kBoreClearance * r_pin, g.r_p, -0.5 * fw, 0.5 * fw, kCoarseSegments);
     phases_.push_back({name, theta});
-    addItem(Part::Planets, name, train.planet(n), m, rotZ(theta), kPlanetColor, 0.5,
+    addItem(Part::Planets, name, train.getPlanetBody(n), m, rotZ(theta), kPlanetColor, 0.5,
             {axis, g.r_c + tipRadius(fp), -0.5 * fw, 0.5 * fw}, c);
-    addMarker(Part::Planets, name, train.planet(n), theta,
+    addMarker(Part::Planets, name, train.getPlanetBody(n), theta,
               0.5 * (kBoreClearance * r_pin + rootRadius(fp)), kMarkerSize * pl.module, 0.5 * fw);
   }
   // Ring, phased to mesh planet 1 (the assembly condition makes it mesh all of them).
@@ -221,9 +221,9 @@ void TrainScene::buildPlanetary(const DriveTrain& train) {
     addGear(m, fr, r_rim, -0.5 * fw, 0.5 * fw);
     addTube(c, Transform(), g.r_r, r_rim, -0.5 * fw, 0.5 * fw, 2 * kCoarseSegments);
     phases_.push_back({"ring", theta});
-    addItem(Part::Ring, "ring", train.ring(), m, rotZ(theta), kRingColor, 0.3,
+    addItem(Part::Ring, "ring", train.getRingBody(), m, rotZ(theta), kRingColor, 0.3,
             {axis, r_rim, -0.5 * fw, 0.5 * fw}, c);
-    addMarker(Part::Ring, "ring", train.ring(), theta, 0.5 * (rootRadius(fr) + r_rim),
+    addMarker(Part::Ring, "ring", train.getRingBody(), theta, 0.5 * (rootRadius(fr) + r_rim),
               0.8 * kMarkerSize * pl.module, 0.5 * fw);
   }
   // Carrier: back plate, planet pins, output shaft towards the drum.
@@ -243,18 +243,18 @@ void TrainScene::buildPlanetary(const DriveTrain& train) {
       addTube(*m, Transform(), 0.0, kShaftRadius * 1.6 * rootRadius(fs), drum_front_z_ - gap,
               plate_back + 0.5 * gap, 48 / k);
     }
-    addItem(Part::Carrier, "carrier", train.carrier(), fine, Transform(), kCarrierColor, 0.35,
-            {axis, plate_r, drum_front_z_ - gap, 0.5 * fw + gap}, coarse);
+    addItem(Part::Carrier, "carrier", train.getCarrierBody(), fine, Transform(), kCarrierColor,
+            0.35, {axis, plate_r, drum_front_z_ - gap, 0.5 * fw + gap}, coarse);
   }
   // Mesh-force cues at the pitch points, fixed in the carrier frame.
   for (int n = 0; n < pl.N; ++n) {
     const double phi = pl.planet_angles[n];
     const Vec3 u(std::cos(phi), std::sin(phi), 0);
     const int sp = static_cast<int>(contacts_.size());
-    contacts_.push_back(
-        {&train.sunPlanetMesh(n), train.carrier(), g.r_s * u, F_planet, kCueRadius * pl.module});
-    contacts_.push_back(
-        {&train.ringPlanetMesh(n), train.carrier(), g.r_r * u, F_planet, kCueRadius * pl.module});
+    contacts_.push_back({&train.getSunPlanetMesh(n), train.getCarrierBody(), g.r_s * u, F_planet,
+                         kCueRadius * pl.module});
+    contacts_.push_back({&train.getRingPlanetMesh(n), train.getCarrierBody(), g.r_r * u, F_planet,
+                         kCueRadius * pl.module});
     for (SceneItem& it : items_) {
       if (it.name == "sun") it.contacts.push_back(sp);
       if (it.name == "ring") it.contacts.push_back(sp + 1);
@@ -265,15 +265,16 @@ void TrainScene::buildPlanetary(const DriveTrain& train) {
 }
 
 void TrainScene::buildStages(const DriveTrain& train) {
-  const Model& model = train.model();
+  const Model& model = train.getModel();
   if (model.stages.empty()) return;
   const PlanetaryParams& pl = model.planetary;
   const double gap = kAxialGap * pl.face_width;
   // Bodies by link, and their axes.
   std::map<std::string, std::pair<SimTK::MobilizedBody, Vec3>> bodies;
-  bodies[model.motor.body.link] = {train.motor(), Vec3(model.motor.body.x, model.motor.body.y, 0)};
+  bodies[model.motor.body.link] = {train.getMotorBody(),
+                                   Vec3(model.motor.body.x, model.motor.body.y, 0)};
   for (std::size_t i = 0; i < model.shafts.size(); ++i)
-    bodies[model.shafts[i].link] = {train.stageBodies().at(i),
+    bodies[model.shafts[i].link] = {train.getStageBodies().at(i),
                                     Vec3(model.shafts[i].x, model.shafts[i].y, 0)};
   auto body = [&](const std::string& link) -> const std::pair<SimTK::MobilizedBody, Vec3>& {
     const auto it = bodies.find(link);
@@ -282,10 +283,10 @@ void TrainScene::buildStages(const DriveTrain& train) {
   };
   // Torque each body passes on at the operating point, from the sun backwards: the colour
   // scale of each stage's mesh force.
-  double M_d = train.operatingLoad();
+  double M_d = train.calcOperatingLoad();
   if (!(M_d > 0)) M_d = model.drive.T_max * std::abs(totalRatio(model));
   std::map<std::string, double> torque;
-  torque[model.input_shaft.from] = M_d / train.geometry().ratio / model.input_shaft.ratio;
+  torque[model.input_shaft.from] = M_d / train.getGeometry().ratio / model.input_shaft.ratio;
   std::vector<double> F_ref(model.stages.size(), 1.0);
   // Direction each body turns in (the motor forwards; each external pair reverses): the
   // loaded flank, and so the sign of the mesh deflection, follows the driver's direction.
@@ -345,8 +346,8 @@ void TrainScene::buildStages(const DriveTrain& train) {
     }
     const double r1 = 0.5 * st.module * st.z_1;
     const Vec3 pitch = b1.second + r1 * d / d.norm() + Vec3(0, 0, 0.5 * (z0 + z1));
-    contacts_.push_back({train.stageMeshes().at(k), train.matter().getGround(), pitch, F_ref[k],
-                         kCueRadius * st.module});
+    contacts_.push_back({train.getStageMeshes().at(k), train.getMatterSubsystem().getGround(),
+                         pitch, F_ref[k], kCueRadius * st.module});
     z = z1 + gap;
   }
   input_front_z_ = z;
@@ -369,7 +370,7 @@ void TrainScene::buildStages(const DriveTrain& train) {
 }
 
 void TrainScene::buildMotor(const DriveTrain& train) {
-  const Model& model = train.model();
+  const Model& model = train.getModel();
   const BodyParams& b = model.motor.body;
   const double fw = model.planetary.face_width;
   const double gap = kAxialGap * fw;
@@ -387,12 +388,12 @@ void TrainScene::buildMotor(const DriveTrain& train) {
   for (int i = 0; i < kBars; ++i)
     addBox(m, rotZ(2 * M_PI * i / kBars) * Transform(Vec3(r, 0, 0.5 * (z0 + z1))),
            Vec3(0.08 * r, 0.06 * r, 0.48 * L));
-  addItem(Part::Motor, "motor", train.motor(), m, Transform(), kMotorColor, 0.35,
+  addItem(Part::Motor, "motor", train.getMotorBody(), m, Transform(), kMotorColor, 0.35,
           {Vec3(b.x, b.y, 0), 1.08 * r, z0 - 2 * gap, z1 + 2 * gap}, c);
 }
 
 void TrainScene::buildDrum(const DriveTrain& train) {
-  const DrumParams& d = train.model().drum;
+  const DrumParams& d = train.getModel().drum;
   const double D = d.D;
   const double W = kDrumWidth * D;
   const double z1 = drum_front_z_, z0 = z1 - W;
@@ -404,7 +405,7 @@ void TrainScene::buildDrum(const DriveTrain& train) {
     SimTK::PolygonalMesh m, c;
     addTube(m, Transform(), 0.0, r_h, z0, z1, 128);
     addTube(c, Transform(), 0.0, r_h, z0, z1, 2 * kCoarseSegments);
-    addItem(Part::Drum, "drum hub", train.drum(), m, Transform(), kHubColor, 0.3,
+    addItem(Part::Drum, "drum hub", train.getDrumBody(), m, Transform(), kHubColor, 0.3,
             {axis, r_h, z0, z1}, c);
   }
   {
@@ -418,7 +419,7 @@ void TrainScene::buildDrum(const DriveTrain& train) {
       addTube(*m, Transform(), 0.0, r_v + 0.01 * D, z0 - 0.04 * D, z0,
               f ? 128 : 2 * kCoarseSegments);
     }
-    addItem(Part::Drum, "drum vanes", train.drum(), fine, Transform(), kVaneColor, 0.25,
+    addItem(Part::Drum, "drum vanes", train.getDrumBody(), fine, Transform(), kVaneColor, 0.25,
             {axis, r_v + 0.01 * D, z0 - 0.04 * D, z1}, coarse);
   }
   // Picks: N_l transversal lines across the width, m_l picks on each (one per vane), the
@@ -444,7 +445,7 @@ void TrainScene::buildDrum(const DriveTrain& train) {
              Vec3(0.3 * reach, 0.025 * D, 0.02 * D));
     }
   }
-  addItem(Part::Drum, "picks", train.drum(), m, Transform(), kPickColor, 0.6,
+  addItem(Part::Drum, "picks", train.getDrumBody(), m, Transform(), kPickColor, 0.6,
           {axis, 0.5 * D, z0, z1}, c);
 }
 

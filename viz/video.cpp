@@ -243,7 +243,7 @@ VideoRecorder::VideoRecorder(const DriveTrain& train, const VideoOptions& o) : o
   scene_ = std::make_unique<TrainScene>(train);
   std::string title = opt_.title;
   if (title.empty())
-    title = train.model().name + (opt_.view == View::Axial ? " · axial view" : " · iso view");
+    title = train.getModel().name + (opt_.view == View::Axial ? " · axial view" : " · iso view");
   snapshot_pending_ = !opt_.snapshot.empty();
   worker_ = std::make_unique<Worker>(*scene_, opt_, title);
 }

@@ -28,14 +28,14 @@ int qIndex(const SimTK::MobilizedBody& b, const SimTK::State& s) {
 }
 
 const SimTK::MobilizedBody& bodyOf(const DriveTrain& t, const std::string& link) {
-  const Model& m = t.model();
-  if (link == m.motor.body.link) return t.motor();
-  if (link == m.planetary.sun.link) return t.sun();
-  if (link == m.planetary.carrier.link) return t.carrier();
-  if (link == m.planetary.ring.link) return t.ring();
-  if (link == m.drum.body.link) return t.drum();
+  const Model& m = t.getModel();
+  if (link == m.motor.body.link) return t.getMotorBody();
+  if (link == m.planetary.sun.link) return t.getSunBody();
+  if (link == m.planetary.carrier.link) return t.getCarrierBody();
+  if (link == m.planetary.ring.link) return t.getRingBody();
+  if (link == m.drum.body.link) return t.getDrumBody();
   for (std::size_t i = 0; i < m.shafts.size(); ++i)
-    if (m.shafts[i].link == link) return t.stageBodies().at(i);
+    if (m.shafts[i].link == link) return t.getStageBodies().at(i);
   throw std::invalid_argument("modal analysis: no body for link '" + link + "'");
 }
 
@@ -90,13 +90,13 @@ double ringSupportDamping(const DriveTrain& t, const SimTK::State& s) {
   SimTK::State st = s;
   st.updQ() = 0;
   st.updU() = 0;
-  t.ring().setOneU(st, 0, 1.0);
-  t.system().realize(st, SimTK::Stage::Velocity);
-  return -t.ringSupport().calcTorque(st);
+  t.getRingBody().setOneU(st, 0, 1.0);
+  t.getSystem().realize(st, SimTK::Stage::Velocity);
+  return -t.getRingSupport().calcTorque(st);
 }
 
 std::vector<Spring> springs(const DriveTrain& t, const SimTK::State& s, const MeshCondition& c) {
-  const Model& m = t.model();
+  const Model& m = t.getModel();
   const int n_q = s.getNQ();
   std::vector<Spring> out;
   auto shaft = [&](const ShaftCoupling& sc, const ShaftParams& p) {
@@ -108,20 +108,20 @@ std::vector<Spring> springs(const DriveTrain& t, const SimTK::State& s, const Me
     sp.g[qIndex(bodyOf(t, p.to), s)] -= sc.getLaw().ratio;
     out.push_back(sp);
   };
-  shaft(t.inputShaft(), m.input_shaft);
-  shaft(t.outputShaft(), m.output_shaft);
+  shaft(t.getInputShaft(), m.input_shaft);
+  shaft(t.getOutputShaft(), m.output_shaft);
   Spring ring;
   ring.k = m.planetary.k_r;
   ring.c = ringSupportDamping(t, s);
   ring.g = Eigen::VectorXd::Zero(n_q);
-  ring.g[qIndex(t.ring(), s)] = 1.0;
+  ring.g[qIndex(t.getRingBody(), s)] = 1.0;
   out.push_back(ring);
-  const int qc = qIndex(t.carrier(), s);
-  for (int n = 0; n < t.planets(); ++n) {
-    const int qp = qIndex(t.planet(n), s);
+  const int qc = qIndex(t.getCarrierBody(), s);
+  for (int n = 0; n < t.getNumPlanets(); ++n) {
+    const int qp = qIndex(t.getPlanetBody(n), s);
     for (const bool internal : {false, true}) {
-      const GearMesh& mesh = internal ? t.ringPlanetMesh(n) : t.sunPlanetMesh(n);
-      const SimTK::MobilizedBody& gear1 = internal ? t.ring() : t.sun();
+      const GearMesh& mesh = internal ? t.getRingPlanetMesh(n) : t.getSunPlanetMesh(n);
+      const SimTK::MobilizedBody& gear1 = internal ? t.getRingBody() : t.getSunBody();
       Spring sp;
       sp.k = contactStiffness(mesh.getLaw(),
                               planetaryContact(c, internal ? c.rp_double : c.sp_double, n));
@@ -131,8 +131,8 @@ std::vector<Spring> springs(const DriveTrain& t, const SimTK::State& s, const Me
       out.push_back(sp);
     }
   }
-  for (std::size_t j = 0; j < t.stageMeshes().size(); ++j) {
-    const GearMesh& mesh = *t.stageMeshes()[j];
+  for (std::size_t j = 0; j < t.getStageMeshes().size(); ++j) {
+    const GearMesh& mesh = *t.getStageMeshes()[j];
     const SpurStageParams& st = m.stages.at(j);
     Spring sp;
     sp.k = contactStiffness(mesh.getLaw(), stageContact(c));
@@ -169,21 +169,21 @@ void coordinateNames(const DriveTrain& t, const SimTK::State& s, std::vector<std
   names.assign(n_q, "");
   planet.assign(n_q, false);
   drive_shaft.assign(n_q, false);
-  names[qIndex(t.motor(), s)] = "theta_m";
-  drive_shaft[qIndex(t.motor(), s)] = true;
-  for (std::size_t i = 0; i < t.stageBodies().size(); ++i) {
-    names[qIndex(t.stageBodies()[i], s)] = "theta_" + t.model().shafts.at(i).link;
-    drive_shaft[qIndex(t.stageBodies()[i], s)] = true;
+  names[qIndex(t.getMotorBody(), s)] = "theta_m";
+  drive_shaft[qIndex(t.getMotorBody(), s)] = true;
+  for (std::size_t i = 0; i < t.getStageBodies().size(); ++i) {
+    names[qIndex(t.getStageBodies()[i], s)] = "theta_" + t.getModel().shafts.at(i).link;
+    drive_shaft[qIndex(t.getStageBodies()[i], s)] = true;
   }
-  names[qIndex(t.sun(), s)] = "theta_s";
-  drive_shaft[qIndex(t.sun(), s)] = true;
-  names[qIndex(t.carrier(), s)] = "theta_c";
-  for (int n = 0; n < t.planets(); ++n) {
-    names[qIndex(t.planet(n), s)] = "theta_p" + std::to_string(n + 1);
-    planet[qIndex(t.planet(n), s)] = true;
+  names[qIndex(t.getSunBody(), s)] = "theta_s";
+  drive_shaft[qIndex(t.getSunBody(), s)] = true;
+  names[qIndex(t.getCarrierBody(), s)] = "theta_c";
+  for (int n = 0; n < t.getNumPlanets(); ++n) {
+    names[qIndex(t.getPlanetBody(n), s)] = "theta_p" + std::to_string(n + 1);
+    planet[qIndex(t.getPlanetBody(n), s)] = true;
   }
-  names[qIndex(t.ring(), s)] = "theta_r";
-  names[qIndex(t.drum(), s)] = "theta_d";
+  names[qIndex(t.getRingBody(), s)] = "theta_r";
+  names[qIndex(t.getDrumBody(), s)] = "theta_d";
   for (const std::string& nm : names)
     if (nm.empty()) throw std::logic_error("modal analysis: a mobility has no name");
 }
@@ -233,7 +233,7 @@ Eigen::MatrixXd fdStiffness(const Model& model, const ModalOptions& o, const Mes
   if (isMean(c)) {
     DriveTrain t(model, modalBuildOptions(o.mesh_form, false));
     SimTK::State s = t.makeState();
-    return calcStiffnessFD(t.system(), s, o.fd_step);
+    return calcStiffnessFD(t.getSystem(), s, o.fd_step);
   }
   Model m = model;
   auto freeze = [](MeshParams& mp, double eps, Contact contact) {
@@ -253,7 +253,7 @@ Eigen::MatrixXd fdStiffness(const Model& model, const ModalOptions& o, const Mes
     freeze(m.planetary.ring_planet, g.eps_rp, stage);
     DriveTrain t(m, modalBuildOptions(o.mesh_form, true));
     SimTK::State s = t.makeState();
-    return calcStiffnessFD(t.system(), s, o.fd_step);
+    return calcStiffnessFD(t.getSystem(), s, o.fd_step);
   }
   if (c.tau < 0)
     throw std::invalid_argument("meshing condition '" + c.name +
@@ -261,16 +261,16 @@ Eigen::MatrixXd fdStiffness(const Model& model, const ModalOptions& o, const Mes
   DriveTrain t(m, modalBuildOptions(o.mesh_form, true));
   SimTK::State s = t.makeState();
   setMeshCyclePosition(t, s, c.tau);
-  t.system().realize(s, SimTK::Stage::Position);
-  for (int n = 0; n < t.planets(); ++n) {
-    const GearMeshLaw& ls = t.sunPlanetMesh(n).getLaw();
-    const GearMeshLaw& lr = t.ringPlanetMesh(n).getLaw();
-    if (t.sunPlanetMesh(n).calcStiffness(s) != (c.sp_double.at(n) ? ls.k_double : ls.k_single) ||
-        t.ringPlanetMesh(n).calcStiffness(s) != (c.rp_double.at(n) ? lr.k_double : lr.k_single))
+  t.getSystem().realize(s, SimTK::Stage::Position);
+  for (int n = 0; n < t.getNumPlanets(); ++n) {
+    const GearMeshLaw& ls = t.getSunPlanetMesh(n).getLaw();
+    const GearMeshLaw& lr = t.getRingPlanetMesh(n).getLaw();
+    if (t.getSunPlanetMesh(n).calcStiffness(s) != (c.sp_double.at(n) ? ls.k_double : ls.k_single) ||
+        t.getRingPlanetMesh(n).calcStiffness(s) != (c.rp_double.at(n) ? lr.k_double : lr.k_single))
       throw std::logic_error("meshing condition '" + c.name + "': the meshes at tau = " +
                              std::to_string(c.tau) + " are not in this contact state");
   }
-  return calcStiffnessFD(t.system(), s, o.fd_step);
+  return calcStiffnessFD(t.getSystem(), s, o.fd_step);
 }
 
 std::string contactString(const std::vector<bool>& v) {
@@ -365,20 +365,20 @@ std::vector<MeshCondition> meshConditions(const Model& model, bool combinations)
 }
 
 void setMeshCyclePosition(const DriveTrain& train, SimTK::State& s, double tau) {
-  const Model& m = train.model();
+  const Model& m = train.getModel();
   const PlanetaryParams& p = m.planetary;
   s.updQ() = 0;
   s.updU() = 0;
   const double th_c = 2.0 * M_PI * tau / p.z_r;
   const double th_s = th_c + 2.0 * M_PI * tau / p.z_s;
-  train.carrier().setOneQ(s, 0, th_c);
-  train.sun().setOneQ(s, 0, th_s);
-  for (int n = 0; n < train.planets(); ++n)
-    train.planet(n).setOneQ(s, 0, -2.0 * M_PI * tau / p.z_p);
+  train.getCarrierBody().setOneQ(s, 0, th_c);
+  train.getSunBody().setOneQ(s, 0, th_s);
+  for (int n = 0; n < train.getNumPlanets(); ++n)
+    train.getPlanetBody(n).setOneQ(s, 0, -2.0 * M_PI * tau / p.z_p);
   if (m.input_shaft.from == m.motor.body.link && m.input_shaft.to == p.sun.link)
-    train.motor().setOneQ(s, 0, m.input_shaft.ratio * th_s);
+    train.getMotorBody().setOneQ(s, 0, m.input_shaft.ratio * th_s);
   if (m.output_shaft.from == p.carrier.link && m.output_shaft.to == m.drum.body.link)
-    train.drum().setOneQ(s, 0, th_c / m.output_shaft.ratio);
+    train.getDrumBody().setOneQ(s, 0, th_c / m.output_shaft.ratio);
 }
 
 Eigen::MatrixXd calcMassMatrix(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) {
@@ -442,14 +442,14 @@ std::vector<LinearOutput> linearOutputs(const DriveTrain& t, const SimTK::State&
   auto force = [&](const std::string& name, const Spring& spring, double scale) {
     out.push_back({name, scale * spring.k * spring.g, scale * spring.c * spring.g, zero});
   };
-  acceleration("alpha_d_rad_s2", t.drum());
-  acceleration("alpha_s_rad_s2", t.sun());
-  force("T_sun_Nm", sp[0], t.inputShaft().getLaw().ratio);
+  acceleration("alpha_d_rad_s2", t.getDrumBody());
+  acceleration("alpha_s_rad_s2", t.getSunBody());
+  force("T_sun_Nm", sp[0], t.getInputShaft().getLaw().ratio);
   force("T_cd_Nm", sp[1], 1.0);
   force("T_ring_Nm", sp[2], -1.0);
-  for (int n = 0; n < t.planets(); ++n)
+  for (int n = 0; n < t.getNumPlanets(); ++n)
     force("F_sp" + std::to_string(n + 1) + "_N", sp[kFirstMeshSpring + 2 * n], 1.0);
-  for (int n = 0; n < t.planets(); ++n)
+  for (int n = 0; n < t.getNumPlanets(); ++n)
     force("F_rp" + std::to_string(n + 1) + "_N", sp[kFirstMeshSpring + 2 * n + 1], 1.0);
   return out;
 }
@@ -507,10 +507,10 @@ ParticipationResult analyzeParticipation(const Model& model, bool combinations) 
   damped_options.damping = true;
   DriveTrain damped(model, damped_options);
   SimTK::State s = base.makeState();
-  base.system().realize(s, SimTK::Stage::Position);
+  base.getSystem().realize(s, SimTK::Stage::Position);
   SimTK::State sd = damped.makeState();
-  damped.system().realize(sd, SimTK::Stage::Position);
-  const Eigen::MatrixXd M = calcMassMatrix(base.matter(), s);
+  damped.getSystem().realize(sd, SimTK::Stage::Position);
+  const Eigen::MatrixXd M = calcMassMatrix(base.getMatterSubsystem(), s);
   std::vector<bool> planet, drive_shaft;
   coordinateNames(base, s, r.coordinates, planet, drive_shaft);
   const double rigid_hz = ModalOptions{}.rigid_threshold_hz;
@@ -552,8 +552,8 @@ ModalResult analyzeModes(const Model& model, const ModalOptions& o) {
   r.conditions = meshConditions(model, o.combinations);
   DriveTrain base(model, modalBuildOptions(o.mesh_form, true));
   SimTK::State s = base.makeState();
-  base.system().realize(s, SimTK::Stage::Position);
-  const Eigen::MatrixXd M = calcMassMatrix(base.matter(), s);
+  base.getSystem().realize(s, SimTK::Stage::Position);
+  const Eigen::MatrixXd M = calcMassMatrix(base.getMatterSubsystem(), s);
   std::vector<bool> planet, drive_shaft;
   coordinateNames(base, s, r.coordinates, planet, drive_shaft);
   for (const MeshCondition& c : r.conditions) {

@@ -87,7 +87,7 @@ class CurrentTrigger : public SimTK::TriggeredEventHandler {
   }
   SimTK::Real getValue(const SimTK::State& s) const override {
     const SupervisorParams& p = mem_.params().settings;
-    const double i = train_.rmsCurrent(s);
+    const double i = train_.getFilteredRmsCurrent(s);
     if (s.getTime() < p.t_arm || !std::isfinite(i)) return -1.0;
     return i - p.I_allow;
   }
@@ -116,14 +116,14 @@ class SupervisorHandler : public SimTK::PeriodicEventHandler {
     if (t < sp.t_arm && !coordinated) return;
     SupervisorInputs in;
     in.t = t;
-    if (t >= sp.t_arm) in.i_rms = train_.rmsCurrent(s);
+    if (t >= sp.t_arm) in.i_rms = train_.getFilteredRmsCurrent(s);
     in.w_ref = train_.getSpeedReference(s);
     in.v_haul = train_.getHaulSpeed(s);
     if (coordinated) {
-      in.w_m = train_.motorSpeed(s);
-      in.T_e = train_.motorTorque(s);
-      in.theta_d = train_.drum().getOneQ(s, 0);
-      in.w_d = train_.drumSpeed(s);
+      in.w_m = train_.getMotorSpeed(s);
+      in.T_e = train_.calcMotorTorque(s);
+      in.theta_d = train_.getDrumBody().getOneQ(s, 0);
+      in.w_d = train_.getDrumSpeed(s);
     }
     SupervisorState& st = mem_.upd(s);
     const SupervisorCommands c = stepSupervisor(p, st, in);
@@ -160,8 +160,8 @@ RatedPoint calcRatedPoint(const Model& m) {
 }
 
 double allowableTorque(const DriveTrain& t, double I_allow) {
-  const RatedPoint r = calcRatedPoint(t.model());
-  return torqueAtCurrent(I_allow, r.I, r.T, t.noLoadCurrent());
+  const RatedPoint r = calcRatedPoint(t.getModel());
+  return torqueAtCurrent(I_allow, r.I, r.T, t.calcNoLoadCurrent());
 }
 
 double torqueAtCurrent(double I, double I0, double T0, double I_nl) {
@@ -298,7 +298,7 @@ SupervisorLog AttachedScenario::log(const SimTK::State& s) const {
 }
 
 AttachedScenario attachScenario(DriveTrain& train, const Scenario& sc) {
-  SimTK::MultibodySystem& sys = train.system();
+  SimTK::MultibodySystem& sys = train.updSystem();
   const DriveTrain* t = &train;
   for (const RampEvent& r : sc.speed)
     sys.addEventHandler(
@@ -311,12 +311,13 @@ AttachedScenario attachScenario(DriveTrain& train, const Scenario& sc) {
         new OneShot(e.t, [t, e](SimTK::State& s) { t->setTensileStrength(s, e.sigma_t); }));
   SupervisorLawParams p;
   p.settings = sc.supervisor;
-  p.m_l = train.model().drum.m_l;
-  p.total_ratio = totalRatio(train.model());
+  p.m_l = train.getModel().drum.m_l;
+  p.total_ratio = totalRatio(train.getModel());
   if (sc.supervisor.kind == Supervisor::Coordinated)
     p.T_allow = allowableTorque(train, sc.supervisor.I_allow);
-  SimTK::GeneralForceSubsystem& forces = SimTK::GeneralForceSubsystem::updDowncast(
-      SimTK::ForceSubsystem::updDowncast(sys.updSubsystem(train.forces().getMySubsystemIndex())));
+  SimTK::GeneralForceSubsystem& forces =
+      SimTK::GeneralForceSubsystem::updDowncast(SimTK::ForceSubsystem::updDowncast(
+          sys.updSubsystem(train.getForceSubsystem().getMySubsystemIndex())));
   auto* memory = new SupervisorMemoryElement(forces, p);
   SimTK::Force::Custom(forces, memory);
   if (sc.supervisor.kind != Supervisor::None) {

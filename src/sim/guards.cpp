@@ -70,7 +70,7 @@ GuardLimits defaultGuardLimits() {
 
 double defaultOverspeed(const DriveTrain& train, const SimTK::State& s) {
   const double w_ref = std::fabs(train.getSpeedReference(s));
-  return kOverspeedFactor * std::max(train.model().op.w_m, std::isfinite(w_ref) ? w_ref : 0.0);
+  return kOverspeedFactor * std::max(train.getModel().op.w_m, std::isfinite(w_ref) ? w_ref : 0.0);
 }
 
 std::string checkFiniteState(const SimTK::State& s) {
@@ -88,7 +88,7 @@ std::string checkFiniteState(const SimTK::State& s) {
 }
 
 std::string checkOverspeed(const DriveTrain& train, const SimTK::State& s, double limit) {
-  const double w = train.motorSpeed(s);
+  const double w = train.getMotorSpeed(s);
   if (!(std::fabs(w) <= limit))
     return fmt("motor overspeed: n_m = %.6g r/min beyond the limit %.6g r/min at t = %.6g s",
                w * kRadPerSToRpm, limit * kRadPerSToRpm, s.getTime());
@@ -96,11 +96,11 @@ std::string checkOverspeed(const DriveTrain& train, const SimTK::State& s, doubl
 }
 
 double fluxReference(const DriveTrain& train, const SimTK::State& s) {
-  if (const DtcInductionMotor* dtc = train.dtcMotor()) {
+  if (const DtcInductionMotor* dtc = train.getDtcMotor()) {
     const DtcParams& d = dtc->getDtcParams();
-    return calcFluxReference(d.psi_ref, d.w_base, train.motorSpeed(s));
+    return calcFluxReference(d.psi_ref, d.w_base, train.getMotorSpeed(s));
   }
-  const GridInductionMotor* m = train.gridMotor();
+  const GridInductionMotor* m = train.getGridMotor();
   if (!m) return 0;
   const GridSupply& g = m->getGridSupply();
   if (!m->isSwitchedOn(s)) return 0;
@@ -108,17 +108,17 @@ double fluxReference(const DriveTrain& train, const SimTK::State& s) {
 }
 
 double fluxStartupTime(const DriveTrain& train) {
-  const InductionMotorElement* m = train.inductionMotor();
+  const InductionMotorElement* m = train.getInductionMotor();
   if (!m) return 0;
   const InductionMachineParams& p = m->getMachineParams();
   const double tau = p.sigma() * p.L_s() / p.R_s;
-  const double t_on = train.gridMotor() ? train.gridMotor()->getGridSupply().t_on : 0.0;
+  const double t_on = train.getGridMotor() ? train.getGridMotor()->getGridSupply().t_on : 0.0;
   return t_on + std::max(kStartupMin, kStartupTimeConstants * tau);
 }
 
 std::string checkStatorFlux(const DriveTrain& train, const SimTK::State& s, double flux_low,
                             double flux_high) {
-  const InductionMotorElement* m = train.inductionMotor();
+  const InductionMotorElement* m = train.getInductionMotor();
   if (!m) return {};
   const double ref = fluxReference(train, s);
   if (!(ref > 0)) return {};
@@ -134,13 +134,14 @@ std::string checkStatorFlux(const DriveTrain& train, const SimTK::State& s, doub
 }
 
 std::string checkMeshDeflection(const DriveTrain& train, const SimTK::State& s, double fraction) {
-  for (int n = 0; n < train.planets(); ++n) {
+  for (int n = 0; n < train.getNumPlanets(); ++n) {
     const std::string k = std::to_string(n + 1);
-    std::string why = checkOneMesh(train.sunPlanetMesh(n), s, fraction, "sun-planet " + k);
-    if (why.empty()) why = checkOneMesh(train.ringPlanetMesh(n), s, fraction, "ring-planet " + k);
+    std::string why = checkOneMesh(train.getSunPlanetMesh(n), s, fraction, "sun-planet " + k);
+    if (why.empty())
+      why = checkOneMesh(train.getRingPlanetMesh(n), s, fraction, "ring-planet " + k);
     if (!why.empty()) return why;
   }
-  const auto& stages = train.stageMeshes();
+  const auto& stages = train.getStageMeshes();
   for (std::size_t j = 0; j < stages.size(); ++j) {
     std::string why = checkOneMesh(*stages[j], s, fraction, "stage " + std::to_string(j + 1));
     if (!why.empty()) return why;
@@ -187,11 +188,11 @@ std::string RunGuards::check(const SimTK::State& s) {
     const double limit = limits_.overspeed > 0 ? limits_.overspeed : defaultOverspeed(train_, s);
     why = checkOverspeed(train_, s, limit);
   }
-  if (why.empty() && train_.inductionMotor()) {
+  if (why.empty() && train_.getInductionMotor()) {
     // Armed after the start-up, or at once if the machine starts magnetised.
     if (!flux_armed_) {
       const double ref = fluxReference(train_, s);
-      const double psi = train_.inductionMotor()->calcTrueFluxMagnitude(s);
+      const double psi = train_.getInductionMotor()->calcTrueFluxMagnitude(s);
       flux_armed_ =
           s.getTime() >= flux_armed_at_ ||
           (first_ && ref > 0 && psi >= limits_.flux_low * ref && psi <= limits_.flux_high * ref);

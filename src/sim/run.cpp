@@ -97,8 +97,8 @@ RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_fro
   std::vector<std::vector<RunningStats>> wacc(windows.size(),
                                               std::vector<RunningStats>(csv.columns().size()));
   const int c_nref = csv.find("n_ref_rpm"), c_nm = csv.find("n_m_rpm");
-  SimTK::MultibodySystem& sys = run.train->system();
-  const DtcInductionMotor* dtc = run.train->dtcMotor();
+  SimTK::MultibodySystem& sys = run.train->updSystem();
+  const DtcInductionMotor* dtc = run.train->getDtcMotor();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   DriveFollowParams follow_params;
   follow_params.t_from = stats_from;
@@ -146,8 +146,8 @@ RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_fro
   try {
     std::unique_ptr<OperatorRhs> rhs;
     if (o.rhs == "operator")
-      rhs = std::make_unique<OperatorRhs>(sys, run.train->rhsParts(), run.state);
-    rec.result = simulate(sys, run.train->monitor(), run.state, o.duration,
+      rhs = std::make_unique<OperatorRhs>(sys, run.train->calcRhsParts(), run.state);
+    rec.result = simulate(sys, run.train->updMonitor(), run.state, o.duration,
                           IntegratorSettings{o.integrator, o.step, rhs.get()}, hooks);
   } catch (const std::exception& e) {
     // The integrator gave up inside a step (a NaN in a realization, a failed step) before

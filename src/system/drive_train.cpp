@@ -136,7 +136,7 @@ void DriveTrain::build() {
   }
   if (opt_.switching && opt_.switch_stops) {
     auto stops = std::make_unique<MeshSwitchStops>();
-    for (int n = 0; n < planets(); ++n) {
+    for (int n = 0; n < getNumPlanets(); ++n) {
       stops->add(sun_, carrier_, true, *sp_[n]);
       stops->add(ring_, carrier_, true, *rp_[n]);
     }
@@ -198,7 +198,7 @@ void DriveTrain::build() {
   }
 }
 
-RhsParts DriveTrain::rhsParts() const {
+RhsParts DriveTrain::calcRhsParts() const {
   RhsParts p;
   for (const auto* list : {&sp_, &rp_, &stage_meshes_})
     for (const GearMesh* m : *list) p.custom.push_back(m);
@@ -273,20 +273,20 @@ double DriveTrain::getSpeedReference(const SimTK::State& s) const {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-double DriveTrain::rmsCurrent(const SimTK::State& s) const {
+double DriveTrain::getFilteredRmsCurrent(const SimTK::State& s) const {
   return machine_ ? machine_->getFilteredRmsCurrent(s) : std::numeric_limits<double>::quiet_NaN();
 }
 
-double DriveTrain::phaseCurrentA(const SimTK::State& s) const {
+double DriveTrain::calcPhaseCurrentA(const SimTK::State& s) const {
   return machine_ ? machine_->calcPhaseCurrents(s).a : std::numeric_limits<double>::quiet_NaN();
 }
 
-double DriveTrain::statorCurrentPeak(const SimTK::State& s) const {
+double DriveTrain::calcStatorCurrentPeak(const SimTK::State& s) const {
   return machine_ ? machine_->calcStatorCurrentMagnitude(s)
                   : std::numeric_limits<double>::quiet_NaN();
 }
 
-double DriveTrain::statorFlux(const SimTK::State& s) const {
+double DriveTrain::calcStatorFlux(const SimTK::State& s) const {
   return machine_ ? machine_->calcTrueFluxMagnitude(s) : std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -302,46 +302,46 @@ void DriveTrain::setTensileStrength(SimTK::State& s, double sigma_t) const {
   if (load_) load_->setTensileStrength(s, sigma_t);
 }
 
-double DriveTrain::drumAcceleration(const SimTK::State& s) const {
+double DriveTrain::getDrumAcceleration(const SimTK::State& s) const {
   return drum_.getOneUDot(s, 0);
 }
 
-double DriveTrain::motorTorque(const SimTK::State& s) const {
+double DriveTrain::calcMotorTorque(const SimTK::State& s) const {
   if (machine_) return machine_->calcTorque(s);
   return ideal_ ? ideal_->calcTorque(s) : 0.0;
 }
 
-double DriveTrain::cuttingTorque(const SimTK::State& s) const {
+double DriveTrain::calcCuttingTorque(const SimTK::State& s) const {
   if (load_) return load_->calcCuttingTorque(s);
   if (opt_.load == LoadKind::Constant) return opt_.M_const;
   return 0.0;
 }
 
-double DriveTrain::drumShaftTorque(const SimTK::State& s) const {
+double DriveTrain::calcDrumShaftTorque(const SimTK::State& s) const {
   return output_->calcTorque(s);
 }
 
-double DriveTrain::inputShaftTorque(const SimTK::State& s) const {
+double DriveTrain::calcInputShaftTorque(const SimTK::State& s) const {
   return input_->calcTorque(s);
 }
 
-double DriveTrain::sunTorque(const SimTK::State& s) const {
+double DriveTrain::calcSunTorque(const SimTK::State& s) const {
   return model_.input_shaft.ratio * input_->calcTorque(s);
 }
 
-double DriveTrain::chipDepth(const SimTK::State& s) const {
+double DriveTrain::calcChipDepth(const SimTK::State& s) const {
   return load_ ? load_->calcChipDepth(s) : 0.0;
 }
 
-double DriveTrain::kineticEnergy(const SimTK::State& s) const {
+double DriveTrain::calcKineticEnergy(const SimTK::State& s) const {
   return matter_.calcKineticEnergy(s);
 }
 
-double DriveTrain::potentialEnergy(const SimTK::State& s) const {
+double DriveTrain::calcPotentialEnergy(const SimTK::State& s) const {
   return system_.calcPotentialEnergy(s);
 }
 
-double DriveTrain::dissipatedPower(const SimTK::State& s) const {
+double DriveTrain::calcDissipatedPower(const SimTK::State& s) const {
   double P = input_->calcDissipatedPower(s) + output_->calcDissipatedPower(s) +
              ring_support_->calcDissipatedPower(s);
   for (const auto* m : sp_) P += m->calcDissipatedPower(s);
@@ -350,15 +350,15 @@ double DriveTrain::dissipatedPower(const SimTK::State& s) const {
   return P;
 }
 
-double DriveTrain::drivePower(const SimTK::State& s) const {
-  return motorTorque(s) * motorSpeed(s);
+double DriveTrain::calcDrivePower(const SimTK::State& s) const {
+  return calcMotorTorque(s) * getMotorSpeed(s);
 }
 
-double DriveTrain::loadPower(const SimTK::State& s) const {
-  return cuttingTorque(s) * drumSpeed(s);
+double DriveTrain::calcLoadPower(const SimTK::State& s) const {
+  return calcCuttingTorque(s) * getDrumSpeed(s);
 }
 
-double DriveTrain::operatingLoad() const {
+double DriveTrain::calcOperatingLoad() const {
   const GoktanParams g = goktanParams(model_.drum);
   const double w_d = model_.op.w_m / totalRatio(model_);
   const double h = meanChipDepth(engagementAngle(g), quasiStaticAdvance(model_.op.v_q, w_d, g.m_l));
@@ -370,14 +370,14 @@ double DriveTrain::operatingLoad() const {
 
 namespace shearer {
 
-double DriveTrain::equivalentInertia() const {
+double DriveTrain::calcEquivalentInertia() const {
   SimTK::State s = system_.realizeTopology();
   s.updU() = shearer::rollingSpeeds(*this, s, 1.0);
   system_.realize(s, SimTK::Stage::Velocity);
   return 2.0 * matter_.calcKineticEnergy(s);
 }
 
-double DriveTrain::noLoadCurrent() const {
+double DriveTrain::calcNoLoadCurrent() const {
   const double L_s = model_.motor.L_ls + model_.motor.L_m;
   return L_s > 0 ? dtcParams(model_.drive).psi_ref / L_s / std::sqrt(2.0) : 0.0;
 }

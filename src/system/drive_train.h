@@ -19,10 +19,10 @@
 #include "forces/shaft_coupling.h"
 #include "model/gear_geometry.h"
 #include "model/model.h"
+#include "sim/run_monitor.h"
 #include "system/force_params.h"
 #include "system/mesh_switch_stops.h"
 #include "system/operator_rhs.h"
-#include "sim/run_monitor.h"
 
 namespace shearer {
 
@@ -55,15 +55,15 @@ class DriveTrain {
   DriveTrain(const DriveTrain&) = delete;
   DriveTrain& operator=(const DriveTrain&) = delete;
 
-  SimTK::MultibodySystem& system() { return system_; }
-  const SimTK::MultibodySystem& system() const { return system_; }
-  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
-  const SimTK::GeneralForceSubsystem& forces() const { return forces_; }
-  const Model& model() const { return model_; }
+  SimTK::MultibodySystem& updSystem() { return system_; }
+  const SimTK::MultibodySystem& getSystem() const { return system_; }
+  const SimTK::SimbodyMatterSubsystem& getMatterSubsystem() const { return matter_; }
+  const SimTK::GeneralForceSubsystem& getForceSubsystem() const { return forces_; }
+  const Model& getModel() const { return model_; }
   /// The build options the train was made with.
-  const BuildOptions& options() const { return opt_; }
-  const PlanetaryGeometry& geometry() const { return geom_; }
-  int planets() const { return model_.planetary.N; }
+  const BuildOptions& getOptions() const { return opt_; }
+  const PlanetaryGeometry& getGeometry() const { return geom_; }
+  int getNumPlanets() const { return model_.planetary.N; }
 
   /// The topology-realized default state (all at rest, t = 0).
   SimTK::State makeState();
@@ -78,40 +78,40 @@ class DriveTrain {
   void setAtRest(SimTK::State& s) const;
 
   // Bodies.
-  const SimTK::MobilizedBody& motor() const { return motor_; }
-  const SimTK::MobilizedBody& sun() const { return sun_; }
-  const SimTK::MobilizedBody& carrier() const { return carrier_; }
-  const SimTK::MobilizedBody& planet(int n) const { return planets_.at(n); }
-  const SimTK::MobilizedBody& ring() const { return ring_; }
-  const SimTK::MobilizedBody& drum() const { return drum_; }
-  const std::vector<SimTK::MobilizedBody>& stageBodies() const { return stage_bodies_; }
+  const SimTK::MobilizedBody& getMotorBody() const { return motor_; }
+  const SimTK::MobilizedBody& getSunBody() const { return sun_; }
+  const SimTK::MobilizedBody& getCarrierBody() const { return carrier_; }
+  const SimTK::MobilizedBody& getPlanetBody(int n) const { return planets_.at(n); }
+  const SimTK::MobilizedBody& getRingBody() const { return ring_; }
+  const SimTK::MobilizedBody& getDrumBody() const { return drum_; }
+  const std::vector<SimTK::MobilizedBody>& getStageBodies() const { return stage_bodies_; }
 
   // Force elements (owned by the system).
-  const GearMesh& sunPlanetMesh(int n) const { return *sp_.at(n); }
-  const GearMesh& ringPlanetMesh(int n) const { return *rp_.at(n); }
-  const std::vector<const GearMesh*>& stageMeshes() const { return stage_meshes_; }
+  const GearMesh& getSunPlanetMesh(int n) const { return *sp_.at(n); }
+  const GearMesh& getRingPlanetMesh(int n) const { return *rp_.at(n); }
+  const std::vector<const GearMesh*>& getStageMeshes() const { return stage_meshes_; }
   /// The stops at the mesh-stiffness switches, null when there are none (switch_stops off,
   /// or no mesh switches).
-  const MeshSwitchStops* switchStops() const { return switch_stops_; }
-  const ShaftCoupling& inputShaft() const { return *input_; }
-  const ShaftCoupling& outputShaft() const { return *output_; }
-  const RingSupport& ringSupport() const { return *ring_support_; }
-  const GoktanDrumLoad* drumLoad() const { return load_; }
-  const IdealSpeedDrive* idealDrive() const { return ideal_; }
+  const MeshSwitchStops* getSwitchStops() const { return switch_stops_; }
+  const ShaftCoupling& getInputShaft() const { return *input_; }
+  const ShaftCoupling& getOutputShaft() const { return *output_; }
+  const RingSupport& getRingSupport() const { return *ring_support_; }
+  const GoktanDrumLoad* getDrumLoad() const { return load_; }
+  const IdealSpeedDrive* getIdealDrive() const { return ideal_; }
   /// The induction motor, whatever its supply (its signals), or nullptr with the ideal drive.
-  const InductionMotorElement* inductionMotor() const { return machine_; }
+  const InductionMotorElement* getInductionMotor() const { return machine_; }
   /// The induction motor on the DTC inverter (its commands and controller signals), or
   /// nullptr with another drive.
-  const DtcInductionMotor* dtcMotor() const { return dtc_; }
+  const DtcInductionMotor* getDtcMotor() const { return dtc_; }
   /// The induction motor on the grid, direct on line, or nullptr with another drive.
-  const GridInductionMotor* gridMotor() const { return grid_; }
+  const GridInductionMotor* getGridMotor() const { return grid_; }
   /// The drive actually built.
-  DriveType driveType() const { return drive_type_; }
+  DriveType getDriveType() const { return drive_type_; }
   /// The periodic hook a run loop uses (added at build time, before any state exists).
-  RunMonitor& monitor() const { return *monitor_; }
+  RunMonitor& updMonitor() const { return *monitor_; }
   /// Every force element of the built system and the elements that own z, for the
   /// operator-form right-hand side (system/operator_rhs.h).
-  RhsParts rhsParts() const;
+  RhsParts calcRhsParts() const;
 
   // Controls, applied to a State (by scenario events).
   /// A constant motor speed reference from now on, rad/s.
@@ -126,39 +126,39 @@ class DriveTrain {
   void setTensileStrength(SimTK::State& s, double sigma_t) const;
 
   // Signals (state realized to at least Velocity; Acceleration for alpha_d).
-  double motorSpeed(const SimTK::State& s) const { return motor_.getOneU(s, 0); }  ///< rad/s
-  double drumSpeed(const SimTK::State& s) const { return drum_.getOneU(s, 0); }    ///< rad/s
-  double drumAcceleration(const SimTK::State& s) const;  ///< rad/s^2 (Acceleration stage)
-  double motorTorque(const SimTK::State& s) const;       ///< drive torque on the motor, N m
-  double cuttingTorque(const SimTK::State& s) const;     ///< M_d, N m
-  double drumShaftTorque(const SimTK::State& s) const;   ///< T_cd, N m
-  double inputShaftTorque(const SimTK::State& s) const;  ///< T_ms (motor side), N m
-  double sunTorque(const SimTK::State& s) const;         ///< ratio * T_ms on the sun, N m
-  double chipDepth(const SimTK::State& s) const;         ///< m (0 without Goktan load)
+  double getMotorSpeed(const SimTK::State& s) const { return motor_.getOneU(s, 0); }  ///< rad/s
+  double getDrumSpeed(const SimTK::State& s) const { return drum_.getOneU(s, 0); }    ///< rad/s
+  double getDrumAcceleration(const SimTK::State& s) const;   ///< rad/s^2 (Acceleration stage)
+  double calcMotorTorque(const SimTK::State& s) const;       ///< drive torque on the motor, N m
+  double calcCuttingTorque(const SimTK::State& s) const;     ///< M_d, N m
+  double calcDrumShaftTorque(const SimTK::State& s) const;   ///< T_cd, N m
+  double calcInputShaftTorque(const SimTK::State& s) const;  ///< T_ms (motor side), N m
+  double calcSunTorque(const SimTK::State& s) const;         ///< ratio * T_ms on the sun, N m
+  double calcChipDepth(const SimTK::State& s) const;         ///< m (0 without Goktan load)
   /// Filtered RMS phase-a current the controller sees, A (NaN with the ideal drive).
-  double rmsCurrent(const SimTK::State& s) const;
+  double getFilteredRmsCurrent(const SimTK::State& s) const;
   /// Phase-a stator current, A (NaN with the ideal drive).
-  double phaseCurrentA(const SimTK::State& s) const;
+  double calcPhaseCurrentA(const SimTK::State& s) const;
   /// Stator current space-vector magnitude (phase peak), A (NaN with the ideal drive).
-  double statorCurrentPeak(const SimTK::State& s) const;
+  double calcStatorCurrentPeak(const SimTK::State& s) const;
   /// Stator flux magnitude of the machine, Wb (NaN with the ideal drive).
-  double statorFlux(const SimTK::State& s) const;
+  double calcStatorFlux(const SimTK::State& s) const;
 
   // Energy (J) and power (W).
-  double kineticEnergy(const SimTK::State& s) const;
-  double potentialEnergy(const SimTK::State& s) const;
-  double dissipatedPower(const SimTK::State& s) const;  ///< all dampers, >= 0
-  double drivePower(const SimTK::State& s) const;       ///< mechanical power into the motor body
-  double loadPower(const SimTK::State& s) const;        ///< power the drum load takes out
+  double calcKineticEnergy(const SimTK::State& s) const;
+  double calcPotentialEnergy(const SimTK::State& s) const;
+  double calcDissipatedPower(const SimTK::State& s) const;  ///< all dampers, >= 0
+  double calcDrivePower(const SimTK::State& s) const;  ///< mechanical power into the motor body
+  double calcLoadPower(const SimTK::State& s) const;   ///< power the drum load takes out
 
   /// Drum load at the operating point in steady cutting, N m (Goktan, hard or soft seam).
-  double operatingLoad() const;
+  double calcOperatingLoad() const;
   /// Inertia of the whole train referred to the motor axis (2 x kinetic energy at a rolling
   /// motor speed of 1 rad/s), kg m^2.
-  double equivalentInertia() const;
+  double calcEquivalentInertia() const;
   /// RMS magnetizing (no-load) current at the flux reference, psi_ref / (L_ls + L_m) / sqrt 2,
   /// A (0 without the flux reference).
-  double noLoadCurrent() const;
+  double calcNoLoadCurrent() const;
 
  private:
   void build();

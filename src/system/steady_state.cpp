@@ -28,8 +28,8 @@ SimTK::Force::MobilityConstantForce addStaticTorque(SimTK::GeneralForceSubsystem
 }
 
 SimTK::Vector rollingSpeeds(const DriveTrain& train, const SimTK::State& s, double w_m) {
-  const Model& model = train.model();
-  const std::vector<SimTK::MobilizedBody>& stage_bodies = train.stageBodies();
+  const Model& model = train.getModel();
+  const std::vector<SimTK::MobilizedBody>& stage_bodies = train.getStageBodies();
   SimTK::Vector u(s.getNU(), 0.0);
   std::vector<double> w_stage(stage_bodies.size(), 0.0);
   // The stage bodies are the model's shafts, in order.
@@ -45,31 +45,31 @@ SimTK::Vector rollingSpeeds(const DriveTrain& train, const SimTK::State& s, doub
       if (model.shafts[i].link == st.driven) w_stage[i] = -w1 * st.z_1 / st.z_2;
   }
   const double w_s = speedOf(model.input_shaft.from) / model.input_shaft.ratio;
-  const double w_c = w_s / train.geometry().ratio;
+  const double w_c = w_s / train.getGeometry().ratio;
   const PlanetaryParams& pl = model.planetary;
   const double w_p = -static_cast<double>(pl.z_s) / pl.z_p * (w_s - w_c);
-  u[train.motor().getFirstUIndex(s)] = w_m;
+  u[train.getMotorBody().getFirstUIndex(s)] = w_m;
   for (std::size_t i = 0; i < stage_bodies.size(); ++i)
     u[stage_bodies[i].getFirstUIndex(s)] = w_stage[i];
-  u[train.sun().getFirstUIndex(s)] = w_s;
-  u[train.carrier().getFirstUIndex(s)] = w_c;
-  for (int n = 0; n < train.planets(); ++n) u[train.planet(n).getFirstUIndex(s)] = w_p;
-  u[train.ring().getFirstUIndex(s)] = 0.0;
-  u[train.drum().getFirstUIndex(s)] = w_c / model.output_shaft.ratio;
+  u[train.getSunBody().getFirstUIndex(s)] = w_s;
+  u[train.getCarrierBody().getFirstUIndex(s)] = w_c;
+  for (int n = 0; n < train.getNumPlanets(); ++n) u[train.getPlanetBody(n).getFirstUIndex(s)] = w_p;
+  u[train.getRingBody().getFirstUIndex(s)] = 0.0;
+  u[train.getDrumBody().getFirstUIndex(s)] = w_c / model.output_shaft.ratio;
   return u;
 }
 
 void solveStaticEquilibrium(const DriveTrain& train,
                             const SimTK::Force::MobilityConstantForce& static_torque,
                             SimTK::State& s, double w_m) {
-  const SimTK::MultibodySystem& system = train.system();
+  const SimTK::MultibodySystem& system = train.getSystem();
   // Unknowns: every q but the drum's (it fixes the rigid rotation) and the drive integral.
   const int nq = s.getNQ();
-  const int drum_q = train.drum().getFirstQIndex(s);
+  const int drum_q = train.getDrumBody().getFirstQIndex(s);
   std::vector<int> qs;
   for (int i = 0; i < nq; ++i)
     if (i != drum_q) qs.push_back(i);
-  const bool driven = train.options().drive;
+  const bool driven = train.getOptions().drive;
   const int n = static_cast<int>(qs.size()) + (driven ? 1 : 0);
   auto residual = [&](SimTK::State& st) {
     system.realize(st, SimTK::Stage::Acceleration);
@@ -78,8 +78,8 @@ void solveStaticEquilibrium(const DriveTrain& train,
   // The motor torque is an unknown held by the static-torque element; the drive itself
   // gives none during the solve (ideal: zero integral and error; machine: no flux) and is
   // set to deliver it afterwards.
-  const IdealSpeedDrive* ideal = train.idealDrive();
-  const InductionMotorElement* machine = train.inductionMotor();
+  const IdealSpeedDrive* ideal = train.getIdealDrive();
+  const InductionMotorElement* machine = train.getInductionMotor();
   if (driven) {
     static_torque.enable(s);
     static_torque.setForce(s, 0.0);
@@ -114,10 +114,10 @@ void solveStaticEquilibrium(const DriveTrain& train,
     if (ideal && ideal->getLaw().Ki > 0) ideal->setIntegral(s, T_m / ideal->getLaw().Ki);
     if (machine) {
       system.realize(s, SimTK::Stage::Model);
-      if (const DtcInductionMotor* dtc = train.dtcMotor())
+      if (const DtcInductionMotor* dtc = train.getDtcMotor())
         dtc->initializeAtOperatingPoint(s, w_m, T_m);
       else
-        train.gridMotor()->initializeSteadyState(s, w_m);
+        train.getGridMotor()->initializeSteadyState(s, w_m);
     }
   }
   system.realize(s, SimTK::Stage::Acceleration);

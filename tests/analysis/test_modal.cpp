@@ -167,7 +167,7 @@ TEST_CASE("The analytic stiffness equals the finite difference of the Simbody fo
     MeshCondition mean;
     mean.name = "mean";
     const Eigen::MatrixXd Ka = calcAnalyticStiffness(t, s, mean);
-    const Eigen::MatrixXd Kf = calcStiffnessFD(t.system(), s, 1e-6);
+    const Eigen::MatrixXd Kf = calcStiffnessFD(t.getSystem(), s, 1e-6);
     CHECK((Ka - Kf).cwiseAbs().maxCoeff() <= kFdMatrixRel * Ka.cwiseAbs().maxCoeff());
   }
   SECTION("every mixed condition, at its place in the mesh cycle") {
@@ -178,7 +178,7 @@ TEST_CASE("The analytic stiffness equals the finite difference of the Simbody fo
       SimTK::State s = t.makeState();
       setMeshCyclePosition(t, s, c.tau);
       const Eigen::MatrixXd Ka = calcAnalyticStiffness(t, s, c);
-      const Eigen::MatrixXd Kf = calcStiffnessFD(t.system(), s, 1e-6);
+      const Eigen::MatrixXd Kf = calcStiffnessFD(t.getSystem(), s, 1e-6);
       INFO("condition " << c.name);
       CHECK((Ka - Kf).cwiseAbs().maxCoeff() <= kFdMatrixRel * Ka.cwiseAbs().maxCoeff());
     }
@@ -247,7 +247,7 @@ TEST_CASE("A free-vibration simulation rings at the eigenfrequency it was starte
   for (int i = 0; i < s.getNQ(); ++i) s.updQ()[i] = amplitude * top.shape[i];
   const double t_end = 0.05, sample = 2e-5;
   Trace tr = runTrace(t, s, t_end, sample,
-                      {[&](const SimTK::State& st) { return t.sun().getOneQ(st, 0); }},
+                      {[&](const SimTK::State& st) { return t.getSunBody().getOneQ(st, 0); }},
                       IntegratorSettings{"rk3", 2.5e-6});
   REQUIRE(tr.t.back() >= t_end - sample);
   const double f_peak = dominantFrequency(tr, 0, 0.0, 100.0, 8000.0, 4.0);
@@ -325,20 +325,20 @@ TEST_CASE("The meshing conditions are those a fine scan of the built meshes find
   const Model m = GENERATE(as<Model>{}, shearerModel(), threePlanets());
   const std::vector<MeshCondition> conds = meshConditions(m);
   DriveTrain t(m, modalBuildOptions(MeshForceForm::Generalized, true));
-  const int N = t.planets();
+  const int N = t.getNumPlanets();
   // Scan the built system: each mesh's stiffness at rigid rolling positions.
   std::map<std::pair<std::vector<bool>, std::vector<bool>>, double> scan;
   double max_deflection = 0;
   for (double tau = 0.5 * kScanStep; tau < 1.0; tau += kScanStep) {
     SimTK::State s = t.makeState();
     setMeshCyclePosition(t, s, tau);
-    t.system().realize(s, SimTK::Stage::Position);
+    t.getSystem().realize(s, SimTK::Stage::Position);
     std::vector<bool> sp(N), rp(N);
     for (int n = 0; n < N; ++n) {
-      max_deflection = std::max({max_deflection, std::abs(t.sunPlanetMesh(n).calcDeflection(s)),
-                                 std::abs(t.ringPlanetMesh(n).calcDeflection(s))});
-      sp[n] = t.sunPlanetMesh(n).calcStiffness(s) == t.sunPlanetMesh(n).getLaw().k_double;
-      rp[n] = t.ringPlanetMesh(n).calcStiffness(s) == t.ringPlanetMesh(n).getLaw().k_double;
+      max_deflection = std::max({max_deflection, std::abs(t.getSunPlanetMesh(n).calcDeflection(s)),
+                                 std::abs(t.getRingPlanetMesh(n).calcDeflection(s))});
+      sp[n] = t.getSunPlanetMesh(n).calcStiffness(s) == t.getSunPlanetMesh(n).getLaw().k_double;
+      rp[n] = t.getRingPlanetMesh(n).calcStiffness(s) == t.getRingPlanetMesh(n).getLaw().k_double;
     }
     scan[{sp, rp}] += kScanStep;
   }

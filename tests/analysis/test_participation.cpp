@@ -102,18 +102,20 @@ TEST_CASE("The linearized outputs are those the Simbody train computes in each m
   DriveTrain t(m, damped_options);
   SimTK::State s0 = t.makeState();
   setMeshCyclePosition(t, s0, cp->condition.tau);
-  t.system().realize(s0, SimTK::Stage::Position);
-  const Eigen::MatrixXd M = calcMassMatrix(t.matter(), s0);
+  t.getSystem().realize(s0, SimTK::Stage::Position);
+  const Eigen::MatrixXd M = calcMassMatrix(t.getMatterSubsystem(), s0);
   const EigenModes e = solveModes(calcAnalyticStiffness(t, s0, cp->condition), M);
   const std::vector<LinearOutput> lin = linearOutputs(t, s0, cp->condition);
   REQUIRE(lin.size() == pr.outputs.size());
   const std::vector<std::vector<double>> y = modalOutputAmplitudes(e, lin);
   auto outputs = [&](const SimTK::State& s) {
-    t.system().realize(s, SimTK::Stage::Acceleration);
-    std::vector<double> v{t.drumAcceleration(s), t.sun().getOneUDot(s, 0), t.sunTorque(s),
-                          t.drumShaftTorque(s), t.ringSupport().calcTorque(s)};
-    for (int n = 0; n < t.planets(); ++n) v.push_back(t.sunPlanetMesh(n).calcMeshForce(s));
-    for (int n = 0; n < t.planets(); ++n) v.push_back(t.ringPlanetMesh(n).calcMeshForce(s));
+    t.getSystem().realize(s, SimTK::Stage::Acceleration);
+    std::vector<double> v{t.getDrumAcceleration(s), t.getSunBody().getOneUDot(s, 0),
+                          t.calcSunTorque(s), t.calcDrumShaftTorque(s),
+                          t.getRingSupport().calcTorque(s)};
+    for (int n = 0; n < t.getNumPlanets(); ++n) v.push_back(t.getSunPlanetMesh(n).calcMeshForce(s));
+    for (int n = 0; n < t.getNumPlanets(); ++n)
+      v.push_back(t.getRingPlanetMesh(n).calcMeshForce(s));
     return v;
   };
   const double eta = 1e-6;  // kg^0.5 m: angles of order 1e-6 rad, well inside one contact state

@@ -157,17 +157,17 @@ TEST_CASE("Drive train with the DTC motor holds 1350 rpm from the steady state",
   constexpr double kMeanTorqueTol = 0.01;  // the band +-40 N m is 2 %; its mean is closer
   const Model& model = shearerModel();
   DriveTrain train(model, modelDrive());
-  REQUIRE(train.driveType() == DriveType::Dtc);
-  REQUIRE(train.dtcMotor() != nullptr);
-  const DtcInductionMotor& motor = *train.dtcMotor();
+  REQUIRE(train.getDriveType() == DriveType::Dtc);
+  REQUIRE(train.getDtcMotor() != nullptr);
+  const DtcInductionMotor& motor = *train.getDtcMotor();
   SimTK::State s = train.makeState();
   const double w_op = model.op.w_m;
   train.setSteadyRolling(s, w_op);
-  const double T_load = train.operatingLoad() / totalRatio(model);
+  const double T_load = train.calcOperatingLoad() / totalRatio(model);
   Trace tr = runTrace(train, s, kRun, kSample,
-                      {[&](const SimTK::State& st) { return train.motorSpeed(st); },
-                       [&](const SimTK::State& st) { return train.rmsCurrent(st); },
-                       [&](const SimTK::State& st) { return train.motorTorque(st); }},
+                      {[&](const SimTK::State& st) { return train.getMotorSpeed(st); },
+                       [&](const SimTK::State& st) { return train.getFilteredRmsCurrent(st); },
+                       [&](const SimTK::State& st) { return train.calcMotorTorque(st); }},
                       kDtcSettings);
   REQUIRE(tr.t.back() == Approx(kRun));
   const double worst = worstRelativeDeviation(tr, 0, 0.0, w_op);
@@ -204,15 +204,15 @@ TEST_CASE("Drive train with the DTC motor starts from rest and reaches 1350 rpm"
                                              // about 0.001 Wb)
   const Model& model = shearerModel();
   DriveTrain train(model, modelDrive());
-  const DtcInductionMotor& motor = *train.dtcMotor();
+  const DtcInductionMotor& motor = *train.getDtcMotor();
   SimTK::State s = train.makeState();
   train.setAtRest(s);
   train.setHaulRamp(s, 0, 0, 0);
   const double w_op = model.op.w_m;
   Trace tr = runTrace(train, s, kRun, 1e-3,
-                      {[&](const SimTK::State& st) { return train.motorSpeed(st); },
-                       [&](const SimTK::State& st) { return train.statorFlux(st); },
-                       [&](const SimTK::State& st) { return train.statorCurrentPeak(st); }},
+                      {[&](const SimTK::State& st) { return train.getMotorSpeed(st); },
+                       [&](const SimTK::State& st) { return train.calcStatorFlux(st); },
+                       [&](const SimTK::State& st) { return train.calcStatorCurrentPeak(st); }},
                       kDtcSettings);
   REQUIRE(tr.t.back() == Approx(kRun));
   const double t_settled = settlingTime(tr, 0, w_op, kSpeedTol);
@@ -250,14 +250,15 @@ TEST_CASE("Drive train with the DTC motor closes its energy balance", "[motor]")
   b.switching = false;
   b.profile_error = false;
   DriveTrain train(model, b);
-  const DtcInductionMotor& motor = *train.dtcMotor();
+  const DtcInductionMotor& motor = *train.getDtcMotor();
   SimTK::State s = train.makeState();
   train.setSteadyRolling(s, model.op.w_m);
-  const double E0 = train.kineticEnergy(s) + train.potentialEnergy(s) + motor.calcMagneticEnergy(s);
+  const double E0 =
+      train.calcKineticEnergy(s) + train.calcPotentialEnergy(s) + motor.calcMagneticEnergy(s);
   CHECK(motor.getInputEnergy(s) == 0);
   Trace tr = runTrace(train, s, kRun, kSample,
-                      {[&](const SimTK::State& st) { return train.dissipatedPower(st); },
-                       [&](const SimTK::State& st) { return train.loadPower(st); }},
+                      {[&](const SimTK::State& st) { return train.calcDissipatedPower(st); },
+                       [&](const SimTK::State& st) { return train.calcLoadPower(st); }},
                       kDtcSettings);
   double W_diss = 0, W_load = 0;
   for (std::size_t i = 1; i < tr.t.size(); ++i) {
@@ -265,8 +266,9 @@ TEST_CASE("Drive train with the DTC motor closes its energy balance", "[motor]")
     W_diss += 0.5 * dt * (tr.x[0][i] + tr.x[0][i - 1]);
     W_load += 0.5 * dt * (tr.x[1][i] + tr.x[1][i - 1]);
   }
-  train.system().realize(s, SimTK::Stage::Acceleration);
-  const double E1 = train.kineticEnergy(s) + train.potentialEnergy(s) + motor.calcMagneticEnergy(s);
+  train.getSystem().realize(s, SimTK::Stage::Acceleration);
+  const double E1 =
+      train.calcKineticEnergy(s) + train.calcPotentialEnergy(s) + motor.calcMagneticEnergy(s);
   const double E_in = motor.getInputEnergy(s);
   const double residual = E_in - motor.getCopperLossEnergy(s) - (E1 - E0) - W_diss - W_load;
   INFO("energy: E_in " << E_in << " J, residual " << residual << " J");

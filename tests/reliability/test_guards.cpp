@@ -25,7 +25,7 @@ struct Steady {
   explicit Steady(const Model& m) : train(m, options()) {
     s = train.makeState();
     train.setSteadyRolling(s, m.op.w_m);
-    train.system().realize(s, SimTK::Stage::Velocity);
+    train.getSystem().realize(s, SimTK::Stage::Velocity);
   }
   static BuildOptions options() {
     BuildOptions b;
@@ -80,7 +80,7 @@ TEST_CASE("The overspeed guard trips above its limit and defaults to 1.3 x the o
 
 TEST_CASE("The flux guard sees collapse and runaway against the DTC reference", "[reliability]") {
   Steady st(shearerModel());
-  const InductionMotorElement& motor = *st.train.inductionMotor();
+  const InductionMotorElement& motor = *st.train.getInductionMotor();
   const DriveParams& d = shearerModel().drive;
   // 1350 r/min is below the 1500 r/min base speed: the reference is psi_ref itself.
   CHECK_THAT(fluxReference(st.train, st.s), WithinRel(d.psi_ref, kFormulaRel));
@@ -137,8 +137,9 @@ TEST_CASE("A mesh deflected by more than a tenth of the module trips the mesh gu
   // Turning planet 1 on the carrier by dq changes the sun-planet deflection by r_bp dq:
   // 0.2 m_n of extra deflection is dq = 0.2 m / r_bp, with r_bp = (m z_p / 2) cos alpha.
   const double r_bp = 0.5 * p.module * p.z_p * std::cos(p.alpha);
-  st.train.planet(0).setOneQ(st.s, 0, st.train.planet(0).getOneQ(st.s, 0) + 0.2 * p.module / r_bp);
-  st.train.system().realize(st.s, SimTK::Stage::Position);
+  st.train.getPlanetBody(0).setOneQ(
+      st.s, 0, st.train.getPlanetBody(0).getOneQ(st.s, 0) + 0.2 * p.module / r_bp);
+  st.train.getSystem().realize(st.s, SimTK::Stage::Position);
   const std::string why = checkMeshDeflection(st.train, st.s, defaultGuardLimits().mesh_deflection);
   CHECK_THAT(why, Contains("planet 1 mesh deflection") && Contains("beyond +-800 um"));
 }

@@ -42,8 +42,8 @@ ClosedRun runClosed(const std::string& name, Supervisor kind, double duration,
   r.summary = runScheme(
       o, f,
       [&](const DriveTrain& t, double I) {
-        Scenario sc = makeClosedLoop(t.model(), kind, I, kRateRpmS * kRadPerSPerRpm,
-                                     t.equivalentInertia(), 1.0, 0.10, duration);
+        Scenario sc = makeClosedLoop(t.getModel(), kind, I, kRateRpmS * kRadPerSPerRpm,
+                                     t.calcEquivalentInertia(), 1.0, 0.10, duration);
         if (sigma_soft > 0) sc.seam.front().sigma_t = sigma_soft;
         if (sigma_hard > 0) sc.seam.back().sigma_t = sigma_hard;
         return sc;
@@ -57,7 +57,7 @@ ClosedRun runClosed(const std::string& name, Supervisor kind, double duration,
 double hardLoadOnMotor(double sigma_hard) {
   const Model& md = shearerModel();
   const DriveTrain t(md, BuildOptions{});
-  return t.operatingLoad() * sigma_hard / md.coal.sigma_t_hard / totalRatio(md);
+  return t.calcOperatingLoad() * sigma_hard / md.coal.sigma_t_hard / totalRatio(md);
 }
 
 /// The load estimate of the coordinated supervisor settles on the true load: its filters

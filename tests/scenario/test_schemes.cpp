@@ -82,7 +82,7 @@ const Run& scheme1() {
     const CommonOptions o = testOptions("scheme1", 6.0);
     x.summary = runScheme(
         o, f,
-        [](const DriveTrain& t, double) { return makeScheme1(t.model(), 0.10, 1.0, 1.0, 6.0); },
+        [](const DriveTrain& t, double) { return makeScheme1(t.getModel(), 0.10, 1.0, 1.0, 6.0); },
         &x.m);
     x.csv = o.out + "/timeseries.csv";
     return x;
@@ -98,7 +98,7 @@ const Run& scheme2() {
     x.summary = runScheme(
         o, f,
         [](const DriveTrain& t, double) {
-          return makeScheme2(t.model(), 0.10, 2.0 / 3.0, 1.0, 1.0, 6.0);
+          return makeScheme2(t.getModel(), 0.10, 2.0 / 3.0, 1.0, 1.0, 6.0);
         },
         &x.m);
     x.csv = o.out + "/timeseries.csv";
@@ -189,7 +189,7 @@ void checkIndependentFigures(const Run& r1, const Run& r2) {
   // depth, T_p = 2 pi / (m_l w_d) of the present speed, would give about 1.3 s.)
   const Model& model = shearerModel();
   const DriveTrain train(model, BuildOptions{});
-  const double J = train.equivalentInertia();
+  const double J = train.calcEquivalentInertia();
   const double ratio = totalRatio(model);
   const double w0 = model.op.w_m, w1 = 1.1 * w0, t0 = 1.0, t1 = 2.0;
   const double spacing = kTwoPi / model.drum.m_l;
@@ -284,7 +284,9 @@ TEST_CASE("Rig: scheme 1 takes the drum from 29.8 to 32.8 r/min", "[scenario]") 
   SchemeMetrics m;
   runScheme(
       o, f,
-      [&](const DriveTrain& t, double) { return makeScheme1(t.model(), 0.10, t0, ramp, duration); },
+      [&](const DriveTrain& t, double) {
+        return makeScheme1(t.getModel(), 0.10, t0, ramp, duration);
+      },
       &m);
   CHECK_THAT(m.n_d_before, Catch::Matchers::WithinRel(kBefore, kDrumSpeedRel));
   CHECK_THAT(m.n_d_after, Catch::Matchers::WithinRel(kAfter, kDrumSpeedRel));
@@ -305,8 +307,8 @@ TEST_CASE("Coordinated scheme: no i_rms excursion and faster than scheme 2", "[s
   runScheme(
       testOptions("coordinated", 4.0), f,
       [&](const DriveTrain& t, double I) {
-        return makeCoordinated(t.model(), I, 0.10 * t.model().op.w_m / 1.0, t.equivalentInertia(),
-                               1.0, 0.10, 4.0);
+        return makeCoordinated(t.getModel(), I, 0.10 * t.getModel().op.w_m / 1.0,
+                               t.calcEquivalentInertia(), 1.0, 0.10, 4.0);
       },
       &m);
   constexpr double kRippleA = 0.5;  // the filtered current's steady ripple, as above

@@ -87,7 +87,7 @@ RampRun rampRun(const std::string& name, const std::string& model_path) {
   SchemeFlags f;
   RampRun r;
   r.summary = runScheme(o, f, [](const DriveTrain& t, double) {
-    return makeScheme1(t.model(), 0.10, kTChange, kRamp, kDuration);
+    return makeScheme1(t.getModel(), 0.10, kTChange, kRamp, kDuration);
   });
   r.alpha_s = readStftFile(o.out + "/stft_alpha_s_8k.stft");
   r.alpha_d = readStftFile(o.out + "/stft_alpha_d_8k.stft");

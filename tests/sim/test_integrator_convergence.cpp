@@ -42,10 +42,10 @@ KeyOutputs runScheme(const IntegratorSettings& settings) {
   train.setSteadyRolling(s, m.op.w_m);
   const Trace tr =
       runTrace(train, s, kRun, kOutputPeriod,
-               {[&](const SimTK::State& st) { return train.drumShaftTorque(st); },
-                [&](const SimTK::State& st) { return train.rmsCurrent(st); },
-                [&](const SimTK::State& st) { return train.sunPlanetMesh(0).calcMeshForce(st); },
-                [&](const SimTK::State& st) { return train.drumAcceleration(st); }},
+               {[&](const SimTK::State& st) { return train.calcDrumShaftTorque(st); },
+                [&](const SimTK::State& st) { return train.getFilteredRmsCurrent(st); },
+                [&](const SimTK::State& st) { return train.getSunPlanetMesh(0).calcMeshForce(st); },
+                [&](const SimTK::State& st) { return train.getDrumAcceleration(st); }},
                settings);
   KeyOutputs k;
   k.T_cd_mean = meanAfter(tr, 0, kStatsFrom);

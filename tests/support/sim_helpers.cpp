@@ -14,11 +14,11 @@ Trace runTrace(DriveTrain& train, SimTK::State& s, double t_end, double period,
   hooks.progress = false;
   hooks.output = [&](const SimTK::State& st) {
     if (!tr.t.empty() && st.getTime() <= tr.t.back()) return;
-    train.system().realize(st, SimTK::Stage::Acceleration);
+    train.getSystem().realize(st, SimTK::Stage::Acceleration);
     tr.t.push_back(st.getTime());
     for (std::size_t i = 0; i < signals.size(); ++i) tr.x[i].push_back(signals[i](st));
   };
-  simulate(train.system(), train.monitor(), s, t_end, settings, hooks);
+  simulate(train.updSystem(), train.updMonitor(), s, t_end, settings, hooks);
   return tr;
 }
 

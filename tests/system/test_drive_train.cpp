@@ -40,38 +40,39 @@ TEST_CASE("Steady state under a constant drum load closes the planetary statics"
   SimTK::State s = train.makeState();
   train.setSteadyRolling(s, m.op.w_m);
   const double N = m.planetary.N;
-  const PlanetaryGeometry& g = train.geometry();
+  const PlanetaryGeometry& g = train.getGeometry();
   const double M = 94.1e3;
   const double ratio_pl = 1.0 + double(m.planetary.z_r) / m.planetary.z_s;
 
   SECTION("speed ratio equals i_mp (1 + z_r / z_s)") {
-    CHECK_THAT(train.motorSpeed(s) / train.drumSpeed(s),
+    CHECK_THAT(train.getMotorSpeed(s) / train.getDrumSpeed(s),
                WithinRel(m.input_shaft.ratio * ratio_pl, kRatioTol));
   }
   SECTION("F_E = F_I on every planet and equal sharing") {
-    const double F0 = train.sunPlanetMesh(0).calcMeshForce(s);
+    const double F0 = train.getSunPlanetMesh(0).calcMeshForce(s);
     // Carrier torque N F (r_bs + r_br) carries the drum load.
     CHECK_THAT(F0, WithinRel(M / (N * (g.r_bs + g.r_br)), kStaticRel));
     for (int n = 0; n < m.planetary.N; ++n) {
-      CHECK_THAT(train.ringPlanetMesh(n).calcMeshForce(s), WithinRel(F0, kStaticRel));
-      CHECK_THAT(train.sunPlanetMesh(n).calcMeshForce(s), WithinRel(F0, kStaticRel));
+      CHECK_THAT(train.getRingPlanetMesh(n).calcMeshForce(s), WithinRel(F0, kStaticRel));
+      CHECK_THAT(train.getSunPlanetMesh(n).calcMeshForce(s), WithinRel(F0, kStaticRel));
     }
   }
   SECTION("sun + ring + carrier torques close and T_sun = M_d / (1 + z_r / z_s)") {
-    const double T_sun = train.sunTorque(s);
-    const double T_ring = train.ringSupport().calcTorque(s);
-    const double T_carrier = -train.drumShaftTorque(s);
+    const double T_sun = train.calcSunTorque(s);
+    const double T_ring = train.getRingSupport().calcTorque(s);
+    const double T_carrier = -train.calcDrumShaftTorque(s);
     CHECK_THAT(T_sun + T_ring + T_carrier, WithinAbs(0.0, kStaticRel * M));
     CHECK_THAT(T_sun, WithinRel(M / ratio_pl, kStaticRel));
-    CHECK_THAT(train.drumShaftTorque(s), WithinRel(M, kStaticRel));
+    CHECK_THAT(train.calcDrumShaftTorque(s), WithinRel(M, kStaticRel));
   }
   SECTION("the state stays steady in simulation and the mean speed ratio holds") {
     const double t_end = 0.05;
-    const double qm0 = train.motor().getOneQ(s, 0), qd0 = train.drum().getOneQ(s, 0);
+    const double qm0 = train.getMotorBody().getOneQ(s, 0), qd0 = train.getDrumBody().getOneQ(s, 0);
     Trace tr = runTrace(train, s, t_end, 1e-3, {[&](const SimTK::State& st) {
-                          return train.sunPlanetMesh(0).calcMeshForce(st);
+                          return train.getSunPlanetMesh(0).calcMeshForce(st);
                         }});
-    const double turned = (train.motor().getOneQ(s, 0) - qm0) / (train.drum().getOneQ(s, 0) - qd0);
+    const double turned =
+        (train.getMotorBody().getOneQ(s, 0) - qm0) / (train.getDrumBody().getOneQ(s, 0) - qd0);
     CHECK_THAT(turned, WithinRel(m.input_shaft.ratio * ratio_pl, kRatioTol));
     CHECK_THAT(tr.x[0].back(), WithinRel(M / (N * (g.r_bs + g.r_br)), 1e-4));
   }
@@ -81,7 +82,7 @@ TEST_CASE("Mesh stiffness has the contact-ratio duty at each planet's phase", "[
   const Model& m = shearerModel();
   DriveTrain train(m, constantLoad(0));
   SimTK::State s = train.makeState();
-  const PlanetaryGeometry& g = train.geometry();
+  const PlanetaryGeometry& g = train.getGeometry();
   // Turn the sun through one sun-planet mesh cycle relative to the fixed carrier in fine
   // steps and record where each planet's stiffness is double.
   const int steps = 20000;
@@ -90,19 +91,19 @@ TEST_CASE("Mesh stiffness has the contact-ratio duty at each planet's phase", "[
     int doubles = 0;
     for (int k = 0; k < steps; ++k) {
       const double u = (k + 0.5) / steps;
-      train.sun().setOneQ(s, 0, 2 * M_PI * u / m.planetary.z_s);
-      train.system().realize(s, SimTK::Stage::Position);
-      if (train.sunPlanetMesh(n).calcStiffness(s) == m.planetary.sun_planet.k_double) ++doubles;
+      train.getSunBody().setOneQ(s, 0, 2 * M_PI * u / m.planetary.z_s);
+      train.getSystem().realize(s, SimTK::Stage::Position);
+      if (train.getSunPlanetMesh(n).calcStiffness(s) == m.planetary.sun_planet.k_double) ++doubles;
     }
     CHECK_THAT(double(doubles) / steps, WithinAbs(g.eps_sp - 1.0, 2 * resolution));
     // Double contact starts where xi = u + gamma_sn crosses an integer.
     const double start = frac(1.0 - g.gamma_s[n]);
-    train.sun().setOneQ(s, 0, 2 * M_PI * (start + 0.5 * resolution) / m.planetary.z_s);
-    train.system().realize(s, SimTK::Stage::Position);
-    CHECK(train.sunPlanetMesh(n).calcStiffness(s) == m.planetary.sun_planet.k_double);
-    train.sun().setOneQ(s, 0, 2 * M_PI * (start - 0.5 * resolution) / m.planetary.z_s);
-    train.system().realize(s, SimTK::Stage::Position);
-    CHECK(train.sunPlanetMesh(n).calcStiffness(s) == m.planetary.sun_planet.k_single);
+    train.getSunBody().setOneQ(s, 0, 2 * M_PI * (start + 0.5 * resolution) / m.planetary.z_s);
+    train.getSystem().realize(s, SimTK::Stage::Position);
+    CHECK(train.getSunPlanetMesh(n).calcStiffness(s) == m.planetary.sun_planet.k_double);
+    train.getSunBody().setOneQ(s, 0, 2 * M_PI * (start - 0.5 * resolution) / m.planetary.z_s);
+    train.getSystem().realize(s, SimTK::Stage::Position);
+    CHECK(train.getSunPlanetMesh(n).calcStiffness(s) == m.planetary.sun_planet.k_single);
   }
 }
 
@@ -118,12 +119,14 @@ TEST_CASE("In-phase planets switch stiffness together", "[system]") {
   DriveTrain train(m, constantLoad(0));
   SimTK::State s = train.makeState();
   for (int k = 0; k < 500; ++k) {
-    train.sun().setOneQ(s, 0, 2 * M_PI * k / 500.0 / 18 * 3.1);
-    train.ring().setOneQ(s, 0, -2 * M_PI * k / 500.0 / 66 * 2.3);
-    train.system().realize(s, SimTK::Stage::Position);
+    train.getSunBody().setOneQ(s, 0, 2 * M_PI * k / 500.0 / 18 * 3.1);
+    train.getRingBody().setOneQ(s, 0, -2 * M_PI * k / 500.0 / 66 * 2.3);
+    train.getSystem().realize(s, SimTK::Stage::Position);
     for (int n = 1; n < 3; ++n) {
-      REQUIRE(train.sunPlanetMesh(n).calcStiffness(s) == train.sunPlanetMesh(0).calcStiffness(s));
-      REQUIRE(train.ringPlanetMesh(n).calcStiffness(s) == train.ringPlanetMesh(0).calcStiffness(s));
+      REQUIRE(train.getSunPlanetMesh(n).calcStiffness(s) ==
+              train.getSunPlanetMesh(0).calcStiffness(s));
+      REQUIRE(train.getRingPlanetMesh(n).calcStiffness(s) ==
+              train.getRingPlanetMesh(0).calcStiffness(s));
     }
   }
 }
@@ -141,9 +144,9 @@ TEST_CASE("Mesh-force ripple runs at the mesh frequency z_r |w_c - w_r| / 2 pi",
   train.setSteadyRolling(s, m.op.w_m);
   Trace tr =
       runTrace(train, s, 0.6, 2e-4,
-               {[&](const SimTK::State& st) { return train.sunPlanetMesh(0).calcMeshForce(st); },
+               {[&](const SimTK::State& st) { return train.getSunPlanetMesh(0).calcMeshForce(st); },
                 [&](const SimTK::State& st) {
-                  return train.carrier().getOneU(st, 0) - train.ring().getOneU(st, 0);
+                  return train.getCarrierBody().getOneU(st, 0) - train.getRingBody().getOneU(st, 0);
                 }});
   const double f_mesh = m.planetary.z_r * std::abs(meanAfter(tr, 1, 0.1)) / (2 * M_PI);
   CHECK_THAT(f_mesh, WithinRel(33.5, 0.01));

@@ -31,11 +31,12 @@ TEST_CASE("Undamped free vibration with constant stiffness conserves energy", "[
   DriveTrain train(shearerModel(), b);
   SimTK::State s = train.makeState();
   train.setSteadyRolling(s, 100.0);
-  train.drum().setOneQ(s, 0, train.drum().getOneQ(s, 0) - 2e-3);  // twist the drum shaft
-  train.system().realize(s, SimTK::Stage::Acceleration);
-  const double E0 = train.kineticEnergy(s) + train.potentialEnergy(s);
+  train.getDrumBody().setOneQ(s, 0,
+                              train.getDrumBody().getOneQ(s, 0) - 2e-3);  // twist the drum shaft
+  train.getSystem().realize(s, SimTK::Stage::Acceleration);
+  const double E0 = train.calcKineticEnergy(s) + train.calcPotentialEnergy(s);
   Trace tr = runTrace(train, s, 0.1, 1e-3, {[&](const SimTK::State& st) {
-                        return train.kineticEnergy(st) + train.potentialEnergy(st);
+                        return train.calcKineticEnergy(st) + train.calcPotentialEnergy(st);
                       }},
                       IntegratorSettings{"rkm", 5e-6});
   // RK-Merson at 5 us: the twist excites the 27-790 Hz modes mostly (omega h < 0.03), whose
@@ -54,14 +55,16 @@ TEST_CASE("With damping dissipation is never negative and the energy balance clo
   SimTK::State s = train.makeState();
   train.setSteadyRolling(s, 1350 * 2 * M_PI / 60);
   train.setSpeedReference(s, 1400 * 2 * M_PI / 60);  // a speed step stirs every mode
-  train.system().realize(s, SimTK::Stage::Acceleration);
-  const double E0 = train.kineticEnergy(s) + train.potentialEnergy(s);
+  train.getSystem().realize(s, SimTK::Stage::Acceleration);
+  const double E0 = train.calcKineticEnergy(s) + train.calcPotentialEnergy(s);
   const double h = 2e-6;
   Trace tr = runTrace(
       train, s, 0.2, h,
-      {[&](const SimTK::State& st) { return train.kineticEnergy(st) + train.potentialEnergy(st); },
-       [&](const SimTK::State& st) { return train.dissipatedPower(st); },
-       [&](const SimTK::State& st) { return train.drivePower(st) - train.loadPower(st); }},
+      {[&](const SimTK::State& st) {
+         return train.calcKineticEnergy(st) + train.calcPotentialEnergy(st);
+       },
+       [&](const SimTK::State& st) { return train.calcDissipatedPower(st); },
+       [&](const SimTK::State& st) { return train.calcDrivePower(st) - train.calcLoadPower(st); }},
       IntegratorSettings{"rkm", h});
   double W_net = 0, W_diss = 0;
   for (std::size_t i = 1; i < tr.t.size(); ++i) {
@@ -81,11 +84,11 @@ TEST_CASE("Halving the step changes the mesh-force mean and RMS by under 0.5 per
   auto run = [](double h) {
     DriveTrain train(shearerModel());
     SimTK::State s = train.makeState();
-    train.setSteadyRolling(s, train.model().op.w_m);
-    Trace tr =
-        runTrace(train, s, 0.15, 5e-5,
-                 {[&](const SimTK::State& st) { return train.sunPlanetMesh(0).calcMeshForce(st); }},
-                 IntegratorSettings{"rk3", h});
+    train.setSteadyRolling(s, train.getModel().op.w_m);
+    Trace tr = runTrace(train, s, 0.15, 5e-5, {[&](const SimTK::State& st) {
+                          return train.getSunPlanetMesh(0).calcMeshForce(st);
+                        }},
+                        IntegratorSettings{"rk3", h});
     return std::make_pair(meanAfter(tr, 0, 0.05), rmsFluctAfter(tr, 0, 0.05));
   };
   const auto coarse = run(1e-5), fine = run(5e-6);
@@ -99,13 +102,13 @@ TEST_CASE("Spatial and generalized mesh forces give the same motion", "[system]"
     b.mesh_form = form;
     DriveTrain train(shearerModel(), b);
     SimTK::State s = train.makeState();
-    train.setSteadyRolling(s, train.model().op.w_m);
+    train.setSteadyRolling(s, train.getModel().op.w_m);
     train.setSpeedReference(s, 1400 * 2 * M_PI / 60);
     return runTrace(
         train, s, 0.05, 1e-3,
-        {[&](const SimTK::State& st) { return train.drumSpeed(st); },
-         [&](const SimTK::State& st) { return train.sunPlanetMesh(1).calcMeshForce(st); },
-         [&](const SimTK::State& st) { return train.carrier().getOneU(st, 0); }});
+        {[&](const SimTK::State& st) { return train.getDrumSpeed(st); },
+         [&](const SimTK::State& st) { return train.getSunPlanetMesh(1).calcMeshForce(st); },
+         [&](const SimTK::State& st) { return train.getCarrierBody().getOneU(st, 0); }});
   };
   const Trace a = run(MeshForceForm::Generalized), b = run(MeshForceForm::Spatial);
   REQUIRE(a.t.size() == b.t.size());
@@ -121,11 +124,11 @@ TEST_CASE("Spatial and generalized mesh forces give the same motion", "[system]"
 TEST_CASE("Under the hard-seam Goktan load a drum-speed disturbance decays", "[system]") {
   DriveTrain train(shearerModel());
   SimTK::State s = train.makeState();
-  train.setSteadyRolling(s, train.model().op.w_m);
-  const double w_d0 = train.drumSpeed(s);
-  train.drum().setOneU(s, 0, 1.02 * w_d0);
-  Trace tr =
-      runTrace(train, s, 0.6, 2e-4, {[&](const SimTK::State& st) { return train.drumSpeed(st); }});
+  train.setSteadyRolling(s, train.getModel().op.w_m);
+  const double w_d0 = train.getDrumSpeed(s);
+  train.getDrumBody().setOneU(s, 0, 1.02 * w_d0);
+  Trace tr = runTrace(train, s, 0.6, 2e-4,
+                      {[&](const SimTK::State& st) { return train.getDrumSpeed(st); }});
   auto peakDeviation = [&](double t0, double t1) {
     double p = 0;
     for (std::size_t i = 0; i < tr.t.size(); ++i)
@@ -149,11 +152,11 @@ TEST_CASE("The shearer model edited from 4 to 3 planets runs and shares the load
   SimTK::State s = train.makeState();
   train.setSteadyRolling(s, m.op.w_m);
   runTrace(train, s, 0.02, 1e-3, {});
-  train.system().realize(s, SimTK::Stage::Acceleration);
-  const PlanetaryGeometry& g = train.geometry();
-  const double M = train.cuttingTorque(s);
+  train.getSystem().realize(s, SimTK::Stage::Acceleration);
+  const PlanetaryGeometry& g = train.getGeometry();
+  const double M = train.calcCuttingTorque(s);
   for (int n = 0; n < 3; ++n)
-    CHECK_THAT(train.sunPlanetMesh(n).calcMeshForce(s),
+    CHECK_THAT(train.getSunPlanetMesh(n).calcMeshForce(s),
                WithinRel(M / (3 * (g.r_bs + g.r_br)), 1e-3));
 }
 
@@ -187,10 +190,12 @@ TEST_CASE("Explicit parallel stages and their lumped equivalent agree in steady 
   explicit_train.setSteadyRolling(se, rig.op.w_m);
   lumped_train.setSteadyRolling(sl, rig.op.w_m);
   constexpr double kEquivRel = 1e-6;  // statics of the same train, solved to 1e-9
-  CHECK_THAT(explicit_train.drumSpeed(se), WithinRel(lumped_train.drumSpeed(sl), kEquivRel));
-  CHECK_THAT(explicit_train.sunTorque(se), WithinRel(lumped_train.sunTorque(sl), kEquivRel));
-  CHECK_THAT(explicit_train.motorTorque(se), WithinRel(lumped_train.motorTorque(sl), kEquivRel));
-  CHECK_THAT(explicit_train.drumShaftTorque(se), WithinRel(4300.0, kEquivRel));
-  CHECK_THAT(explicit_train.sun().getOneU(se, 0),
-             WithinRel(lumped_train.sun().getOneU(sl, 0), kEquivRel));
+  CHECK_THAT(explicit_train.getDrumSpeed(se), WithinRel(lumped_train.getDrumSpeed(sl), kEquivRel));
+  CHECK_THAT(explicit_train.calcSunTorque(se),
+             WithinRel(lumped_train.calcSunTorque(sl), kEquivRel));
+  CHECK_THAT(explicit_train.calcMotorTorque(se),
+             WithinRel(lumped_train.calcMotorTorque(sl), kEquivRel));
+  CHECK_THAT(explicit_train.calcDrumShaftTorque(se), WithinRel(4300.0, kEquivRel));
+  CHECK_THAT(explicit_train.getSunBody().getOneU(se, 0),
+             WithinRel(lumped_train.getSunBody().getOneU(sl, 0), kEquivRel));
 }

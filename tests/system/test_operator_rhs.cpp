@@ -32,13 +32,13 @@ double blockError(const std::vector<double>& a, const std::vector<double>& b, in
 
 void checkTrain(const Model& m, const BuildOptions& b, unsigned seed) {
   DriveTrain train(m, b);
-  const RhsParts parts = train.rhsParts();
+  const RhsParts parts = train.calcRhsParts();
   // Every force element of the system is in the parts, once.
   CHECK(static_cast<int>(parts.custom.size() + parts.others.size()) ==
-        train.forces().getNumForces());
+        train.getForceSubsystem().getNumForces());
   SimTK::State s = train.makeState();
   train.setSteadyRolling(s, m.op.w_m);
-  const OperatorRhs rhs(train.system(), parts, s);
+  const OperatorRhs rhs(train.getSystem(), parts, s);
   // The generalized mesh form on parallel axes has a constant mass matrix; the spatial form
   // applies body forces and takes the general path.
   CHECK(rhs.hasConstantMass() == (b.mesh_form == MeshForceForm::Generalized));
@@ -55,7 +55,7 @@ void checkTrain(const Model& m, const BuildOptions& b, unsigned seed) {
     for (int i = nq + nu; i < ny; ++i) y[i] *= 1.0 + 0.02 * unit(rng);
     s.updY() = y;
     s.setTime(0.5 + 0.5 * unit(rng));
-    train.system().realize(s, SimTK::Stage::Acceleration);
+    train.getSystem().realize(s, SimTK::Stage::Acceleration);
     const double* f = s.getYDot().getContiguousScalarData();
     const std::vector<double> ref(f, f + ny);
     s.updY() = y;  // back to Stage::Model, as the integrator leaves it

@@ -32,7 +32,7 @@ Compared compare(MeshForceForm form) {
   // then strains the train from scratch, a transient of every mode for both models.
   train.setSteadyRolling(s, m.op.w_m);
   s.updQ() = 0;
-  train.idealDrive()->setIntegral(s, 0.0);
+  train.getIdealDrive()->setIntegral(s, 0.0);
 
   reference::Options ro;
   ro.h = 5e-6;
@@ -44,12 +44,12 @@ Compared compare(MeshForceForm form) {
   ref.setSteadyRolling(m.op.w_m);
 
   const double period = 1e-3;
-  Trace tr =
-      runTrace(train, s, 0.5, period,
-               {[&](const SimTK::State& st) { return train.motorSpeed(st); },
-                [&](const SimTK::State& st) { return train.drumSpeed(st); },
-                [&](const SimTK::State& st) { return train.sunPlanetMesh(0).calcMeshForce(st); }},
-               IntegratorSettings{"rk3", 5e-6});
+  Trace tr = runTrace(
+      train, s, 0.5, period,
+      {[&](const SimTK::State& st) { return train.getMotorSpeed(st); },
+       [&](const SimTK::State& st) { return train.getDrumSpeed(st); },
+       [&](const SimTK::State& st) { return train.getSunPlanetMesh(0).calcMeshForce(st); }},
+      IntegratorSettings{"rk3", 5e-6});
   Compared c;
   double sum_sim = 0, sum_ref = 0;
   for (std::size_t i = 0; i < tr.t.size(); ++i) {

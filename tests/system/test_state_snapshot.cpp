@@ -34,12 +34,12 @@ constexpr double kOtherHaulSpeed = 0.15;
 /// from the load's history), a mesh force and the drum shaft torque.
 std::vector<Signal> signalsOf(const DriveTrain& t) {
   return {[](const SimTK::State& s) { return s.getTime(); },
-          [&t](const SimTK::State& s) { return t.motorSpeed(s); },
-          [&t](const SimTK::State& s) { return t.drumSpeed(s); },
-          [&t](const SimTK::State& s) { return t.cuttingTorque(s); },
-          [&t](const SimTK::State& s) { return t.chipDepth(s); },
-          [&t](const SimTK::State& s) { return t.sunPlanetMesh(0).calcMeshForce(s); },
-          [&t](const SimTK::State& s) { return t.drumShaftTorque(s); }};
+          [&t](const SimTK::State& s) { return t.getMotorSpeed(s); },
+          [&t](const SimTK::State& s) { return t.getDrumSpeed(s); },
+          [&t](const SimTK::State& s) { return t.calcCuttingTorque(s); },
+          [&t](const SimTK::State& s) { return t.calcChipDepth(s); },
+          [&t](const SimTK::State& s) { return t.getSunPlanetMesh(0).calcMeshForce(s); },
+          [&t](const SimTK::State& s) { return t.calcDrumShaftTorque(s); }};
 }
 
 /// Every row of `a` equals the row of `b` exactly (the runs are deterministic).
@@ -68,18 +68,19 @@ TEST_CASE("A copied State runs on exactly as the original with the cutting load"
   BuildOptions b;
   b.use_model_drive = true;  // the model's DTC drive, with its own discrete state
   DriveTrain train(m, b);
-  REQUIRE(train.drumLoad() != nullptr);
+  REQUIRE(train.getDrumLoad() != nullptr);
   SimTK::State s = train.makeState();
   train.setSteadyRolling(s, m.op.w_m);
   runTrace(train, s, kCopyTime, kRowPeriod, {});
-  REQUIRE(train.drumLoad()->getNumHistorySamples(s) > 0);
+  REQUIRE(train.getDrumLoad()->getNumHistorySamples(s) > 0);
 
   SimTK::State copy = s;
   const Trace original = runTrace(train, s, kCopyTime + kRunOn, kRowPeriod, signalsOf(train));
   const Trace copied = runTrace(train, copy, kCopyTime + kRunOn, kRowPeriod, signalsOf(train));
   REQUIRE(original.t.size() > 100);
   requireSameRows(original, copied);
-  CHECK(train.drumLoad()->getNumHistorySamples(s) == train.drumLoad()->getNumHistorySamples(copy));
+  CHECK(train.getDrumLoad()->getNumHistorySamples(s) ==
+        train.getDrumLoad()->getNumHistorySamples(copy));
   // The cutting load is on: the comparison covers a live chip depth.
   CHECK(original.x[3].back() > 0);
   CHECK(original.x[4].back() > 0);

@@ -154,7 +154,7 @@ TEST_CASE("Drawn sun planet and ring do not interpenetrate while rolling", "[viz
   const ToothForm fs = makeForm(pl.z_s, pl.module, false);
   const ToothForm fp = makeForm(pl.z_p, pl.module, false);
   const ToothForm fr = makeForm(pl.z_r, pl.module, true);
-  const double r_c = train.geometry().r_c;
+  const double r_c = train.getGeometry().r_c;
   const double h = 2.5 * pl.module;
   constexpr int kGrid = 80;
   constexpr int kSteps = 12;
@@ -167,12 +167,12 @@ TEST_CASE("Drawn sun planet and ring do not interpenetrate while rolling", "[viz
       const double a_p = -a_s * pl.z_s / pl.z_p;
       const double a_r = a_p * pl.z_p / pl.z_r;
       INFO("planet " << n + 1 << ", sun turned " << a_s << " rad");
-      const double sx = train.geometry().r_s * std::cos(phi),
-                   sy = train.geometry().r_s * std::sin(phi);
+      const double sx = train.getGeometry().r_s * std::cos(phi),
+                   sy = train.getGeometry().r_s * std::sin(phi);
       CHECK(overlapCount(fs, 0, 0, scene.toothPhase("sun") + a_s, fp, cx, cy, theta_p + a_p, sx, sy,
                          h, kGrid) == 0);
-      const double rx = train.geometry().r_r * std::cos(phi),
-                   ry = train.geometry().r_r * std::sin(phi);
+      const double rx = train.getGeometry().r_r * std::cos(phi),
+                   ry = train.getGeometry().r_r * std::sin(phi);
       CHECK(overlapCount(fr, 0, 0, scene.toothPhase("ring") + a_r, fp, cx, cy, theta_p + a_p, rx,
                          ry, h, kGrid) == 0);
     }
@@ -181,8 +181,8 @@ TEST_CASE("Drawn sun planet and ring do not interpenetrate while rolling", "[viz
   const double phi = pl.planet_angles[0];
   const double theta_p = scene.toothPhase("planet 1") + M_PI / pl.z_p;
   CHECK(overlapCount(fs, 0, 0, 0.0, fp, r_c * std::cos(phi), r_c * std::sin(phi), theta_p,
-                     train.geometry().r_s * std::cos(phi), train.geometry().r_s * std::sin(phi), h,
-                     kGrid) > 0);
+                     train.getGeometry().r_s * std::cos(phi),
+                     train.getGeometry().r_s * std::sin(phi), h, kGrid) > 0);
 }
 
 TEST_CASE("Part lists parse and unknown parts are rejected", "[viz]") {

@@ -62,7 +62,7 @@ struct Rig {
     renderer.setCamera(Camera::frame(View::Axial, partBounds(scene, parts), {0, 0, w, h}, w, h));
   }
   Image draw() {
-    train.system().realize(state, SimTK::Stage::Velocity);
+    train.getSystem().realize(state, SimTK::Stage::Velocity);
     Image img;
     renderer.render(scene.capture(state), img);
     return img;
@@ -85,7 +85,7 @@ TEST_CASE("Renderer runs with no display and no GPU", "[viz]") {
 TEST_CASE("A headless frame is not blank", "[viz]") {
   DriveTrain train(test::shearerModel());
   SimTK::State s = train.makeState();
-  train.setSteadyRolling(s, train.model().op.w_m);
+  train.setSteadyRolling(s, train.getModel().op.w_m);
   const TrainScene scene(train);
   const PartSet all;
   Renderer r(320, 180, 0);
@@ -118,7 +118,7 @@ TEST_CASE("A sun tooth and its marker land where the sun angle puts them", "[viz
   const SimTK::Vec3 marker = rig.scene.markerCentre("sun");
   const double rho_marker = std::hypot(marker[0], marker[1]);
   for (double q : {0.0, 0.3, 1.0, 2.5, -0.7}) {
-    rig.train.sun().setOneQ(rig.state, 0, q);
+    rig.train.getSunBody().setOneQ(rig.state, 0, q);
     const Image img = rig.draw();
     const Camera& cam = rig.renderer.camera();
     auto point = [&](double rho, double angle) {
@@ -144,12 +144,12 @@ TEST_CASE("Planets and their markers sit where the carrier and planet angles put
   const Model& m = test::shearerModel();
   Rig rig(m, PartSet(static_cast<unsigned>(Part::Planets)), 400, 400);
   const PlanetaryParams& pl = m.planetary;
-  const double r_c = rig.train.geometry().r_c;
+  const double r_c = rig.train.getGeometry().r_c;
   const SimTK::Vec3 c(pl.carrier.x, pl.carrier.y, 0);
   const double face = 0.5 * pl.face_width;
   const double q_c = 0.4, q_p = -1.1;  // carrier angle, planet angle on the carrier, rad
-  rig.train.carrier().setOneQ(rig.state, 0, q_c);
-  for (int n = 0; n < pl.N; ++n) rig.train.planet(n).setOneQ(rig.state, 0, q_p);
+  rig.train.getCarrierBody().setOneQ(rig.state, 0, q_c);
+  for (int n = 0; n < pl.N; ++n) rig.train.getPlanetBody(n).setOneQ(rig.state, 0, q_p);
   const Image img = rig.draw();
   const Camera& cam = rig.renderer.camera();
   for (int n = 0; n < pl.N; ++n) {
@@ -202,7 +202,7 @@ TEST_CASE("Frame cost at 1280x720", "[viz][.benchmark]") {
   // video frame of the default layout, rendering and overlay.
   DriveTrain train(test::shearerModel());
   SimTK::State s = train.makeState();
-  train.setSteadyRolling(s, train.model().op.w_m);
+  train.setSteadyRolling(s, train.getModel().op.w_m);
   const TrainScene scene(train);
   const VideoOptions o;
   const OverlayLayout lay = overlayLayout(o.width, o.height);

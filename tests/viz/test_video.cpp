@@ -52,7 +52,7 @@ std::map<std::string, std::string> probe(const std::string& file) {
 VideoStats record(const VideoOptions& o, double t_end, double output_period) {
   DriveTrain train(test::shearerModel());
   SimTK::State s = train.makeState();
-  train.setSteadyRolling(s, train.model().op.w_m);
+  train.setSteadyRolling(s, train.getModel().op.w_m);
   VideoRecorder rec(train, o);
   RunHooks hooks;
   hooks.progress = false;
@@ -60,7 +60,7 @@ VideoStats record(const VideoOptions& o, double t_end, double output_period) {
   hooks.output = [&](const SimTK::State& st) {
     if (rec.due(st.getTime())) rec.frame(st, makeOverlay(train, st, "test"));
   };
-  const RunResult r = simulate(train.system(), train.monitor(), s, t_end, {}, hooks);
+  const RunResult r = simulate(train.updSystem(), train.updMonitor(), s, t_end, {}, hooks);
   REQUIRE(r.completed);
   rec.finish();
   CHECK(std::isinf(rec.nextFrameTime()));
@@ -154,7 +154,7 @@ TEST_CASE("A failing encoder does not stop the run", "[viz]") {
   clampToRun(o, 0.05);
   DriveTrain train(test::shearerModel());
   SimTK::State s = train.makeState();
-  train.setSteadyRolling(s, train.model().op.w_m);
+  train.setSteadyRolling(s, train.getModel().op.w_m);
   VideoRecorder rec(train, o);
   RunHooks hooks;
   hooks.progress = false;
@@ -162,7 +162,7 @@ TEST_CASE("A failing encoder does not stop the run", "[viz]") {
   hooks.output = [&](const SimTK::State& st) {
     if (rec.due(st.getTime())) rec.frame(st, makeOverlay(train, st));
   };
-  const RunResult r = simulate(train.system(), train.monitor(), s, 0.05, {}, hooks);
+  const RunResult r = simulate(train.updSystem(), train.updMonitor(), s, 0.05, {}, hooks);
   unsetenv("SHEARER_FFMPEG");
   CHECK(r.completed);
   CHECK_THROWS_AS(rec.finish(), std::runtime_error);
