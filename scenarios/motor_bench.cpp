@@ -163,8 +163,8 @@ int main(int argc, char** argv) {
     MotorBench bench(resolveMotorBench(model, overrides));
     f.run.progress = isatty(2) != 0;
     const MotorBenchRun run = runMotorBench(bench, f.run);
-    writeMotorBenchSummary(motorBenchSummary(bench.spec(), f.run, run), f.run);
-    std::fputs(motorBenchReport(bench.spec(), f.run, run).c_str(), stdout);
+    writeMotorBenchSummary(motorBenchSummary(bench.getSpec(), f.run, run), f.run);
+    std::fputs(motorBenchReport(bench.getSpec(), f.run, run).c_str(), stdout);
     return run.result.completed ? kExitCompleted : kExitStopped;
   });
 }

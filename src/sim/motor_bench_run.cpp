@@ -113,10 +113,10 @@ void appendf(std::string& to, const char* format, ...) {
 /// The key figures from the collected statistics and the state the run ended in.
 MotorBenchFigures figuresOf(MotorBench& bench, const MotorBenchRunOptions& o, const Collected& acc,
                             const SimTK::State& s) {
-  const MotorBenchSpec& sc = bench.spec();
-  const InductionMotorElement& motor = bench.motor();
+  const MotorBenchSpec& sc = bench.getSpec();
+  const InductionMotorElement& motor = bench.getMotor();
   MotorBenchFigures k;
-  k.w_final = bench.speed(s);
+  k.w_final = bench.getSpeed(s);
   k.i_rms_final = motor.getFilteredRmsCurrent(s);
   k.i_peak = acc.i_peak.get();
   k.torque = acc.torque.get();
@@ -137,17 +137,17 @@ MotorBenchFigures figuresOf(MotorBench& bench, const MotorBenchRunOptions& o, co
                  ? k.T_window.rms_fluct / std::abs(k.T_window.mean)
                  : kNaN;
   // Energy: E_in = E_cu + W_mag + KE + W_load (everything starts at zero).
-  bench.system().realize(s, SimTK::Stage::Acceleration);
+  bench.getSystem().realize(s, SimTK::Stage::Acceleration);
   k.E_in = motor.getInputEnergy(s);
   k.E_cu = motor.getCopperLossEnergy(s);
   k.W_mag = motor.calcMagneticEnergy(s);
-  k.KE = bench.kineticEnergy(s);
-  k.W_load = bench.load().getAbsorbedEnergy(s);
+  k.KE = bench.calcKineticEnergy(s);
+  k.W_load = bench.getLoad().getAbsorbedEnergy(s);
   k.residual = k.E_in - k.E_cu - k.W_mag - k.KE - k.W_load;
   k.f_sw_mean = kNaN;
   k.f_sw_leg = {kNaN, kNaN, kNaN};
   k.f_sw_window = kNaN;
-  if (const DtcInductionMotor* dtc = bench.dtcMotor()) {
+  if (const DtcInductionMotor* dtc = bench.getDtcMotor()) {
     const DtcState& c = dtc->getDtcState(s);
     k.f_sw_mean = dtc->getMeanSwitchingFrequency(s);
     for (int leg = 0; leg < 3; ++leg) k.f_sw_leg[leg] = dtc->getLegSwitchingFrequency(s, leg);
@@ -166,12 +166,12 @@ double MotorBenchFigures::residualFraction() const {
 }
 
 std::vector<Column> motorBenchColumns(const MotorBench& b) {
-  const InductionMotorElement& m = b.motor();
+  const InductionMotorElement& m = b.getMotor();
   std::vector<Column> c;
   c.push_back({"time_s", [](const SimTK::State& s) { return s.getTime(); }});
-  c.push_back({"n_m_rpm", [&b](const SimTK::State& s) { return b.speed(s) / kRadPerSPerRpm; }});
+  c.push_back({"n_m_rpm", [&b](const SimTK::State& s) { return b.getSpeed(s) / kRadPerSPerRpm; }});
   c.push_back({"T_e_Nm", [&m](const SimTK::State& s) { return m.calcTorque(s); }});
-  c.push_back({"T_load_Nm", [&b](const SimTK::State& s) { return -b.load().calcTorque(s); }});
+  c.push_back({"T_load_Nm", [&b](const SimTK::State& s) { return -b.getLoad().calcTorque(s); }});
   c.push_back({"i_a_A", [&m](const SimTK::State& s) { return m.calcPhaseCurrents(s).a; }});
   c.push_back({"i_b_A", [&m](const SimTK::State& s) { return m.calcPhaseCurrents(s).b; }});
   c.push_back({"i_c_A", [&m](const SimTK::State& s) { return m.calcPhaseCurrents(s).c; }});
@@ -185,7 +185,7 @@ std::vector<Column> motorBenchColumns(const MotorBench& b) {
   c.push_back({"P_in_W", [&m](const SimTK::State& s) { return m.calcInputPower(s); }});
   c.push_back({"P_cu_W", [&m](const SimTK::State& s) { return m.calcCopperLoss(s); }});
   c.push_back({"P_mech_W", [&m](const SimTK::State& s) { return m.calcMechanicalPower(s); }});
-  if (const DtcInductionMotor* d = b.dtcMotor()) {
+  if (const DtcInductionMotor* d = b.getDtcMotor()) {
     c.push_back(
         {"psi_est_Wb", [d](const SimTK::State& s) { return d->getEstimatedFluxMagnitude(s); }});
     c.push_back({"T_est_Nm", [d](const SimTK::State& s) { return d->getEstimatedTorque(s); }});
@@ -204,8 +204,8 @@ std::vector<Column> motorBenchColumns(const MotorBench& b) {
 }
 
 MotorBenchRun runMotorBench(MotorBench& bench, const MotorBenchRunOptions& o) {
-  const MotorBenchSpec& sc = bench.spec();
-  const DtcInductionMotor* dtc = bench.dtcMotor();
+  const MotorBenchSpec& sc = bench.getSpec();
+  const DtcInductionMotor* dtc = bench.getDtcMotor();
   MotorBenchRun run;
   run.state = bench.makeState();
 
@@ -222,13 +222,13 @@ MotorBenchRun runMotorBench(MotorBench& bench, const MotorBenchRunOptions& o) {
   hooks.output_period = 1.0 / o.output_rate;
   hooks.progress = o.progress;
   hooks.output = [&](const SimTK::State& st) {
-    bench.system().realize(st, SimTK::Stage::Acceleration);
+    bench.getSystem().realize(st, SimTK::Stage::Acceleration);
     csv.write(st);
     const std::vector<double>& r = csv.lastRow();
     const double t = st.getTime();
     acc.i_peak.add(t, r[col_i_peak]);
     acc.torque.add(t, r[col_T]);
-    acc.history.add(t, bench.speed(st));
+    acc.history.add(t, bench.getSpeed(st));
     if (t >= t_window) {
       if (!acc.window_started && sc.dtc) {
         const DtcState& c = dtc->getDtcState(st);
@@ -246,14 +246,14 @@ MotorBenchRun runMotorBench(MotorBench& bench, const MotorBenchRunOptions& o) {
     for (int i = 0; i < st.getNY(); ++i)
       if (!std::isfinite(st.getY()[i]))
         return "non-finite state at t = " + std::to_string(st.getTime()) + " s";
-    if (std::abs(bench.speed(st)) > w_guard)
-      return "runaway: speed " + std::to_string(bench.speed(st) / kRadPerSPerRpm) +
+    if (std::abs(bench.getSpeed(st)) > w_guard)
+      return "runaway: speed " + std::to_string(bench.getSpeed(st) / kRadPerSPerRpm) +
              " r/min at t = " + std::to_string(st.getTime()) + " s";
     return {};
   };
   installStopSignalHandlers();
   const auto cpu0 = std::clock();
-  run.result = simulate(bench.system(), bench.monitor(), run.state, o.duration,
+  run.result = simulate(bench.updSystem(), bench.updMonitor(), run.state, o.duration,
                         IntegratorSettings{"rk3", sc.step}, hooks);
   run.cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
   csv.flush();

@@ -83,29 +83,29 @@ class MotorBench {
   MotorBench& operator=(const MotorBench&) = delete;
 
   /// The resolved spec the bench was built from.
-  const MotorBenchSpec& spec() const { return spec_; }
+  const MotorBenchSpec& getSpec() const { return spec_; }
   /// The bench's Simbody system (the rotor, the motor, the load, the monitor).
-  SimTK::MultibodySystem& system() { return system_; }
+  SimTK::MultibodySystem& updSystem() { return system_; }
   /// The bench's Simbody system, read-only.
-  const SimTK::MultibodySystem& system() const { return system_; }
+  const SimTK::MultibodySystem& getSystem() const { return system_; }
   /// The motor element, whatever its supply (owned by the system).
-  const InductionMotorElement& motor() const { return *motor_; }
+  const InductionMotorElement& getMotor() const { return *motor_; }
   /// The motor on the DTC inverter, or nullptr direct on line.
-  const DtcInductionMotor* dtcMotor() const { return dtc_; }
+  const DtcInductionMotor* getDtcMotor() const { return dtc_; }
   /// The motor on the grid, or nullptr on the inverter.
-  const GridInductionMotor* gridMotor() const { return grid_; }
+  const GridInductionMotor* getGridMotor() const { return grid_; }
   /// The load element (owned by the system).
-  const BenchLoad& load() const { return *load_; }
+  const BenchLoad& getLoad() const { return *load_; }
   /// The periodic hook a run loop uses (added at build time, before any state exists).
-  RunMonitor& monitor() const { return *monitor_; }
+  RunMonitor& updMonitor() const { return *monitor_; }
 
   /// The Model-realized default state at t = 0, at rest, demagnetized; on the inverter with
   /// no later switch-on, the speed reference already set.
   SimTK::State makeState() const;
   /// Rotor speed, rad/s.
-  double speed(const SimTK::State& s) const { return rotor_.getOneU(s, 0); }
+  double getSpeed(const SimTK::State& s) const { return rotor_.getOneU(s, 0); }
   /// Kinetic energy of the rotor and the load inertia, J (State realized to Velocity).
-  double kineticEnergy(const SimTK::State& s) const { return matter_.calcKineticEnergy(s); }
+  double calcKineticEnergy(const SimTK::State& s) const { return matter_.calcKineticEnergy(s); }
 
  private:
   MotorBenchSpec spec_;

@@ -106,7 +106,7 @@ TEST_CASE("A bench gets the motor columns, and the DTC columns on the inverter",
     const double w = 10.0;  // rad/s
     s.updU()[0] = w;
     s.updTime() = 0.125;
-    bench.system().realize(s, SimTK::Stage::Acceleration);
+    bench.getSystem().realize(s, SimTK::Stage::Acceleration);
     CHECK(c[0].get(s) == 0.125);
     CHECK_THAT(c[1].get(s), WithinRel(w * kRpmPerRadPerS, kExact));
   }
@@ -119,7 +119,8 @@ TEST_CASE("A DOL no-load start ends at the synchronous speed 2 pi f / p", "[sim]
   const MotorBenchRun run = runMotorBench(bench, o);
   REQUIRE(run.result.completed);
   const MotorBenchFigures& k = run.figures;
-  const double n_sync = kTwoPi * bench.spec().grid.f / bench.spec().machine.p * kRpmPerRadPerS;
+  const double n_sync =
+      kTwoPi * bench.getSpec().grid.f / bench.getSpec().machine.p * kRpmPerRadPerS;
   CHECK_THAT(k.n_window.mean, WithinRel(n_sync, kDolSyncRel));
   CHECK_THAT(k.w_final * kRpmPerRadPerS, WithinRel(n_sync, kDolSyncRel));
   // The run-up reaches 95 % of the final speed inside the run, and the inrush exceeds the

@@ -109,15 +109,15 @@ TEST_CASE("The motor bench builds the rotor, the motor on its supply and the loa
     o.dtc = dtc;
     o.load = BenchLoadKind::Quadratic;
     MotorBench bench(resolveMotorBench(m, o));
-    CHECK((bench.dtcMotor() != nullptr) == dtc);
-    CHECK((bench.gridMotor() != nullptr) == !dtc);
+    CHECK((bench.getDtcMotor() != nullptr) == dtc);
+    CHECK((bench.getGridMotor() != nullptr) == !dtc);
     const SimTK::State s = bench.makeState();
-    bench.system().realize(s, SimTK::Stage::Acceleration);
-    CHECK(bench.speed(s) == 0);
-    CHECK(bench.kineticEnergy(s) == 0);
-    CHECK(bench.motor().calcTorque(s) == 0);
-    CHECK(bench.load().calcTorque(s) == 0);
+    bench.getSystem().realize(s, SimTK::Stage::Acceleration);
+    CHECK(bench.getSpeed(s) == 0);
+    CHECK(bench.calcKineticEnergy(s) == 0);
+    CHECK(bench.getMotor().calcTorque(s) == 0);
+    CHECK(bench.getLoad().calcTorque(s) == 0);
     // On the inverter with no later switch-on, the reference is set at t = 0.
-    if (dtc) CHECK(bench.dtcMotor()->getSpeedReference(s) == bench.spec().w_ref);
+    if (dtc) CHECK(bench.getDtcMotor()->getSpeedReference(s) == bench.getSpec().w_ref);
   }
 }
