@@ -108,8 +108,8 @@ ToothBeam buildBeam(const ToothGeometry& g, double r_c) {
     if (R.r_f < R.r_b) {
       const double psi_b = toothHalfAngle(g, R.r_b);
       gaussNodes(R.r_f, std::min(R.r_b, r_c), [&](double r, double w) {
-        beam.nodes.push_back({r * std::cos(psi_b) - y_root, r * std::sin(psi_b),
-                              w * std::cos(psi_b), r});
+        beam.nodes.push_back(
+            {r * std::cos(psi_b) - y_root, r * std::sin(psi_b), w * std::cos(psi_b), r});
       });
     }
     gaussNodes(R.r_f < R.r_b ? 0.0 : t_f, t_c, [&](double t, double w) {
@@ -293,8 +293,9 @@ PathOfContact pathOfContact(const GearPair& pair) {
   const ToothGeometry& b = pair.g2;
   if (a.internal) throw std::invalid_argument("tvms: gear 1 of a pair must be external");
   if (a.module != b.module || a.alpha != b.alpha)
-    throw std::invalid_argument("tvms: the two gears of a pair need the same module and "
-                                "pressure angle");
+    throw std::invalid_argument(
+        "tvms: the two gears of a pair need the same module and "
+        "pressure angle");
   const ToothRadii A = toothRadii(a), B = toothRadii(b);
   if (b.internal && !(B.r_a > B.r_b))
     throw std::invalid_argument("tvms: the ring's tip circle lies inside its base circle");
@@ -350,8 +351,7 @@ double meshStiffnessAtCycle(const GearPair& pair, double n, const std::vector<Fa
     const double g = p.g_start + (u + j) * p.p_b;
     if (g >= p.g_end) break;
     const long long m = static_cast<long long>(m0) - j;
-    k += pairStiffness(pair, g, faultOf(f1, wrap(m, pair.g1.z)), faultOf(f2, wrap(m, pair.g2.z)))
-             .k;
+    k += pairStiffness(pair, g, faultOf(f1, wrap(m, pair.g1.z)), faultOf(f2, wrap(m, pair.g2.z))).k;
   }
   return k;
 }
@@ -363,7 +363,8 @@ double meshStiffness(const GearPair& pair, double xi) {
 std::vector<double> meshCycle(const GearPair& pair, int samples) {
   std::vector<double> k;
   k.reserve(samples);
-  for (int i = 0; i < samples; ++i) k.push_back(meshStiffness(pair, static_cast<double>(i) / samples));
+  for (int i = 0; i < samples; ++i)
+    k.push_back(meshStiffness(pair, static_cast<double>(i) / samples));
   return k;
 }
 

@@ -139,8 +139,8 @@ ToothCompliance toothCompliance(const ToothGeometry& g, const ToothMaterial& mat
 /// A spur pair: gear 1 external (the pinion, or the planet of a ring pair), gear 2 external or
 /// internal (a ring), at the standard centre distance.
 struct GearPair {
-  ToothGeometry g1;  ///< external
-  ToothGeometry g2;  ///< external, or internal for a ring-planet pair
+  ToothGeometry g1;       ///< external
+  ToothGeometry g2;       ///< external, or internal for a ring-planet pair
   double face_width = 0;  ///< common face width L, m
   ToothMaterial material;
 };
@@ -170,7 +170,7 @@ ContactRadii contactRadii(const GearPair& pair, double g);
 
 /// Stiffness parts of one tooth pair at one contact position, N/m.
 struct PairStiffness {
-  double k_h = 0;  ///< Hertzian contact, N/m
+  double k_h = 0;                  ///< Hertzian contact, N/m
   ToothCompliance tooth1, tooth2;  ///< m/N
   double k = 0;  ///< 1 / (1/k_h + tooth1.total() + tooth2.total()), N/m (0: a missing tooth)
 };
