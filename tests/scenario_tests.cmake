@@ -10,3 +10,4 @@ shearer_add_scenario_test(smoke_coordinated coordinated --duration 1.2 --output-
 include(${CMAKE_CURRENT_SOURCE_DIR}/motor_bench_tests.cmake)
 shearer_add_scenario_test(smoke_modal modal --no-figures --out ${_out}/modal)
 shearer_add_scenario_test(smoke_modal_rig modal --model ${PROJECT_SOURCE_DIR}/models/test_rig.urdf --out ${_out}/modal_rig)
+shearer_add_scenario_test(smoke_mesh_stiffness mesh_stiffness --model ${PROJECT_SOURCE_DIR}/models/test_rig.urdf --samples 100 --no-figures --out ${_out}/mesh_stiffness)

@@ -1,0 +1,131 @@
+// mesh_stiffness: the time-varying mesh stiffness of every mesh of a model from its tooth
+// geometry (docs/tvms.md): DIR/tvms.csv (mesh, xi, k), DIR/tvms.png, and per mesh the
+// minimum, maximum and mean with the single- and double-contact zones beside the model's
+// rectangular k_single and k_double.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "model/gear_geometry.h"
+#include "model/model_io.h"
+#include "model/tvms.h"
+#include "scenario_common.h"
+#include "scheme_common.h"
+
+namespace {
+
+using namespace shearer;
+
+/// One mesh of the model: its tooth pair and the model's rectangular stiffness.
+struct NamedMesh {
+  std::string name;
+  tvms::GearPair pair;
+  const MeshParams* params = nullptr;
+};
+
+tvms::ToothGeometry tooth(int z, double module, double alpha, double addendum, bool internal) {
+  return tvms::ToothGeometry{z, module, alpha, addendum, internal, {}};
+}
+
+std::vector<NamedMesh> meshesOf(const Model& model) {
+  const PlanetaryParams& p = model.planetary;
+  std::vector<NamedMesh> out;
+  NamedMesh sp{"sun_planet", {}, &p.sun_planet};
+  sp.pair.g1 = tooth(p.z_s, p.module, p.alpha, p.addendum, false);
+  sp.pair.g2 = tooth(p.z_p, p.module, p.alpha, p.addendum, false);
+  sp.pair.face_width = p.face_width;
+  out.push_back(sp);
+  NamedMesh rp{"ring_planet", {}, &p.ring_planet};
+  rp.pair.g1 = tooth(p.z_p, p.module, p.alpha, p.addendum, false);
+  rp.pair.g2 = tooth(p.z_r, p.module, p.alpha, p.addendum, true);
+  rp.pair.face_width = p.face_width;
+  out.push_back(rp);
+  for (const SpurStageParams& s : model.stages) {
+    NamedMesh m{s.name, {}, &s.mesh};
+    m.pair.g1 = tooth(s.z_1, s.module, s.alpha, s.addendum, false);
+    m.pair.g2 = tooth(s.z_2, s.module, s.alpha, s.addendum, false);
+    m.pair.face_width = s.face_width;
+    out.push_back(m);
+  }
+  return out;
+}
+
+/// Mean of k over the samples with xi in [lo, hi), N/m (NaN when none).
+double zoneMean(const std::vector<double>& k, double lo, double hi) {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    const double xi = static_cast<double>(i) / k.size();
+    if (xi >= lo && xi < hi) {
+      sum += k[i];
+      ++n;
+    }
+  }
+  return n > 0 ? sum / n : std::nan("");
+}
+
+std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3e", v);
+  return b;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace shearer;
+  CLI::App app{"mesh_stiffness: the mesh stiffness of every mesh from its tooth geometry"};
+  std::string model_path = std::string(SHEARER_SOURCE_DIR) + "/models/shearer.urdf";
+  std::string out;
+  int samples = 1000;
+  bool figures = true;
+  app.add_option("--model", model_path, "model file (URDF with shearer: extensions)")
+      ->capture_default_str();
+  app.add_option("--out", out, "output folder (created)")->required();
+  app.add_option("--samples", samples, "samples per mesh cycle")
+      ->check(CLI::Range(10, 100000))
+      ->capture_default_str();
+  app.add_flag("!--no-figures", figures, "do not draw tvms.png");
+  if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
+  return guardedMain("mesh_stiffness", [&] {
+    std::vector<std::string> warnings;
+    const Model model = loadModel(model_path, &warnings);
+    for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
+    if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
+      throw InputError("--out " + out + " is a file, expected a folder");
+    std::filesystem::create_directories(out);
+    std::ofstream csv(out + "/tvms.csv");
+    csv << "mesh,xi,k_N_per_m\n";
+    csv.precision(12);
+    std::cout << "mesh stiffness from the tooth geometry of " << model.name << " (N/m)\n";
+    for (const NamedMesh& m : meshesOf(model)) {
+      const tvms::PathOfContact path = tvms::pathOfContact(m.pair);
+      const double eps = path.contactRatio();
+      const std::vector<double> k = tvms::meshCycle(m.pair, samples);
+      for (int i = 0; i < samples; ++i)
+        csv << m.name << "," << static_cast<double>(i) / samples << "," << k[i] << "\n";
+      const auto [lo, hi] = std::minmax_element(k.begin(), k.end());
+      const double mean = std::accumulate(k.begin(), k.end(), 0.0) / k.size();
+      const double dbl = zoneMean(k, 0.0, eps - 1.0), sgl = zoneMean(k, eps - 1.0, 1.0);
+      std::cout << "  " << m.name << ": contact ratio " << eps << "; min " << sci(*lo) << ", max "
+                << sci(*hi) << ", mean " << sci(mean) << " (model's rectangular mean "
+                << sci(meanMeshStiffness(*m.params, eps)) << ")\n"
+                << "    double contact xi in [0, " << std::min(eps - 1.0, 1.0) << "): mean "
+                << sci(dbl) << " against k_double " << sci(m.params->k_double) << "\n"
+                << "    single contact xi in [" << std::min(eps - 1.0, 1.0) << ", 1): mean "
+                << sci(sgl) << " against k_single " << sci(m.params->k_single) << "\n";
+    }
+    csv.close();
+    if (!csv) throw std::runtime_error("cannot write " + out + "/tvms.csv");
+    if (figures && runFigureScript("mesh_stiffness.py",
+                                   "\"" + out + "/tvms.csv\" \"" + out + "/tvms.png\"") != 0)
+      std::cerr << "mesh_stiffness: no figure drawn\n";
+    std::cout << "results in " << out << "/ (tvms.csv" << (figures ? ", tvms.png" : "") << ")\n";
+    return kExitCompleted;
+  });
+}
