@@ -57,21 +57,37 @@ Line lineOfAction(double r_pitch, double phi, double alpha, double turn) {
   return l;
 }
 
-// A gear's loaded flank: tooth k's flank point at radius rho sits at polar angle
-// theta + 2 pi k / z + side * psi(rho) (side +1: the counter-clockwise face).
+// A gear's flank: tooth k's flank point at radius rho (from the gear's centre c) sits at
+// polar angle theta + 2 pi k / z + side * psi(rho) (side +1: the counter-clockwise face).
 struct Flank {
   tvms::ToothGeometry g;
   double theta = 0;  // gear rotation, rad
   double side = 1;
+  Vec c;  // centre, m
   Vec at(int k, double rho) const {
-    return polar(rho, theta + kTwoPi * k / g.z + side * tvms::toothHalfAngle(g, rho));
+    const Vec q = polar(rho, theta + kTwoPi * k / g.z + side * tvms::toothHalfAngle(g, rho));
+    return {c.x + q.x, c.y + q.y};
+  }
+  // Cosine between the flank's tangent at (k, rho) and direction d, -.
+  double cosTo(int k, double rho, Vec d) const {
+    const Vec q = at(k, rho), q2 = at(k, rho + 1e-9);
+    const Vec t{q2.x - q.x, q2.y - q.y};
+    return dot(t, d) / std::sqrt(dot(t, t));
   }
 };
 
-// Contact positions (m along l.d from the pitch point) of every flank that crosses the line
-// within radii [r_lo, r_hi], asserting that the flank is normal to the line there.
-std::vector<double> contacts(const Flank& f, const Line& l, double r_lo, double r_hi) {
-  std::vector<double> out;
+// A flank crossing a line: position along l.d from the pitch point (m) and the cosine
+// between the flank and the line (0 where the flank is normal to it, as at a contact).
+struct Crossing {
+  double g = 0, cos = 0;
+};
+
+// Crossings of every tooth's flank with the line within radii [r_lo, r_hi], on the side of
+// the tangent point the pitch point is on (g >= g_min; beyond the tangent point the line
+// crosses flanks it is not normal to).
+std::vector<Crossing> crossings(const Flank& f, const Line& l, double r_lo, double r_hi,
+                                double g_min) {
+  std::vector<Crossing> out;
   for (int k = 0; k < f.g.z; ++k) {
     auto dist = [&](double rho) {
       const Vec q = f.at(k, rho);
@@ -86,14 +102,19 @@ std::vector<double> contacts(const Flank& f, const Line& l, double r_lo, double 
     const double rho = 0.5 * (a + b);
     const Vec q = f.at(k, rho);
     const double g = dot({q.x - l.p.x, q.y - l.p.y}, l.d);
-    // Only the side of the tangent point the pitch point is on: beyond the tangent point
-    // (g < -r_pitch sin alpha) the line crosses flanks it is not normal to.
-    if (g < l.g_tangent) continue;
-    const Vec q2 = f.at(k, rho + 1e-9);
-    const Vec t{q2.x - q.x, q2.y - q.y};
-    const double tn = std::sqrt(dot(t, t));
-    CHECK_THAT(dot(t, l.d) / tn, WithinAbs(0.0, kPerpendicularAbs));
-    out.push_back(g);
+    if (g < g_min) continue;
+    out.push_back({g, f.cosTo(k, rho, l.d)});
+  }
+  return out;
+}
+
+// Contact positions of a gear's loaded flanks on its own line of action, asserting that
+// each flank is normal to the line where it crosses it.
+std::vector<double> contacts(const Flank& f, const Line& l, double r_lo, double r_hi) {
+  std::vector<double> out;
+  for (const Crossing& c : crossings(f, l, r_lo, r_hi, l.g_tangent)) {
+    CHECK_THAT(c.cos, WithinAbs(0.0, kPerpendicularAbs));
+    out.push_back(c.g);
   }
   return out;
 }
@@ -131,16 +152,18 @@ TEST_CASE("planet mesh phases follow the tooth positions", "[tvms][phasing]") {
   const tvms::ToothRadii Rs = tvms::toothRadii(sun), Rr = tvms::toothRadii(ring);
   // Unequal spacing that still assembles: phi_n = 2 pi k_n / (z_s + z_r).
   const std::vector<int> k_n = {0, 20, 43, 62};
-  (void)z_p;
+  const tvms::ToothGeometry planet{z_p, m, alpha, 1.0, false, {}};
+  const tvms::ToothRadii Rp = tvms::toothRadii(planet);
+  const double r_p = 0.5 * m * z_p;
 
   auto sunPhase = [&](double theta_s, double phi) {
-    const Flank f{sun, theta_s, +1.0};
+    const Flank f{sun, theta_s, +1.0, {}};
     return phaseOf(contacts(f, lineOfAction(r_s, phi, alpha, +1.0), Rs.r_b, Rs.r_a), p_b);
   };
   // The ring turns clockwise relative to the carrier as xi_r = z_r (theta_c - theta_r) / 2 pi
   // grows; the planet pushes the ring tooth's counter-clockwise face.
   auto ringPhase = [&](double theta_r, double phi) {
-    const Flank f{ring, theta_r, +1.0};
+    const Flank f{ring, theta_r, +1.0, {}};
     return phaseOf(contacts(f, lineOfAction(r_r, phi, alpha, -1.0), Rr.r_a, Rr.r_f), p_b);
   };
 
@@ -166,6 +189,41 @@ TEST_CASE("planet mesh phases follow the tooth positions", "[tvms][phasing]") {
       CHECK_THAT(cycleDiff(gs, tvms::sunMeshPhase(z_s, phi)), WithinAbs(0.0, kPhaseAbs));
       CHECK_THAT(cycleDiff(gr, tvms::ringMeshPhase(z_r, phi)), WithinAbs(0.0, kPhaseAbs));
     }
+  }
+
+  SECTION("each planet's teeth, set to touch the sun, touch the ring with one offset") {
+    // Planet n is turned so that one of its flanks passes through a contact of its sun mesh
+    // normal to the line of action; its opposite flanks then cross the ring mesh's line of
+    // action at the ring's contact positions shifted by the same fraction of a base pitch on
+    // every planet (the sun/ring phase offset): the layout assembles, and the sun and ring
+    // phases of each planet move together.
+    std::vector<double> offsets;
+    for (int k : k_n) {
+      const double phi = kTwoPi * k / (z_s + z_r);
+      const Vec c = polar(r_s + r_p, phi);
+      const Line ls = lineOfAction(r_s, phi, alpha, +1.0);
+      const std::vector<double> gs = contacts(Flank{sun, 0.0, +1.0, {}}, ls, Rs.r_b, Rs.r_a);
+      const Vec q{ls.p.x + gs.front() * ls.d.x, ls.p.y + gs.front() * ls.d.y};
+      const double rho = std::sqrt(dot({q.x - c.x, q.y - c.y}, {q.x - c.x, q.y - c.y}));
+      int found = 0;
+      for (double side : {+1.0, -1.0}) {
+        const double theta =
+            std::atan2(q.y - c.y, q.x - c.x) - side * tvms::toothHalfAngle(planet, rho);
+        const Flank touching{planet, theta, side, c};
+        if (std::abs(touching.cosTo(0, rho, ls.d)) > kPerpendicularAbs) continue;
+        ++found;
+        const Line lr = lineOfAction(r_r, phi, alpha, -1.0);
+        const Flank pushing{planet, theta, -side, c};
+        std::vector<double> gp;
+        for (const Crossing& x : crossings(pushing, lr, Rp.r_b, Rp.r_a, -r_p * std::sin(alpha)))
+          if (std::abs(x.cos) < kPerpendicularAbs) gp.push_back(x.g);
+        const std::vector<double> gr = contacts(Flank{ring, 0.0, +1.0, {}}, lr, Rr.r_a, Rr.r_f);
+        offsets.push_back(frac1(phaseOf(gp, p_b) - phaseOf(gr, p_b)));
+      }
+      CHECK(found == 1);
+    }
+    REQUIRE(offsets.size() == k_n.size());
+    for (double o : offsets) CHECK_THAT(cycleDiff(o, offsets.front()), WithinAbs(0.0, kPhaseAbs));
   }
 
   SECTION("the spacing chosen tells the two sign conventions apart") {
