@@ -72,15 +72,15 @@ struct Spall {
 
 /// Faults of one tooth; a default ToothFault is a healthy tooth.
 struct ToothFault {
-  RootCrack crack;
-  Spall spall;
+  RootCrack crack;       ///< depth 0: none
+  Spall spall;           ///< width or length 0: none
   bool missing = false;  ///< the tooth is broken off: its pair stiffness is zero
 };
 
 /// A fault on tooth number `tooth` (0-based; tooth 0 meets the pair entering at cycle 0).
 struct FaultedTooth {
-  int tooth = 0;
-  ToothFault fault;
+  int tooth = 0;     ///< tooth number, 0 .. z-1
+  ToothFault fault;  ///< what is wrong with it
 };
 
 /// The compliances of one tooth at one contact point, m/N.

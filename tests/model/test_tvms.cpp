@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
+#include <numeric>
 #include <vector>
 
 #include "forces/constants.h"
@@ -146,6 +147,12 @@ TEST_CASE("a standard pair against ISO 6336-1", "[tvms]") {
   const double c_pem = k_max / p.face_width * 1e-9;  // N/m per m -> N/(mm um)
   INFO("potential energy method " << c_pem << " N/(mm um), ISO c' " << c_iso);
   CHECK_THAT(c_pem, WithinRel(c_iso, kIsoBandRel));
+  // The mean mesh stiffness against ISO's c_gamma_alpha = c' (0.75 eps_alpha + 0.25).
+  const std::vector<double> k = meshCycle(p, kCycleSamples);
+  const double mean = std::accumulate(k.begin(), k.end(), 0.0) / k.size() / p.face_width * 1e-9;
+  const double c_gamma = c_iso * (0.75 * path.contactRatio() + 0.25);
+  INFO("mean " << mean << " N/(mm um), ISO c_gamma " << c_gamma);
+  CHECK_THAT(mean, WithinRel(c_gamma, kIsoBandRel));
 }
 
 TEST_CASE("single-pair stiffness over the path of contact", "[tvms]") {
