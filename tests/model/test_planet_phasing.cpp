@@ -24,6 +24,12 @@ constexpr double kPhaseAbs = 1e-7;
 // The flank normal at a contact must lie along the line of action: the cosine between the
 // flank tangent and the line is zero to the precision of the numerical tangent (1e-9 m step).
 constexpr double kPerpendicularAbs = 1e-6;
+// Two phase sets are told apart when they differ by more than this on some planet, cycles
+// (far above kPhaseAbs; the chosen layout differs by 0.095 on planet 1).
+constexpr double kDistinctAbs = 0.05;
+// Step of the numerical flank tangent, m, and the bisection's end width, m.
+constexpr double kTangentStep = 1e-9;
+constexpr double kBisectionWidth = 1e-15;
 
 struct Vec {
   double x = 0, y = 0;
@@ -70,7 +76,7 @@ struct Flank {
   }
   // Cosine between the flank's tangent at (k, rho) and direction d, -.
   double cosTo(int k, double rho, Vec d) const {
-    const Vec q = at(k, rho), q2 = at(k, rho + 1e-9);
+    const Vec q = at(k, rho), q2 = at(k, rho + kTangentStep);
     const Vec t{q2.x - q.x, q2.y - q.y};
     return dot(t, d) / std::sqrt(dot(t, t));
   }
@@ -95,7 +101,7 @@ std::vector<Crossing> crossings(const Flank& f, const Line& l, double r_lo, doub
     };
     double a = r_lo, b = r_hi;
     if (dist(a) * dist(b) > 0) continue;
-    for (int it = 0; it < 200 && b - a > 1e-15; ++it) {
+    for (int it = 0; it < 200 && b - a > kBisectionWidth; ++it) {
       const double m = 0.5 * (a + b);
       (dist(a) * dist(m) <= 0 ? b : a) = m;
     }
@@ -229,7 +235,9 @@ TEST_CASE("planet mesh phases follow the tooth positions", "[tvms][phasing]") {
   SECTION("the spacing chosen tells the two sign conventions apart") {
     // For planet 1 (k = 20) frac(z_s phi/2pi) = 0.048 against frac(-z_s phi/2pi) = 0.952.
     const double phi = kTwoPi * k_n[1] / (z_s + z_r);
-    CHECK(std::abs(cycleDiff(tvms::sunMeshPhase(z_s, phi), frac1(z_s * phi / kTwoPi))) > 0.05);
-    CHECK(std::abs(cycleDiff(tvms::ringMeshPhase(z_r, phi), frac1(-z_r * phi / kTwoPi))) > 0.05);
+    CHECK(std::abs(cycleDiff(tvms::sunMeshPhase(z_s, phi), frac1(z_s * phi / kTwoPi))) >
+          kDistinctAbs);
+    CHECK(std::abs(cycleDiff(tvms::ringMeshPhase(z_r, phi), frac1(-z_r * phi / kTwoPi))) >
+          kDistinctAbs);
   }
 }
