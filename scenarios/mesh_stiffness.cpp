@@ -3,6 +3,7 @@
 // minimum, maximum and mean with the single- and double-contact zones beside the model's
 // rectangular k_single and k_double.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
