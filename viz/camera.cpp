@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "forces/constants.h"
+
 namespace shearer::viz {
 
 using SimTK::Vec3;
@@ -32,7 +34,7 @@ Camera Camera::frame(View view, const std::vector<SweptBound>& bounds, const Vie
   auto extend = [&](const std::vector<SweptBound>& list, bool framed) {
     for (const SweptBound& b : list)
       for (int i = 0; i < kRim; ++i) {
-        const double a = 2 * M_PI * i / kRim;
+        const double a = kTwoPi * i / kRim;
         for (double z : {b.z0, b.z1}) {
           const Vec3 p = b.axis + Vec3(b.radius * std::cos(a), b.radius * std::sin(a), z);
           const double v[3] = {SimTK::dot(p, c.right_), SimTK::dot(p, c.up_),

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "forces/constants.h"
+
 namespace shearer::viz {
 namespace {
 
@@ -30,7 +32,7 @@ double offInteger(double x) {
 void check(const ToothForm& f) {
   if (f.z < 3) throw std::invalid_argument("gear: tooth number must be >= 3");
   if (!(f.module > 0)) throw std::invalid_argument("gear: module must be > 0 m");
-  if (!(f.alpha > 0 && f.alpha <= M_PI / 4))
+  if (!(f.alpha > 0 && f.alpha <= kPi / 4))
     throw std::invalid_argument("gear: pressure angle must lie in (0, 45] deg");
   if (!(f.backlash >= 0) || f.backlash > 0.5)
     throw std::invalid_argument("gear: display backlash must lie in [0, 0.5] modules");
@@ -56,7 +58,7 @@ double involuteHalfAngle(const ToothForm& f, double psi_p, double rho) {
 double pitchHalfAngle(const ToothForm& f) {
   const double r = pitchRadiusOf(f);
   const double j = 0.5 * f.backlash * f.module / r;
-  return f.internal ? M_PI / (2 * f.z) + j : M_PI / (2 * f.z) - j;
+  return f.internal ? kPi / (2 * f.z) + j : kPi / (2 * f.z) - j;
 }
 
 /// Tip radius actually drawn: a pointed external tooth is cut back to a small land, and an
@@ -106,7 +108,7 @@ ToothLevels toothLevels(const ToothForm& f, int flank_levels) {
   // Material half-angle at radius rho on the involute part.
   auto halfAngle = [&](double rho) {
     const double psi = involuteHalfAngle(f, psi_p, rho);
-    return f.internal ? M_PI / f.z - psi : psi;
+    return f.internal ? kPi / f.z - psi : psi;
   };
   ToothLevels L;
   // Involute from `from` to `to`, spaced evenly in the roll parameter sqrt(rho^2/r_b^2 - 1),
@@ -132,7 +134,7 @@ ToothLevels toothLevels(const ToothForm& f, int flank_levels) {
     addInvolute(std::max(r_root, r_b), r_tip);
   }
   for (double a : L.half_angle)
-    if (!(a > 0) || a >= M_PI / f.z)
+    if (!(a > 0) || a >= kPi / f.z)
       throw std::invalid_argument("gear: tooth form degenerates (z = " + std::to_string(f.z) +
                                   ", check module, pressure angle and backlash)");
   return L;
@@ -144,7 +146,7 @@ std::vector<Point2> gearOutline(const ToothForm& f, int flank_levels, int arc_po
   std::vector<Point2> out;
   out.reserve(static_cast<std::size_t>(f.z) * (2 * n + 2 * arc_points));
   auto polar = [&](double rho, double a) { out.push_back({rho * std::cos(a), rho * std::sin(a)}); };
-  const double pitch = 2 * M_PI / f.z;
+  const double pitch = kTwoPi / f.z;
   for (int k = 0; k < f.z; ++k) {
     const double c = k * pitch;
     for (int i = 0; i < n; ++i) polar(L.radius[i], c - L.half_angle[i]);
@@ -165,11 +167,11 @@ double toothHalfAngleAt(const ToothForm& f, double rho) {
   const double psi_p = pitchHalfAngle(f);
   if (f.internal) {
     if (rho < r_tip) return 0;
-    if (rho > r_root) return M_PI / f.z;
-    return M_PI / f.z - involuteHalfAngle(f, psi_p, std::max(rho, r_b));
+    if (rho > r_root) return kPi / f.z;
+    return kPi / f.z - involuteHalfAngle(f, psi_p, std::max(rho, r_b));
   }
   if (rho > r_tip) return 0;
-  if (rho < r_root) return M_PI / f.z;
+  if (rho < r_root) return kPi / f.z;
   return involuteHalfAngle(f, psi_p, std::max(rho, r_b));
 }
 
@@ -177,26 +179,26 @@ double externalMatePhase(int z_1, double theta1, int z_2, double beta) {
   // Tooth phase of a gear at direction d: f = frac((d - theta0) z / 2 pi), 0 at a tooth
   // centre. Rolling keeps f_1 + f_2 (the pitch point moves the opposite way round each
   // gear), and a tooth faces a space when f_1 + f_2 = 1/2.
-  const double f1 = fracPart((beta - theta1) * z_1 / (2 * M_PI));
-  return wrap(beta + M_PI - 2 * M_PI / z_2 * (0.5 - f1), 2 * M_PI / z_2);
+  const double f1 = fracPart((beta - theta1) * z_1 / kTwoPi);
+  return wrap(beta + kPi - kTwoPi / z_2 * (0.5 - f1), kTwoPi / z_2);
 }
 
 double internalMatePhase(int z_p, double theta_p, int z_r, double phi) {
   // The pitch point lies in direction phi from both centres; rolling keeps f_p - f_r, and a
   // ring tooth faces a pinion space when f_p - f_r = 1/2.
-  const double fp = fracPart((phi - theta_p) * z_p / (2 * M_PI));
-  return wrap(phi - 2 * M_PI / z_r * (fp - 0.5), 2 * M_PI / z_r);
+  const double fp = fracPart((phi - theta_p) * z_p / kTwoPi);
+  return wrap(phi - kTwoPi / z_r * (fp - 0.5), kTwoPi / z_r);
 }
 
 double externalMeshMismatch(int z_1, double theta1, int z_2, double theta2, double beta) {
-  const double f1 = (beta - theta1) * z_1 / (2 * M_PI);
-  const double f2 = (beta + M_PI - theta2) * z_2 / (2 * M_PI);
+  const double f1 = (beta - theta1) * z_1 / kTwoPi;
+  const double f2 = (beta + kPi - theta2) * z_2 / kTwoPi;
   return offInteger(f1 + f2 - 0.5);
 }
 
 double internalMeshMismatch(int z_p, double theta_p, int z_r, double theta_r, double phi) {
-  const double fp = (phi - theta_p) * z_p / (2 * M_PI);
-  const double fr = (phi - theta_r) * z_r / (2 * M_PI);
+  const double fp = (phi - theta_p) * z_p / kTwoPi;
+  const double fr = (phi - theta_r) * z_r / kTwoPi;
   return offInteger(fp - fr - 0.5);
 }
 

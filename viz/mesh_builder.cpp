@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "forces/constants.h"
+
 namespace shearer::viz {
 namespace {
 
@@ -78,7 +80,7 @@ void addGear(SimTK::PolygonalMesh& mesh, const ToothForm& form, double r_other, 
   }
   // Caps: each tooth as a ladder of quads between its flank levels (plus the tip arc for
   // external teeth), then the band between the root circle and the bore or rim.
-  const double pitch = 2 * M_PI / form.z;
+  const double pitch = kTwoPi / form.z;
   std::vector<double> root_angles;
   for (int side = 0; side < 2; ++side) {
     const double z = side == 0 ? z1 : z0;
@@ -141,7 +143,7 @@ void addTube(SimTK::PolygonalMesh& mesh, const SimTK::Transform& X, double r_in,
     throw std::invalid_argument("tube: need 0 <= r_in < r_out, z0 < z1, segments >= 3");
   std::vector<int> oa(segments), ob(segments), ia(segments), ib(segments);
   for (int i = 0; i < segments; ++i) {
-    const double t = 2 * M_PI * i / segments;
+    const double t = kTwoPi * i / segments;
     oa[i] = vertex(mesh, X, polar(r_out, t, z0));
     ob[i] = vertex(mesh, X, polar(r_out, t, z1));
     if (r_in > 0) {
@@ -158,7 +160,7 @@ void addTube(SimTK::PolygonalMesh& mesh, const SimTK::Transform& X, double r_in,
     const double z = side == 0 ? z1 : z0;
     const Vec3 out = X.R() * Vec3(0, 0, side == 0 ? 1 : -1);
     for (int i = 0; i < segments; ++i) {
-      const double t0 = 2 * M_PI * i / segments, t1 = 2 * M_PI * (i + 1) / segments;
+      const double t0 = kTwoPi * i / segments, t1 = kTwoPi * (i + 1) / segments;
       if (r_in > 0)
         flatQuad(mesh, X * polar(r_in, t0, z), X * polar(r_out, t0, z), X * polar(r_out, t1, z),
                  X * polar(r_in, t1, z), out);
@@ -189,10 +191,10 @@ void addCone(SimTK::PolygonalMesh& mesh, const SimTK::Transform& X, double r, do
              int segments) {
   const int apex = vertex(mesh, X, Vec3(0, 0, height));
   std::vector<int> rim(segments);
-  for (int i = 0; i < segments; ++i) rim[i] = vertex(mesh, X, polar(r, 2 * M_PI * i / segments, 0));
+  for (int i = 0; i < segments; ++i) rim[i] = vertex(mesh, X, polar(r, kTwoPi * i / segments, 0));
   for (int i = 0; i < segments; ++i) face(mesh, {rim[i], rim[(i + 1) % segments], apex});
   std::vector<Vec3> base;
-  for (int i = 0; i < segments; ++i) base.push_back(X * polar(r, 2 * M_PI * i / segments, 0));
+  for (int i = 0; i < segments; ++i) base.push_back(X * polar(r, kTwoPi * i / segments, 0));
   flatFan(mesh, base, X.R() * Vec3(0, 0, -1));
 }
 

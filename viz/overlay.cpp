@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "forces/constants.h"
+
 namespace shearer::viz {
 namespace {
 
@@ -61,11 +63,10 @@ Rgba heatColor(double x) {
 
 Overlay makeOverlay(const DriveTrain& train, const SimTK::State& s, const std::string& phase,
                     double i_allow_A) {
-  constexpr double kRpm = 60.0 / (2 * M_PI);
   Overlay o;
   o.t = s.getTime();
-  o.n_motor_rpm = train.getMotorSpeed(s) * kRpm;
-  o.n_drum_rpm = train.getDrumSpeed(s) * kRpm;
+  o.n_motor_rpm = train.getMotorSpeed(s) * kRpmPerRadPerS;
+  o.n_drum_rpm = train.getDrumSpeed(s) * kRpmPerRadPerS;
   o.M_d_kNm = train.calcCuttingTorque(s) / 1000.0;
   o.i_rms_A = train.getFilteredRmsCurrent(s);
   o.i_allow_A = std::isnan(i_allow_A) ? train.getModel().motor.I_rated : i_allow_A;

@@ -1,5 +1,7 @@
 #include "renderer.h"
 
+#include "forces/constants.h"
+
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -18,7 +20,7 @@ namespace {
 
 /// Faces meeting at less than this angle share smoothed normals (involute flanks); sharper
 /// edges (tips, caps) stay crisp.
-constexpr double kCreaseAngle = 40.0 * M_PI / 180.0;
+constexpr double kCreaseAngle = 40.0 * kPi / 180.0;
 /// Contact spots a single item can be coloured by (a sun or ring with up to this many planets).
 constexpr int kMaxContacts = 12;
 
@@ -199,9 +201,9 @@ bool mayShow(const SweptBound& b, const Camera& cam, const Viewport& rect) {
   double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
   constexpr int kRim = 16;
   for (int i = 0; i < kRim; ++i) {
-    const double a = 2 * M_PI * i / kRim;
+    const double a = kTwoPi * i / kRim;
     // The rim polygon lies inside the circle: enlarge it to the circumscribed one.
-    const double r = b.radius / std::cos(M_PI / kRim);
+    const double r = b.radius / std::cos(kPi / kRim);
     for (double z : {b.z0, b.z1}) {
       const SimTK::Vec2 p = cam.project(b.axis + SimTK::Vec3(r * std::cos(a), r * std::sin(a), z));
       x0 = std::min(x0, p[0]);

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "forces/constants.h"
 #include "gear_profile.h"
 #include "mesh_builder.h"
 
@@ -376,7 +377,7 @@ void TrainScene::buildMotor(const DriveTrain& train) {
   const double gap = kAxialGap * fw;
   // A solid steel cylinder with the rotor's mass and inertia: J = m r^2 / 2, m = rho pi r^2 L.
   const double r = b.mass > 0 && b.J > 0 ? std::sqrt(2 * b.J / b.mass) : 0.1;
-  double L = b.mass > 0 ? b.mass / (kSteelDensity * M_PI * r * r) : 2 * r;
+  double L = b.mass > 0 ? b.mass / (kSteelDensity * kPi * r * r) : 2 * r;
   L = std::clamp(L, 0.5 * r, 6 * r);
   const double z0 = input_front_z_ + 2 * gap, z1 = z0 + L;
   SimTK::PolygonalMesh m, c;
@@ -386,7 +387,7 @@ void TrainScene::buildMotor(const DriveTrain& train) {
   // Rotor bars along the surface so that its turning shows.
   constexpr int kBars = 8;
   for (int i = 0; i < kBars; ++i)
-    addBox(m, rotZ(2 * M_PI * i / kBars) * Transform(Vec3(r, 0, 0.5 * (z0 + z1))),
+    addBox(m, rotZ(kTwoPi * i / kBars) * Transform(Vec3(r, 0, 0.5 * (z0 + z1))),
            Vec3(0.08 * r, 0.06 * r, 0.48 * L));
   addItem(Part::Motor, "motor", train.getMotorBody(), m, Transform(), kMotorColor, 0.35,
           {Vec3(b.x, b.y, 0), 1.08 * r, z0 - 2 * gap, z1 + 2 * gap}, c);
@@ -399,7 +400,7 @@ void TrainScene::buildDrum(const DriveTrain& train) {
   const double z1 = drum_front_z_, z0 = z1 - W;
   const double r_h = kDrumHub * D, r_v = kVaneTip * D;
   const int vanes = std::max(1, d.m_l);
-  const double wrap = kVaneWrap * 2 * M_PI / vanes;
+  const double wrap = kVaneWrap * kTwoPi / vanes;
   const Vec3 axis(d.body.x, d.body.y, 0);
   {
     SimTK::PolygonalMesh m, c;
@@ -413,7 +414,7 @@ void TrainScene::buildDrum(const DriveTrain& train) {
     for (SimTK::PolygonalMesh* m : {&fine, &coarse}) {
       const bool f = m == &fine;
       for (int v = 0; v < vanes; ++v)
-        addHelicalVane(*m, 0.98 * r_h, r_v, kVaneThick * D, z0, z1, 2 * M_PI * v / vanes, wrap,
+        addHelicalVane(*m, 0.98 * r_h, r_v, kVaneThick * D, z0, z1, kTwoPi * v / vanes, wrap,
                        f ? 32 : 8);
       // End ring at the coal face.
       addTube(*m, Transform(), 0.0, r_v + 0.01 * D, z0 - 0.04 * D, z0,
@@ -425,14 +426,14 @@ void TrainScene::buildDrum(const DriveTrain& train) {
   // Picks: N_l transversal lines across the width, m_l picks on each (one per vane), the
   // conical tip on the pick-tip circle D/2, leaning into the cut at the attack angle.
   SimTK::PolygonalMesh m, c;
-  const double a = d.alpha_a > 0 ? d.alpha_a : M_PI / 4;
+  const double a = d.alpha_a > 0 ? d.alpha_a : kPi / 4;
   const double reach = 0.5 * D - r_v;
   const double len = reach / std::sin(a);
   for (int i = 0; i < d.N_l; ++i) {
     const double u = (i + 0.5) / d.N_l;
     const double z = z0 + u * W;
     for (int v = 0; v < vanes; ++v) {
-      const double theta = 2 * M_PI * v / vanes + wrap * u;
+      const double theta = kTwoPi * v / vanes + wrap * u;
       // In a frame at the pick's angle: x radial, y along the cut (the drum turns +z).
       const SimTK::Rotation R(theta, SimTK::ZAxis);
       const Vec3 tip = R * Vec3(0.5 * D, 0, z);

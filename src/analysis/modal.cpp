@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "forces/constants.h"
 #include "model/gear_geometry.h"
 
 namespace shearer {
@@ -369,12 +370,12 @@ void setMeshCyclePosition(const DriveTrain& train, SimTK::State& s, double tau) 
   const PlanetaryParams& p = m.planetary;
   s.updQ() = 0;
   s.updU() = 0;
-  const double th_c = 2.0 * M_PI * tau / p.z_r;
-  const double th_s = th_c + 2.0 * M_PI * tau / p.z_s;
+  const double th_c = kTwoPi * tau / p.z_r;
+  const double th_s = th_c + kTwoPi * tau / p.z_s;
   train.getCarrierBody().setOneQ(s, 0, th_c);
   train.getSunBody().setOneQ(s, 0, th_s);
   for (int n = 0; n < train.getNumPlanets(); ++n)
-    train.getPlanetBody(n).setOneQ(s, 0, -2.0 * M_PI * tau / p.z_p);
+    train.getPlanetBody(n).setOneQ(s, 0, -kTwoPi * tau / p.z_p);
   if (m.input_shaft.from == m.motor.body.link && m.input_shaft.to == p.sun.link)
     train.getMotorBody().setOneQ(s, 0, m.input_shaft.ratio * th_s);
   if (m.output_shaft.from == p.carrier.link && m.output_shaft.to == m.drum.body.link)
@@ -458,7 +459,7 @@ std::vector<std::vector<double>> modalOutputAmplitudes(const EigenModes& e,
                                                        const std::vector<LinearOutput>& outputs) {
   std::vector<std::vector<double>> y(e.f_hz.size(), std::vector<double>(outputs.size()));
   for (int j = 0; j < e.f_hz.size(); ++j) {
-    const double w2 = std::pow(2.0 * M_PI * e.f_hz[j], 2);
+    const double w2 = std::pow(kTwoPi * e.f_hz[j], 2);
     const Eigen::VectorXd phi = e.shapes.col(j);
     for (std::size_t o = 0; o < outputs.size(); ++o) {
       const double in_phase = outputs[o].c_q.dot(phi) - w2 * outputs[o].c_a.dot(phi);
@@ -479,14 +480,14 @@ ConditionParticipation modalParticipation(const EigenModes& e, const Eigen::Matr
   p.per_unit_coordinate = modalOutputAmplitudes(e, outs);
   const int n = static_cast<int>(e.f_hz.size());
   for (int j = 0; j < n; ++j) {
-    const double w = 2.0 * M_PI * e.f_hz[j];
+    const double w = kTwoPi * e.f_hz[j];
     const bool rigid = e.f_hz[j] < rigid_hz;
     p.f_hz.push_back(e.f_hz[j]);
     p.zeta.push_back(rigid ? 0.0 : Cm(j, j) / (2.0 * w));
     double coupling = 0;
     for (int i = 0; i < n; ++i) {
       if (i == j || rigid || e.f_hz[i] < rigid_hz) continue;
-      const double wi = 2.0 * M_PI * e.f_hz[i];
+      const double wi = kTwoPi * e.f_hz[i];
       coupling = std::max(coupling, std::abs(Cm(i, j)) / (2.0 * std::sqrt(w * wi)));
     }
     p.zeta_coupling.push_back(coupling);
@@ -542,7 +543,7 @@ EigenModes solveModes(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M) {
   EigenModes e;
   e.f_hz.resize(es.eigenvalues().size());
   for (int j = 0; j < e.f_hz.size(); ++j)
-    e.f_hz[j] = std::sqrt(std::max(0.0, es.eigenvalues()[j])) / (2.0 * M_PI);
+    e.f_hz[j] = std::sqrt(std::max(0.0, es.eigenvalues()[j])) / kTwoPi;
   e.shapes = es.eigenvectors();
   return e;
 }
@@ -616,7 +617,7 @@ std::string formatFrequencyTable(const ModalResult& r) {
 }
 
 double meshFrequencyHz(const Model& model, double w_d) {
-  return model.planetary.z_r * std::abs(model.output_shaft.ratio * w_d) / (2.0 * M_PI);
+  return model.planetary.z_r * std::abs(model.output_shaft.ratio * w_d) / kTwoPi;
 }
 
 std::vector<CampbellCrossing> campbellCrossings(const ModalResult& r, const Model& model,

@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "forces/constants.h"
+
 namespace shearer {
 namespace {
 
@@ -75,7 +77,7 @@ class RealFft {
 std::vector<double> makeWindow(const std::string& name, int n) {
   std::vector<double> w(n);
   for (int i = 0; i < n; ++i) {
-    const double p = 2.0 * M_PI * i / n;  // periodic windows: DFT-even, exact bin spacing
+    const double p = kTwoPi * i / n;  // periodic windows: DFT-even, exact bin spacing
     if (name == "hann")
       w[i] = 0.5 - 0.5 * std::cos(p);
     else if (name == "hamming")

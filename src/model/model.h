@@ -1,6 +1,9 @@
 // The model structs: every parameter of the cutting drive in SI units, loaded once from a
 // model file and never changed afterwards. Nothing here depends on Simbody, urdfdom or an
 // XML parser; the loader (model_io.h) fills these structs and the builder reads them.
+// The defaults of a model are the schema's alone (model/schema.cpp, listed in
+// models/README.md): the fields here start at zero, the loader fills every one, and a model
+// built in code sets every field it uses.
 #pragma once
 
 #include <string>
@@ -32,8 +35,8 @@ enum class StiffnessShape { Rectangular };
 struct MeshParams {
   double k_single = 0;  ///< single-tooth-pair stiffness, N/m, > 0
   double k_double = 0;  ///< double-tooth-pair stiffness, N/m, >= k_single
-  double zeta = 0.07;   ///< mesh damping ratio, -, >= 0
-  double e_a = 3e-6;    ///< profile error amplitude, m, >= 0
+  double zeta = 0;      ///< mesh damping ratio, -, >= 0
+  double e_a = 0;       ///< profile error amplitude, m, >= 0
   double e_phase = 0;   ///< profile error phase, rad
   double backlash = 0;  ///< total backlash b, m, >= 0 (0: no dead band)
   StiffnessShape shape = StiffnessShape::Rectangular;
@@ -45,7 +48,7 @@ struct MeshParams {
 struct ShaftParams {
   std::string from;  ///< driving body (link name)
   std::string to;    ///< driven body (link name)
-  double ratio = 1;  ///< speed ratio from/to, -, > 0
+  double ratio = 0;  ///< speed ratio from/to, -, > 0
   double k = 0;      ///< torsional stiffness, N m/rad, > 0
   double c = 0;      ///< torsional damping, N m s/rad, >= 0
   SourceRef where;
@@ -60,7 +63,7 @@ struct PlanetaryParams {
   double module = 0;                      ///< module, m
   double alpha = 0;                       ///< pressure angle, rad
   double face_width = 0;                  ///< face width, m
-  double addendum = 1.0;                  ///< addendum coefficient h_a*, - (tip radius r + h_a* m)
+  double addendum = 0;                    ///< addendum coefficient h_a*, - (tip radius r + h_a* m)
   std::vector<double> planet_angles;      ///< phi_n, rad, one per planet (resolved)
   double gamma_rs = 0;                    ///< sun/ring mesh phase offset, cycles in [0, 1)
   MeshParams sun_planet;                  ///< external meshes
@@ -81,7 +84,7 @@ struct SpurStageParams {
   double module = 0;      ///< m
   double alpha = 0;       ///< rad
   double face_width = 0;  ///< m
-  double addendum = 1.0;  ///< -
+  double addendum = 0;    ///< -
   double phase = 0;       ///< mesh cycle phase, cycles in [0, 1)
   MeshParams mesh;
   SourceRef where;
@@ -103,8 +106,8 @@ struct DrumParams {
   DrumPosition position = DrumPosition::Front;
   double H = 0;  ///< seam height, m (used for the rear drum)
   ChipDepthMode chip_depth = ChipDepthMode::Delayed;
-  double kappa = 0;             ///< random load fluctuation, relative RMS, >= 0
-  double fluct_bandwidth = 50;  ///< bandwidth of the fluctuation process, Hz
+  double kappa = 0;            ///< random load fluctuation, relative RMS, >= 0
+  double fluct_bandwidth = 0;  ///< bandwidth of the fluctuation process, Hz
   SourceRef where;
 };
 
@@ -125,17 +128,17 @@ struct OperatingPoint {
 
 /// Squirrel-cage induction machine (docs/theory.md section 5), rotor referred to the stator.
 struct MotorParams {
-  BodyParams body;      ///< rotor (and lumped parallel stages when no explicit stages)
-  double R_s = 0;       ///< stator resistance, ohm, > 0
-  double R_r = 0;       ///< rotor resistance, ohm, > 0
-  double L_ls = 0;      ///< stator leakage inductance, H, > 0
-  double L_lr = 0;      ///< rotor leakage inductance, H, > 0
-  double L_m = 0;       ///< magnetising inductance, H, > 0
-  int p = 0;            ///< pole pairs, >= 1
-  double P_rated = 0;   ///< rated power, W (informative)
-  double V_rated = 0;   ///< rated RMS line-line voltage, V
-  double f_rated = 50;  ///< rated frequency, Hz
-  double I_rated = 0;   ///< rated RMS current, A (the default allowable current)
+  BodyParams body;     ///< rotor (and lumped parallel stages when no explicit stages)
+  double R_s = 0;      ///< stator resistance, ohm, > 0
+  double R_r = 0;      ///< rotor resistance, ohm, > 0
+  double L_ls = 0;     ///< stator leakage inductance, H, > 0
+  double L_lr = 0;     ///< rotor leakage inductance, H, > 0
+  double L_m = 0;      ///< magnetising inductance, H, > 0
+  int p = 0;           ///< pole pairs, >= 1
+  double P_rated = 0;  ///< rated power, W (informative)
+  double V_rated = 0;  ///< rated RMS line-line voltage, V
+  double f_rated = 0;  ///< rated frequency, Hz
+  double I_rated = 0;  ///< rated RMS current, A (the default allowable current)
   SourceRef where;
 };
 
@@ -151,21 +154,21 @@ struct DriveParams {
   double ideal_Kp = 0;  ///< N m s/rad
   double ideal_Ki = 0;  ///< N m/rad
   // DTC (docs/theory.md section 6).
-  double V_dc = 0;          ///< DC link voltage, V
-  double T_s = 20e-6;       ///< DTC sampling period, s
-  double T_speed = 100e-6;  ///< speed loop period, s
-  double d_psi = 0;         ///< flux hysteresis half band, Wb
-  double d_T = 0;           ///< torque hysteresis half band, N m
-  double psi_ref = 0;       ///< stator flux reference, Wb
-  double w_base = 0;        ///< base speed for field weakening, rad/s (mechanical)
-  double Kp = 0;            ///< speed PI gain, N m s/rad
-  double Ki = 0;            ///< speed PI integral gain, N m/rad
-  double T_max = 0;         ///< torque limit, N m (also the ideal drive's limit)
-  double ramp_max = 0;      ///< speed reference rate limit, rad/s^2
-  bool true_flux = false;   ///< use the machine's true flux instead of the estimator
+  double V_dc = 0;         ///< DC link voltage, V
+  double T_s = 0;          ///< DTC sampling period, s
+  double T_speed = 0;      ///< speed loop period, s
+  double d_psi = 0;        ///< flux hysteresis half band, Wb
+  double d_T = 0;          ///< torque hysteresis half band, N m
+  double psi_ref = 0;      ///< stator flux reference, Wb
+  double w_base = 0;       ///< base speed for field weakening, rad/s (mechanical)
+  double Kp = 0;           ///< speed PI gain, N m s/rad
+  double Ki = 0;           ///< speed PI integral gain, N m/rad
+  double T_max = 0;        ///< torque limit, N m (also the ideal drive's limit)
+  double ramp_max = 0;     ///< speed reference rate limit, rad/s^2
+  bool true_flux = false;  ///< use the machine's true flux instead of the estimator
   // Direct on line.
-  double V_line = 0;   ///< RMS line-line voltage, V
-  double f_grid = 50;  ///< Hz
+  double V_line = 0;  ///< RMS line-line voltage, V
+  double f_grid = 0;  ///< Hz
   Connection connection = Connection::Star;
   double t_on = 0;  ///< switch-on time, s
   SourceRef where;

@@ -19,6 +19,7 @@
 #include <set>
 #include <sstream>
 
+#include "forces/constants.h"
 #include "model/model_checks.h"
 #include "model/schema.h"
 #include "model/units.h"
@@ -27,7 +28,6 @@ namespace shearer {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kAxisTol = 1e-9;  // -: a joint axis counts as +z if within this of (0, 0, 1)
 // -: the triangle inequality I1 + I2 >= I3 of the principal moments may miss by this fraction
 // of I3 (a thin disc has I1 + I2 = I3 exactly; its file values carry decimal round-off).

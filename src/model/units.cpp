@@ -6,18 +6,19 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "forces/constants.h"
+
 namespace shearer {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRpm = kPi / 30.0;  // 1 r/min in rad/s
 
 const std::map<Quantity, std::vector<UnitInfo>>& unitTable() {
   static const std::map<Quantity, std::vector<UnitInfo>> table = {
       {Quantity::Dimensionless, {}},
       {Quantity::Angle, {{"rad", 1.0}, {"deg", kPi / 180.0}}},
-      {Quantity::AngularSpeed, {{"rad/s", 1.0}, {"rpm", kRpm}, {"r/min", kRpm}}},
-      {Quantity::AngularAcceleration, {{"rad/s^2", 1.0}, {"rpm/s", kRpm}, {"r/min/s", kRpm}}},
+      {Quantity::AngularSpeed,
+       {{"rad/s", 1.0}, {"rpm", kRadPerSPerRpm}, {"r/min", kRadPerSPerRpm}}},
+      {Quantity::AngularAcceleration,
+       {{"rad/s^2", 1.0}, {"rpm/s", kRadPerSPerRpm}, {"r/min/s", kRadPerSPerRpm}}},
       {Quantity::LinearSpeed, {{"m/s", 1.0}, {"m/min", 1.0 / 60.0}}},
       {Quantity::Length, {{"m", 1.0}, {"mm", 1e-3}, {"um", 1e-6}}},
       {Quantity::Stress, {{"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}}},

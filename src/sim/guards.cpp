@@ -5,13 +5,12 @@
 #include <cstdio>
 #include <ctime>
 
+#include "forces/constants.h"
 #include "forces/dtc_controller.h"
 
 namespace shearer {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadPerSToRpm = 30.0 / kPi;
 /// Stator transient time constants a direct-on-line switch-on needs: e^-5 < 1 %.
 constexpr double kStartupTimeConstants = 5.0;
 /// Shortest start-up, s: one 50 Hz period.
@@ -91,7 +90,7 @@ std::string checkOverspeed(const DriveTrain& train, const SimTK::State& s, doubl
   const double w = train.getMotorSpeed(s);
   if (!(std::fabs(w) <= limit))
     return fmt("motor overspeed: n_m = %.6g r/min beyond the limit %.6g r/min at t = %.6g s",
-               w * kRadPerSToRpm, limit * kRadPerSToRpm, s.getTime());
+               w * kRpmPerRadPerS, limit * kRpmPerRadPerS, s.getTime());
   return {};
 }
 

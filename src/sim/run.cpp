@@ -1,6 +1,7 @@
 #include "sim/run.h"
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -16,11 +17,34 @@
 
 namespace shearer {
 
+std::string stepProblem(const Model& model, const std::string& drive, double step, bool* uneven) {
+  if (uneven) *uneven = false;
+  if (drive == "ideal" || model.drive.type != DriveType::Dtc) return "";
+  const double T_s = model.drive.T_s;
+  constexpr double kWholeTol = 1e-9;  // relative: round-off of a decimal period, not a sliver
+  if (step > T_s * (1 + kWholeTol))
+    return "--step " + shortNumber(step) +
+           " s is longer than the DTC sampling period T_s = " + shortNumber(T_s) + " s of " +
+           model.source_file +
+           ": the controller samples every T_s and each sample ends a step; give --step <= " +
+           shortNumber(T_s) + " s";
+  const double n = T_s / step;
+  if (uneven) *uneven = std::abs(n - std::round(n)) > kWholeTol * n;
+  return "";
+}
+
 ScenarioRun prepareRun(const RunOptions& o, const std::function<void(DriveTrain&)>& attach) {
   ScenarioRun run;
   std::vector<std::string> warnings;
   run.model = loadModel(o.model_path, &warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+  bool uneven = false;
+  if (const std::string why = stepProblem(run.model, o.drive, o.step, &uneven); !why.empty())
+    throw std::invalid_argument(why);
+  if (uneven)
+    std::cerr << "warning: the DTC period T_s = " << shortNumber(run.model.drive.T_s)
+              << " s is not a whole number of --step " << shortNumber(o.step)
+              << " s steps: the steps between controller samples are of unequal length\n";
   // Operating-point overrides: the resolved model written next to the results carries them.
   if (o.drum_speed_rpm > 0)
     run.model.op.w_m = o.drum_speed_rpm / kRpmPerRadPerS * totalRatio(run.model);

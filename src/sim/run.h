@@ -59,6 +59,14 @@ struct ScenarioRun {
   double allowable_A = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// Why a fixed integrator step `step` (s) does not fit the DTC sampling period of `model`'s
+/// drive, or "" when it does (or the drive is not DTC). The controller samples every T_s and
+/// each sample ends a step, so a step longer than T_s cannot be taken (refused); a T_s that is
+/// not a whole number of steps (within 1e-9 relative) gives steps of unequal length (a warning
+/// from prepareRun). `drive` is RunOptions::drive ("ideal" builds no controller).
+std::string stepProblem(const Model& model, const std::string& drive, double step,
+                        bool* uneven = nullptr);
+
 /// Loads the model (printing its warnings), applies the operating-point overrides, builds
 /// the train, calls `attach` (to add a scenario's event handlers before any state exists),
 /// and sets the start state.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "forces/constants.h"
+
 namespace shearer {
 
 void MeshSwitchStops::add(const SimTK::MobilizedBody& gear, const SimTK::MobilizedBody& frame,
@@ -35,8 +37,8 @@ SimTK::Real MeshSwitchStops::getNextEventTime(const SimTK::State& s, bool) const
       rate -= g.frame.getOneU(s, 0);
     }
     for (const Mesh& m : g.meshes)
-      next = std::min(next, t + timeToStop(m.sign_z * rel / (2.0 * M_PI) + m.gamma,
-                                           m.sign_z * rate / (2.0 * M_PI), m.duty));
+      next = std::min(next, t + timeToStop(m.sign_z * rel / kTwoPi + m.gamma,
+                                           m.sign_z * rate / kTwoPi, m.duty));
   }
   return next;
 }

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "analysis/stft.h"
+#include "forces/constants.h"
 
 using namespace shearer;
 using Catch::Matchers::Contains;
@@ -26,7 +27,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kPi = 3.141592653589793;
 constexpr double kRate = 2000;     // Hz, output rate of the synthetic run
 constexpr double kDuration = 0.5;  // s
 constexpr int kPlanets = 3;

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "analysis/modal.h"
+#include "forces/constants.h"
 #include "model/gear_geometry.h"
 #include "model/model_io.h"
 #include "support/sim_helpers.h"
@@ -51,7 +52,7 @@ constexpr double kRatioRel = 1e-4;
 // Exact arithmetic on the crossing formula.
 constexpr double kCrossingRel = 1e-12;
 
-constexpr double kRpm = 2 * M_PI / 60;
+constexpr double kRpm = shearer::kRadPerSPerRpm;
 
 SimTK::Body::Rigid disc(double J) {
   return SimTK::Body::Rigid(
@@ -100,13 +101,13 @@ int countKind(const std::vector<ModeInfo>& modes, const std::string& kind) {
 /// f = sqrt((k_sp + k_rp) r_bp^2 / J_p) / 2 pi, Hz.
 double planetModeHz(const Model& m, double k_sp, double k_rp) {
   const PlanetaryGeometry g = planetaryGeometry(m.planetary);
-  return std::sqrt((k_sp + k_rp) * g.r_bp * g.r_bp / m.planetary.planet.J) / (2 * M_PI);
+  return std::sqrt((k_sp + k_rp) * g.r_bp * g.r_bp / m.planetary.planet.J) / kTwoPi;
 }
 
 Model threePlanets() {
   Model m = shearerModel();
   m.planetary.N = 3;
-  m.planetary.planet_angles = {0, 2 * M_PI / 3, 4 * M_PI / 3};
+  m.planetary.planet_angles = {0, kTwoPi / 3, 4 * kPi / 3};
   validateModel(m);
   return m;
 }
@@ -126,8 +127,7 @@ TEST_CASE("A two-inertia shaft has the closed-form natural frequency", "[modal]"
   const EigenModes e = tb.modes();
   REQUIRE(e.f_hz.size() == 2);
   CHECK_THAT(e.f_hz[0], WithinAbs(0.0, 1e-3));
-  CHECK_THAT(e.f_hz[1],
-             WithinRel(std::sqrt(k * (1 / J1 + i * i / J2)) / (2 * M_PI), kClosedFormRel));
+  CHECK_THAT(e.f_hz[1], WithinRel(std::sqrt(k * (1 / J1 + i * i / J2)) / kTwoPi, kClosedFormRel));
   // Orthogonal to the rigid mode in M: J1 i phi_1 + J2 phi_2 = 0.
   CHECK_THAT(e.shapes(1, 1) / e.shapes(0, 1), WithinRel(-i * J1 / J2, kClosedFormRel));
 }
@@ -136,7 +136,7 @@ TEST_CASE("A gear pair has the closed-form frequency with the reflected inertia"
   // Two gears on fixed axes, a mesh spring k along the line of action, delta = r_b1 theta_1 +
   // r_b2 theta_2: w^2 = k r_b1^2 (1/J1 + (r_b2/r_b1)^2 / J2), gear 2 reflected to gear 1 as
   // J2 (r_b1/r_b2)^2. Checked with the mesh force applied both ways.
-  const double J1 = 0.4, J2 = 3.0, k = 1.2e9, module = 0.006, alpha = 20 * M_PI / 180;
+  const double J1 = 0.4, J2 = 3.0, k = 1.2e9, module = 0.006, alpha = 20 * kPi / 180;
   const int z1 = 19, z2 = 53;
   const MeshForceForm form = GENERATE(MeshForceForm::Generalized, MeshForceForm::Spatial);
   const double r1 = pitchRadius(module, z1), r2 = pitchRadius(module, z2);
@@ -155,7 +155,7 @@ TEST_CASE("A gear pair has the closed-form frequency with the reflected inertia"
   const double ratio = g.r_b2 / g.r_b1;
   CHECK_THAT(e.f_hz[0], WithinAbs(0.0, 1e-3));
   CHECK_THAT(e.f_hz[1],
-             WithinRel(std::sqrt(k * g.r_b1 * g.r_b1 * (1 / J1 + ratio * ratio / J2)) / (2 * M_PI),
+             WithinRel(std::sqrt(k * g.r_b1 * g.r_b1 * (1 / J1 + ratio * ratio / J2)) / kTwoPi,
                        kClosedFormRel));
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "analysis/modal.h"
+#include "forces/constants.h"
 #include "support/test_models.h"
 #include "system/drive_train.h"
 
@@ -57,7 +58,7 @@ TEST_CASE("A two-inertia chain has the closed-form participation and modal dampi
   REQUIRE(p.f_hz.size() == 2);
   CHECK(p.condition.name == "chain");
   const double w = std::sqrt(k * (J1 + J2) / (J1 * J2));
-  CHECK_THAT(p.f_hz[1], WithinRel(w / (2 * M_PI), kClosedFormRel));
+  CHECK_THAT(p.f_hz[1], WithinRel(w / kTwoPi, kClosedFormRel));
   // Rigid mode: nothing deflects or accelerates, and no damping ratio.
   for (std::size_t o = 0; o < outs.size(); ++o) {
     CHECK_THAT(p.per_unit_coordinate[0][o], WithinAbs(0.0, kRigidAbs));
@@ -123,7 +124,7 @@ TEST_CASE("The linearized outputs are those the Simbody train computes in each m
     INFO("mode " << j << " at " << e.f_hz[j] << " Hz");
     CHECK_THAT(cp->f_hz[j], WithinRel(e.f_hz[j], kLinearRel));
     const Eigen::VectorXd phi = e.shapes.col(j);
-    const double w = 2 * M_PI * e.f_hz[j];
+    const double w = kTwoPi * e.f_hz[j];
     SimTK::State sq = s0, sv = s0;
     for (int i = 0; i < s0.getNQ(); ++i) {
       sq.updQ()[i] += eta * phi[i];

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "analysis/stft.h"
+#include "forces/constants.h"
 
 using namespace shearer;
 using Catch::Matchers::Contains;
@@ -22,7 +23,6 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 
-constexpr double kPi = 3.141592653589793;
 constexpr double kFs = 20000;             // Hz, an output rate that carries the 0-8000 Hz maps
 constexpr double kWindow = 0.05;          // s: N = 1000 samples, bins every 20 Hz
 constexpr double kDf = kFs * 1.0 / 1000;  // Hz, bin spacing fs / N

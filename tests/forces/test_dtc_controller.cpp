@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "forces/constants.h"
 #include "forces/dtc_controller.h"
 
 using namespace shearer;
@@ -13,9 +14,8 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-constexpr double kPi = 3.141592653589793;
-constexpr double kDeg = kPi / 180;
-constexpr double kRpm = 2 * kPi / 60;
+constexpr double kDeg = shearer::kRadPerDeg;
+constexpr double kRpm = shearer::kRadPerSPerRpm;
 
 // The drive of docs/parameters.md.
 DtcParams defaultDrive() {

@@ -1,6 +1,6 @@
 // Simbody adapters of the induction motor (forces/induction_motor_element.h, on the grid
-// forces/grid_induction_motor.h, on the DTC inverter forces/dtc_induction_motor.h) on a bench: the motor
-// body alone on a Pin about z, J_m = 8 kg m^2, with a constant load torque or a prescribed
+// forces/grid_induction_motor.h, on the DTC inverter forces/dtc_induction_motor.h) on a bench: the
+// motor body alone on a Pin about z, J_m = 8 kg m^2, with a constant load torque or a prescribed
 // speed. Direct on line against the equivalent circuit and the energy balance; DTC closed loop
 // (speed step, flux band, torque step, torque limit); State snapshots; contracts.
 #include <Simbody.h>
@@ -14,6 +14,7 @@
 #include <tuple>
 #include <utility>
 
+#include "forces/constants.h"
 #include "forces/dtc_induction_motor.h"
 #include "forces/grid_induction_motor.h"
 
@@ -22,8 +23,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-constexpr double kPi = 3.141592653589793;
-constexpr double kRpm = 2 * kPi / 60;
+constexpr double kRpm = shearer::kRadPerSPerRpm;
 constexpr double kJm = 8.0;            // kg m^2, docs/parameters.md motor axis
 constexpr double kRatedTorque = 1938;  // N m
 constexpr double kLineVoltage = 1140;  // V RMS, star

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "forces/constants.h"
 #include "forces/induction_machine.h"
 
 using namespace shearer;
@@ -13,8 +14,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-constexpr double kPi = 3.141592653589793;
-constexpr double kRpm = 2 * kPi / 60;
+constexpr double kRpm = shearer::kRadPerSPerRpm;
 
 // The default cutting motor of docs/parameters.md: 300 kW, 1140 V star, 50 Hz, p = 2.
 InductionMachineParams defaultMotor() {

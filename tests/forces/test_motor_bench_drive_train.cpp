@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "forces/bench_load.h"
+#include "forces/constants.h"
 #include "forces/dtc_induction_motor.h"
 #include "forces/grid_induction_motor.h"
 #include "model/gear_geometry.h"
@@ -26,8 +27,7 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 
-constexpr double kPi = 3.141592653589793;
-constexpr double kRpm = 2 * kPi / 60;
+constexpr double kRpm = shearer::kRadPerSPerRpm;
 using Signal = std::function<double(const SimTK::State&)>;
 
 /// The speed-holding bound.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "forces/constants.h"
 #include "forces/rms_meter.h"
 
 using namespace shearer;
@@ -13,7 +14,6 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-constexpr double kPi = 3.141592653589793;
 constexpr double kTs = 20e-6;  // s, the DTC sample period that feeds the meter
 constexpr double kFc = 20;     // Hz, the paper's cut-off frequency (the meter's default)
 constexpr double kZeta = 0.7071067811865476;  // Butterworth damping ratio 1 / sqrt(2)

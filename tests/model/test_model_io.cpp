@@ -11,12 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "forces/constants.h"
 #include "forces/gear_mesh.h"
 #include "model/gear_geometry.h"
-#include "model/model_io.h"
-#include "model/units.h"
 #include "model/model_checks.h"
+#include "model/model_io.h"
 #include "model/schema.h"
+#include "model/units.h"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
@@ -25,9 +26,8 @@ using namespace shearer;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRpm = kPi / 30.0;
-constexpr double kDeg = kPi / 180.0;
+constexpr double kRpm = shearer::kRadPerSPerRpm;
+constexpr double kDeg = shearer::kRadPerDeg;
 
 // One unit conversion (value times factor) in double precision differs from the decimal
 // literal by at most a few ulps.

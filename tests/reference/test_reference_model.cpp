@@ -81,12 +81,19 @@ Model defaultModel() {
   p.sun_planet.k_double = 2.0e9;
   p.ring_planet.k_single = 2.0e9;
   p.ring_planet.k_double = 2.5e9;
+  // The schema's defaults, which the loader would fill in (the structs start at zero).
+  for (shearer::MeshParams* mesh : {&p.sun_planet, &p.ring_planet}) {
+    mesh->zeta = 0.07;
+    mesh->e_a = 3e-6;
+  }
+  p.addendum = 1.0;
   m.output_shaft.from = "carrier";
   m.output_shaft.to = "drum";
   m.output_shaft.ratio = 1;
   m.output_shaft.k = 5.0e7;
   m.output_shaft.c = 5.0e3;
   m.drum.body.J = 1500;
+  m.drum.fluct_bandwidth = 50;  // the schema default (used when a test sets kappa > 0)
   m.drum.D = 1.8;
   m.drum.N_l = 12;
   m.drum.m_l = 3;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "forces/constants.h"
+
 namespace shearer::test {
 
 Trace runTrace(DriveTrain& train, SimTK::State& s, double t_end, double period,
@@ -60,9 +62,9 @@ double dominantFrequency(const Trace& tr, int signal, double t0, double f_lo, do
   for (double f = f_lo; f <= f_hi; f += df) {
     double re = 0, im = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const double w = 0.5 - 0.5 * std::cos(2 * M_PI * i / (n - 1));
-      re += w * (x[i] - m) * std::cos(2 * M_PI * f * t[i]);
-      im += w * (x[i] - m) * std::sin(2 * M_PI * f * t[i]);
+      const double w = 0.5 - 0.5 * std::cos(kTwoPi * i / (n - 1));
+      re += w * (x[i] - m) * std::cos(kTwoPi * f * t[i]);
+      im += w * (x[i] - m) * std::sin(kTwoPi * f * t[i]);
     }
     const double mag = re * re + im * im;
     if (mag > best) {

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "forces/constants.h"
 #include "model/gear_geometry.h"
 #include "model/model_io.h"
 #include "support/sim_helpers.h"
@@ -91,17 +92,17 @@ TEST_CASE("Mesh stiffness has the contact-ratio duty at each planet's phase", "[
     int doubles = 0;
     for (int k = 0; k < steps; ++k) {
       const double u = (k + 0.5) / steps;
-      train.getSunBody().setOneQ(s, 0, 2 * M_PI * u / m.planetary.z_s);
+      train.getSunBody().setOneQ(s, 0, kTwoPi * u / m.planetary.z_s);
       train.getSystem().realize(s, SimTK::Stage::Position);
       if (train.getSunPlanetMesh(n).calcStiffness(s) == m.planetary.sun_planet.k_double) ++doubles;
     }
     CHECK_THAT(double(doubles) / steps, WithinAbs(g.eps_sp - 1.0, 2 * resolution));
     // Double contact starts where xi = u + gamma_sn crosses an integer.
     const double start = frac(1.0 - g.gamma_s[n]);
-    train.getSunBody().setOneQ(s, 0, 2 * M_PI * (start + 0.5 * resolution) / m.planetary.z_s);
+    train.getSunBody().setOneQ(s, 0, kTwoPi * (start + 0.5 * resolution) / m.planetary.z_s);
     train.getSystem().realize(s, SimTK::Stage::Position);
     CHECK(train.getSunPlanetMesh(n).calcStiffness(s) == m.planetary.sun_planet.k_double);
-    train.getSunBody().setOneQ(s, 0, 2 * M_PI * (start - 0.5 * resolution) / m.planetary.z_s);
+    train.getSunBody().setOneQ(s, 0, kTwoPi * (start - 0.5 * resolution) / m.planetary.z_s);
     train.getSystem().realize(s, SimTK::Stage::Position);
     CHECK(train.getSunPlanetMesh(n).calcStiffness(s) == m.planetary.sun_planet.k_single);
   }
@@ -115,12 +116,12 @@ TEST_CASE("In-phase planets switch stiffness together", "[system]") {
   m.planetary.z_s = 18;
   m.planetary.z_p = 24;
   m.planetary.z_r = 66;
-  m.planetary.planet_angles = {0, 2 * M_PI / 3, 4 * M_PI / 3};
+  m.planetary.planet_angles = {0, kTwoPi / 3, 4 * kPi / 3};
   DriveTrain train(m, constantLoad(0));
   SimTK::State s = train.makeState();
   for (int k = 0; k < 500; ++k) {
-    train.getSunBody().setOneQ(s, 0, 2 * M_PI * k / 500.0 / 18 * 3.1);
-    train.getRingBody().setOneQ(s, 0, -2 * M_PI * k / 500.0 / 66 * 2.3);
+    train.getSunBody().setOneQ(s, 0, kTwoPi * k / 500.0 / 18 * 3.1);
+    train.getRingBody().setOneQ(s, 0, -kTwoPi * k / 500.0 / 66 * 2.3);
     train.getSystem().realize(s, SimTK::Stage::Position);
     for (int n = 1; n < 3; ++n) {
       REQUIRE(train.getSunPlanetMesh(n).calcStiffness(s) ==
@@ -148,7 +149,7 @@ TEST_CASE("Mesh-force ripple runs at the mesh frequency z_r |w_c - w_r| / 2 pi",
                 [&](const SimTK::State& st) {
                   return train.getCarrierBody().getOneU(st, 0) - train.getRingBody().getOneU(st, 0);
                 }});
-  const double f_mesh = m.planetary.z_r * std::abs(meanAfter(tr, 1, 0.1)) / (2 * M_PI);
+  const double f_mesh = m.planetary.z_r * std::abs(meanAfter(tr, 1, 0.1)) / kTwoPi;
   CHECK_THAT(f_mesh, WithinRel(33.5, 0.01));
   const double f_peak = dominantFrequency(tr, 0, 0.1, 10.0, 200.0, 0.05);
   CHECK_THAT(f_peak, WithinRel(f_mesh, kFrequencyRel));

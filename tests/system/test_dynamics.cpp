@@ -4,6 +4,7 @@
 #include <cmath>
 #include <regex>
 
+#include "forces/constants.h"
 #include "model/gear_geometry.h"
 #include "model/model_io.h"
 #include "support/sim_helpers.h"
@@ -53,8 +54,8 @@ TEST_CASE("With damping dissipation is never negative and the energy balance clo
   b.switching = false;      // a stiffness switch changes the stored energy by itself
   DriveTrain train(shearerModel(), b);
   SimTK::State s = train.makeState();
-  train.setSteadyRolling(s, 1350 * 2 * M_PI / 60);
-  train.setSpeedReference(s, 1400 * 2 * M_PI / 60);  // a speed step stirs every mode
+  train.setSteadyRolling(s, 1350 * kTwoPi / 60);
+  train.setSpeedReference(s, 1400 * kTwoPi / 60);  // a speed step stirs every mode
   train.getSystem().realize(s, SimTK::Stage::Acceleration);
   const double E0 = train.calcKineticEnergy(s) + train.calcPotentialEnergy(s);
   const double h = 2e-6;
@@ -103,7 +104,7 @@ TEST_CASE("Spatial and generalized mesh forces give the same motion", "[system]"
     DriveTrain train(shearerModel(), b);
     SimTK::State s = train.makeState();
     train.setSteadyRolling(s, train.getModel().op.w_m);
-    train.setSpeedReference(s, 1400 * 2 * M_PI / 60);
+    train.setSpeedReference(s, 1400 * kTwoPi / 60);
     return runTrace(
         train, s, 0.05, 1e-3,
         {[&](const SimTK::State& st) { return train.getDrumSpeed(st); },

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "forces/constants.h"
 #include "support/test_models.h"
 #include "viz/gear_profile.h"
 #include "viz/train_scene.h"
@@ -24,7 +25,7 @@ ToothForm makeForm(int z, double module, bool internal) {
   ToothForm f;
   f.z = z;
   f.module = module;
-  f.alpha = 20.0 * M_PI / 180;
+  f.alpha = 20.0 * kPi / 180;
   f.internal = internal;
   return f;
 }
@@ -34,7 +35,7 @@ ToothForm makeForm(int z, double module, bool internal) {
 bool inGear(const ToothForm& f, double cx, double cy, double angle, double x, double y) {
   const double dx = x - cx, dy = y - cy;
   const double rho = std::hypot(dx, dy);
-  const double pitch = 2 * M_PI / f.z;
+  const double pitch = kTwoPi / f.z;
   double d = std::remainder(std::atan2(dy, dx) - angle, pitch);  // in [-pitch/2, pitch/2]
   return std::abs(d) < toothHalfAngleAt(f, rho);
 }
@@ -60,7 +61,7 @@ TEST_CASE("Drawn teeth follow the involute of the base circle", "[viz]") {
   // half-thickness angle at the pitch circle r: pi / (2 z) less half the display backlash.
   const ToothForm f = makeForm(25, 8e-3, false);
   const double r = pitchRadiusOf(f), r_b = r * std::cos(f.alpha);
-  const double psi_p = M_PI / (2 * f.z) - 0.5 * f.backlash * f.module / r;
+  const double psi_p = kPi / (2 * f.z) - 0.5 * f.backlash * f.module / r;
   const ToothLevels L = toothLevels(f);
   REQUIRE(L.radius.size() >= 2);
   for (std::size_t i = 0; i < L.radius.size(); ++i) {
@@ -73,7 +74,7 @@ TEST_CASE("Drawn teeth follow the involute of the base circle", "[viz]") {
   CHECK_THAT(L.radius.back(), WithinRel(r + f.module, 1e-12));
   // Thickness at the pitch circle: half the circular pitch less the backlash.
   CHECK_THAT(2 * r * toothHalfAngleAt(f, r),
-             WithinRel(M_PI * f.module / 2 - f.backlash * f.module, 1e-12));
+             WithinRel(kPi * f.module / 2 - f.backlash * f.module, 1e-12));
 }
 
 TEST_CASE("Internal teeth leave spaces shaped like external teeth", "[viz]") {
@@ -83,10 +84,10 @@ TEST_CASE("Internal teeth leave spaces shaped like external teeth", "[viz]") {
   const double r = pitchRadiusOf(f);
   CHECK(tipRadius(f) < r);
   CHECK(rootRadius(f) > r);
-  CHECK_THAT(2 * r * (M_PI / f.z - toothHalfAngleAt(f, r)),
-             WithinRel(M_PI * f.module / 2 + f.backlash * f.module, 1e-12));
+  CHECK_THAT(2 * r * (kPi / f.z - toothHalfAngleAt(f, r)),
+             WithinRel(kPi * f.module / 2 + f.backlash * f.module, 1e-12));
   // Beyond the root circle the rim is solid, inside the tip circle there is nothing.
-  CHECK(toothHalfAngleAt(f, rootRadius(f) * 1.01) == M_PI / f.z);
+  CHECK(toothHalfAngleAt(f, rootRadius(f) * 1.01) == kPi / f.z);
   CHECK(toothHalfAngleAt(f, tipRadius(f) * 0.99) == 0);
 }
 
@@ -101,9 +102,9 @@ TEST_CASE("Gear outline has z teeth going round once", "[viz]") {
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const auto& a = pts[i];
       const auto& b = pts[(i + 1) % pts.size()];
-      turn += std::remainder(std::atan2(b.y, b.x) - std::atan2(a.y, a.x), 2 * M_PI);
+      turn += std::remainder(std::atan2(b.y, b.x) - std::atan2(a.y, a.x), kTwoPi);
     }
-    CHECK_THAT(turn, WithinAbs(2 * M_PI, 1e-9));
+    CHECK_THAT(turn, WithinAbs(kTwoPi, 1e-9));
     // Every point between the root and tip circles.
     const double lo = std::min(tipRadius(f), rootRadius(f)),
                  hi = std::max(tipRadius(f), rootRadius(f));
@@ -163,7 +164,7 @@ TEST_CASE("Drawn sun planet and ring do not interpenetrate while rolling", "[viz
     const double cx = r_c * std::cos(phi), cy = r_c * std::sin(phi);
     const double theta_p = scene.toothPhase("planet " + std::to_string(n + 1));
     for (int k = 0; k < kSteps; ++k) {
-      const double a_s = (2 * M_PI / pl.z_s) * k / kSteps;
+      const double a_s = (kTwoPi / pl.z_s) * k / kSteps;
       const double a_p = -a_s * pl.z_s / pl.z_p;
       const double a_r = a_p * pl.z_p / pl.z_r;
       INFO("planet " << n + 1 << ", sun turned " << a_s << " rad");
@@ -179,7 +180,7 @@ TEST_CASE("Drawn sun planet and ring do not interpenetrate while rolling", "[viz
   }
   // Control: the same pair half a tooth out of phase does interpenetrate.
   const double phi = pl.planet_angles[0];
-  const double theta_p = scene.toothPhase("planet 1") + M_PI / pl.z_p;
+  const double theta_p = scene.toothPhase("planet 1") + kPi / pl.z_p;
   CHECK(overlapCount(fs, 0, 0, 0.0, fp, r_c * std::cos(phi), r_c * std::sin(phi), theta_p,
                      train.getGeometry().r_s * std::cos(phi),
                      train.getGeometry().r_s * std::sin(phi), h, kGrid) > 0);

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <set>
 
+#include "forces/constants.h"
 #include "support/test_models.h"
 #include "viz/renderer.h"
 #include "viz/video.h"
@@ -126,9 +127,9 @@ TEST_CASE("A sun tooth and its marker land where the sun angle puts them", "[viz
     };
     const double tooth = q + theta0;  // where the model's angle puts tooth 0
     const Pixel on = at(img, point(rho_tooth, tooth));
-    const Pixel gap = at(img, point(rho_tooth, tooth + M_PI / pl.z_s));
+    const Pixel gap = at(img, point(rho_tooth, tooth + kPi / pl.z_s));
     const Pixel mark = at(img, point(rho_marker, tooth));
-    const Pixel no_mark = at(img, point(rho_marker, tooth + M_PI));
+    const Pixel no_mark = at(img, point(rho_marker, tooth + kPi));
     INFO("sun at q = " << q << ": tooth " << on.r << "," << on.g << "," << on.b << "; gap " << gap.r
                        << "," << gap.g << "," << gap.b << "; marker " << mark.r << "," << mark.g
                        << "," << mark.b << "; opposite " << no_mark.r << "," << no_mark.g << ","
@@ -162,10 +163,11 @@ TEST_CASE("Planets and their markers sit where the carrier and planet angles put
     const double a = q_c + q_p + std::atan2(mk[1], mk[0]);
     const Pixel mark =
         at(img, cam.project(centre + SimTK::Vec3(rho * std::cos(a), rho * std::sin(a), 0)));
-    const Pixel web = at(img, cam.project(centre + SimTK::Vec3(rho * std::cos(a + M_PI),
-                                                               rho * std::sin(a + M_PI), 0)));
+    const Pixel web =
+        at(img,
+           cam.project(centre + SimTK::Vec3(rho * std::cos(a + kPi), rho * std::sin(a + kPi), 0)));
     // Half-way to the next planet on the carrier circle there is no planet.
-    const double mid = phi + M_PI / pl.N;
+    const double mid = phi + kPi / pl.N;
     const Pixel between =
         at(img, cam.project(c + SimTK::Vec3(r_c * std::cos(mid), r_c * std::sin(mid), face)));
     INFO(name << ": marker " << mark.r << "," << mark.g << "," << mark.b << "; web " << web.r << ","
