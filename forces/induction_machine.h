@@ -1,6 +1,7 @@
 // Squirrel-cage induction machine in the stationary alpha-beta frame (docs/theory.md section 5), as
 // plain functions over a parameter struct, plus the steady-state per-phase equivalent circuit.
-// No Simbody here: the adapter is dtc_induction_motor.h.
+// No Simbody here: the adapter is induction_motor_element.h, with the supply adapters
+// dtc_induction_motor.h (inverter) and grid_induction_motor.h (direct on line).
 #pragma once
 
 #include <complex>

@@ -1,5 +1,5 @@
 // The continuous-state derivatives of a force element that owns z, as a call: the run loop's
-// operator-form right-hand side (src/sim/operator_rhs.h) gets dz/dt without realizing the
+// operator-form right-hand side (src/system/operator_rhs.h) gets dz/dt without realizing the
 // Dynamics and Acceleration stages. The element's own realize step writes the same numbers.
 #pragma once
 

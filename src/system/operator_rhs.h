@@ -2,7 +2,7 @@
 // elements into preallocated arrays, and get the accelerations from Simbody's matter
 // operators, without realizing Dynamics and Acceleration (their cache bookkeeping costs more
 // than the dynamics of a nine-body train). Agrees with realize(Acceleration) to round-off
-// (tests/sim/test_operator_rhs.cpp); the fixed-step loop uses it for the stage evaluations.
+// (tests/system/test_operator_rhs.cpp); the fixed-step loop uses it for the stage evaluations.
 #pragma once
 
 #include <Simbody.h>
