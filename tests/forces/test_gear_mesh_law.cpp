@@ -8,11 +8,13 @@
 
 #include "forces/constants.h"
 #include "forces/gear_mesh.h"
+#include "support/law_contracts.h"
 
 using namespace shearer;
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
+using shearer::test::checkRejections;
 
 namespace {
 
@@ -154,27 +156,17 @@ TEST_CASE("Mesh profile error is a sine of the cycle with its derivative", "[for
 }
 
 TEST_CASE("Mesh law parameters out of range throw naming the parameter", "[forces]") {
-  CHECK_NOTHROW(meshLaw().validate());
-  struct Bad {
-    const char* name;
-    std::function<void(GearMeshLaw&)> spoil;
-  };
-  const Bad bad[] = {
-      {"k_single", [](GearMeshLaw& l) { l.k_single = 0; }},
-      {"k_single", [](GearMeshLaw& l) { l.k_single = std::nan(""); }},
-      {"k_double", [](GearMeshLaw& l) { l.k_double = -1e9; }},
-      {"contact ratio eps", [](GearMeshLaw& l) { l.eps = 0.9; }},
-      {"contact ratio eps", [](GearMeshLaw& l) { l.eps = kMaxRectangularContactRatio; }},
-      {"damping c", [](GearMeshLaw& l) { l.c = -1; }},
-      {"profile error e_a", [](GearMeshLaw& l) { l.e_a = -1e-6; }},
-      {"backlash", [](GearMeshLaw& l) { l.backlash = -1e-5; }},
-      {"backlash", [](GearMeshLaw& l) { l.backlash = INFINITY; }},
-  };
-  for (const Bad& b : bad) {
-    INFO(b.name);
-    GearMeshLaw law = meshLaw();
-    b.spoil(law);
-    CHECK_THROWS_WITH(law.validate(),
-                      Contains("gear mesh: ") && Contains(b.name) && Contains("got "));
-  }
+  checkRejections<GearMeshLaw>(
+      meshLaw(), "gear mesh",
+      {
+          {"k_single", [](GearMeshLaw& l) { l.k_single = 0; }},
+          {"k_single", [](GearMeshLaw& l) { l.k_single = std::nan(""); }},
+          {"k_double", [](GearMeshLaw& l) { l.k_double = -1e9; }},
+          {"contact ratio eps", [](GearMeshLaw& l) { l.eps = 0.9; }},
+          {"contact ratio eps", [](GearMeshLaw& l) { l.eps = kMaxRectangularContactRatio; }},
+          {"damping c", [](GearMeshLaw& l) { l.c = -1; }},
+          {"profile error e_a", [](GearMeshLaw& l) { l.e_a = -1e-6; }},
+          {"backlash", [](GearMeshLaw& l) { l.backlash = -1e-5; }},
+          {"backlash", [](GearMeshLaw& l) { l.backlash = INFINITY; }},
+      });
 }

@@ -8,11 +8,13 @@
 
 #include "forces/ideal_speed_drive.h"
 #include "forces/linear_ramp.h"
+#include "support/law_contracts.h"
 
 using namespace shearer;
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
+using shearer::test::checkRejections;
 
 namespace {
 
@@ -130,23 +132,13 @@ TEST_CASE("Ideal drive follows a ramped reference with zero steady lag", "[force
 }
 
 TEST_CASE("Ideal drive parameters out of range throw naming the parameter", "[forces]") {
-  CHECK_NOTHROW(driveLaw().validate());
-  struct Bad {
-    const char* name;
-    std::function<void(IdealDriveLaw&)> spoil;
-  };
-  const Bad bad[] = {
-      {"proportional gain Kp", [](IdealDriveLaw& l) { l.Kp = 0; }},
-      {"proportional gain Kp", [](IdealDriveLaw& l) { l.Kp = NAN; }},
-      {"integral gain Ki", [](IdealDriveLaw& l) { l.Ki = -1; }},
-      {"torque limit T_max", [](IdealDriveLaw& l) { l.T_max = -5; }},
-      {"torque limit T_max", [](IdealDriveLaw& l) { l.T_max = INFINITY; }},
-  };
-  for (const Bad& b : bad) {
-    INFO(b.name);
-    IdealDriveLaw law = driveLaw();
-    b.spoil(law);
-    CHECK_THROWS_WITH(law.validate(),
-                      Contains("ideal drive: ") && Contains(b.name) && Contains("got "));
-  }
+  checkRejections<IdealDriveLaw>(
+      driveLaw(), "ideal drive",
+      {
+          {"proportional gain Kp", [](IdealDriveLaw& l) { l.Kp = 0; }},
+          {"proportional gain Kp", [](IdealDriveLaw& l) { l.Kp = NAN; }},
+          {"integral gain Ki", [](IdealDriveLaw& l) { l.Ki = -1; }},
+          {"torque limit T_max", [](IdealDriveLaw& l) { l.T_max = -5; }},
+          {"torque limit T_max", [](IdealDriveLaw& l) { l.T_max = INFINITY; }},
+      });
 }

@@ -5,11 +5,13 @@
 #include <functional>
 
 #include "forces/shaft_coupling.h"
+#include "support/law_contracts.h"
 
 using namespace shearer;
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
+using shearer::test::checkRejections;
 
 namespace {
 
@@ -72,23 +74,13 @@ TEST_CASE("Shaft coupling sign convention: it resists the twist on both sides", 
 }
 
 TEST_CASE("Shaft coupling parameters out of range throw naming the parameter", "[forces]") {
-  CHECK_NOTHROW(shaftLaw().validate());
-  struct Bad {
-    const char* name;
-    std::function<void(ShaftCouplingLaw&)> spoil;
-  };
-  const Bad bad[] = {
-      {"stiffness k", [](ShaftCouplingLaw& l) { l.k = 0; }},
-      {"stiffness k", [](ShaftCouplingLaw& l) { l.k = INFINITY; }},
-      {"damping c", [](ShaftCouplingLaw& l) { l.c = -1; }},
-      {"speed ratio", [](ShaftCouplingLaw& l) { l.ratio = 0; }},
-      {"speed ratio", [](ShaftCouplingLaw& l) { l.ratio = -2; }},
-  };
-  for (const Bad& b : bad) {
-    INFO(b.name);
-    ShaftCouplingLaw law = shaftLaw();
-    b.spoil(law);
-    CHECK_THROWS_WITH(law.validate(),
-                      Contains("shaft coupling: ") && Contains(b.name) && Contains("got "));
-  }
+  checkRejections<ShaftCouplingLaw>(
+      shaftLaw(), "shaft coupling",
+      {
+          {"stiffness k", [](ShaftCouplingLaw& l) { l.k = 0; }},
+          {"stiffness k", [](ShaftCouplingLaw& l) { l.k = INFINITY; }},
+          {"damping c", [](ShaftCouplingLaw& l) { l.c = -1; }},
+          {"speed ratio", [](ShaftCouplingLaw& l) { l.ratio = 0; }},
+          {"speed ratio", [](ShaftCouplingLaw& l) { l.ratio = -2; }},
+      });
 }
