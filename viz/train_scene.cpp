@@ -178,7 +178,7 @@ void TrainScene::buildPlanetary(const DriveTrain& train) {
 
   // Load scale: the mesh force at the operating point, from the drum load through the stage.
   double M_d = train.calcOperatingLoad();
-  if (!(M_d > 0)) M_d = model.drive.T_max * std::abs(totalRatio(model));
+  if (!(M_d > 0)) M_d = model.drive.ideal.T_max * std::abs(totalRatio(model));
   const double T_sun = M_d / g.ratio;
   const double F_planet = std::max(1.0, T_sun / (pl.N * g.r_bs));
 
@@ -285,7 +285,7 @@ void TrainScene::buildStages(const DriveTrain& train) {
   // Torque each body passes on at the operating point, from the sun backwards: the colour
   // scale of each stage's mesh force.
   double M_d = train.calcOperatingLoad();
-  if (!(M_d > 0)) M_d = model.drive.T_max * std::abs(totalRatio(model));
+  if (!(M_d > 0)) M_d = model.drive.ideal.T_max * std::abs(totalRatio(model));
   std::map<std::string, double> torque;
   torque[model.input_shaft.from] = M_d / train.getGeometry().ratio / model.input_shaft.ratio;
   std::vector<double> F_ref(model.stages.size(), 1.0);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace shearer {
@@ -142,18 +143,25 @@ struct MotorParams {
   SourceRef where;
 };
 
-/// Which supply drives the motor body.
+/// Which supply drives the motor body, in the order of DriveParams::kind's alternatives.
 enum class DriveType { Ideal, Dtc, Dol };
 /// Winding connection of the direct-on-line supply.
 enum class Connection { Star, Delta };
 
-/// Drive parameters: ideal speed source, DTC inverter, or direct-on-line grid.
-struct DriveParams {
-  DriveType type = DriveType::Ideal;
-  // Ideal drive: T = Kp (w_ref - w) + Ki * integral(w_ref - w), clamped to +-T_max.
-  double ideal_Kp = 0;  ///< N m s/rad
-  double ideal_Ki = 0;  ///< N m/rad
-  // DTC (docs/theory.md section 6).
+/// The ideal speed source: T = Kp (w_ref - w) + Ki * integral(w_ref - w), clamped to +-T_max.
+/// Every model has one: it drives the motor body with type="ideal" and with a scenario's
+/// `--drive ideal`, whatever the model's own drive.
+struct IdealDriveParams {
+  double Kp = 0;     ///< N m s/rad
+  double Ki = 0;     ///< N m/rad
+  double T_max = 0;  ///< torque limit, N m (0: unlimited)
+};
+
+/// The ideal drive selected (type="ideal"): no parameters beyond DriveParams::ideal.
+struct IdealDriveKind {};
+
+/// The DTC inverter (docs/theory.md section 6).
+struct DtcDriveParams {
   double V_dc = 0;         ///< DC link voltage, V
   double T_s = 0;          ///< DTC sampling period, s
   double T_speed = 0;      ///< speed loop period, s
@@ -163,15 +171,31 @@ struct DriveParams {
   double w_base = 0;       ///< base speed for field weakening, rad/s (mechanical)
   double Kp = 0;           ///< speed PI gain, N m s/rad
   double Ki = 0;           ///< speed PI integral gain, N m/rad
-  double T_max = 0;        ///< torque limit, N m (also the ideal drive's limit)
+  double T_max = 0;        ///< torque reference limit, N m
   double ramp_max = 0;     ///< speed reference rate limit, rad/s^2
   bool true_flux = false;  ///< use the machine's true flux instead of the estimator
-  // Direct on line.
+};
+
+/// The grid, direct on line.
+struct DolDriveParams {
   double V_line = 0;  ///< RMS line-line voltage, V
   double f_grid = 0;  ///< Hz
   Connection connection = Connection::Star;
   double t_on = 0;  ///< switch-on time, s
+};
+
+/// The drive of the motor body: one of the three kinds, with the ideal source always at hand.
+struct DriveParams {
+  std::variant<IdealDriveKind, DtcDriveParams, DolDriveParams> kind;
+  IdealDriveParams ideal;  ///< the ideal source (type="ideal" or a scenario's --drive ideal)
   SourceRef where;
+
+  /// Which kind the model selects.
+  DriveType type() const { return DriveType(kind.index()); }
+  /// The DTC inverter, or nullptr when the model selects another kind.
+  const DtcDriveParams* dtc() const { return std::get_if<DtcDriveParams>(&kind); }
+  /// The grid supply, or nullptr when the model selects another kind.
+  const DolDriveParams* dol() const { return std::get_if<DolDriveParams>(&kind); }
 };
 
 /// A whole loaded model: the cutting drive from motor to drum.

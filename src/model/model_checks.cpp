@@ -277,32 +277,34 @@ void checkChain(const Checker& c, const Model& m) {
   }
 }
 
-void checkDrive(const Checker& c, const DriveParams& d) {
-  if (d.type == DriveType::Dtc) {
+void checkDrive(const Checker& c, const DriveParams& drive) {
+  if (const DtcDriveParams* dtc = drive.dtc()) {
+    const DtcDriveParams& d = *dtc;
     const std::pair<const char*, double> must[] = {
         {"flux_band", d.d_psi}, {"torque_band", d.d_T}, {"Kp", d.Kp}, {"torque_max", d.T_max}};
     for (const auto& [attr, v] : must)
       if (!(v > 0))
-        c.fail(d.where, attr, std::string(attr) + " = " + num(v) + " for a DTC drive",
+        c.fail(drive.where, attr, std::string(attr) + " = " + num(v) + " for a DTC drive",
                "a value > 0 for type=\"dtc\"");
     // Derived from the motor's rated values when not given: they must come out usable.
     const std::pair<const char*, double> derived_values[] = {
         {"V_dc", d.V_dc}, {"flux_ref", d.psi_ref}, {"base_speed", d.w_base}};
     for (const auto& [attr, v] : derived_values)
       if (!(v > 0) || !std::isnormal(v))
-        c.fail(d.where, attr,
+        c.fail(drive.where, attr,
                std::string(attr) + " = " + num(v) +
                    " (given, or derived from the rated values of shearer:motor)",
                "a normal value > 0: give " + std::string(attr) + " or realistic rated values");
     if (d.T_s > kDtcPeriodHigh)
-      c.warn(d.where, "T_s",
+      c.warn(drive.where, "T_s",
              "DTC period " + num(d.T_s * 1e6) + " us is above " + num(kDtcPeriodHigh * 1e6) +
                  " us: large torque ripple");
     if (d.T_speed < d.T_s)
-      c.warn(d.where, "speed_period", "speed-loop period is shorter than the DTC period T_s");
+      c.warn(drive.where, "speed_period", "speed-loop period is shorter than the DTC period T_s");
   }
-  if (d.type == DriveType::Ideal && !(d.T_max > 0))
-    c.fail(d.where, "torque_max", "torque_max = " + num(d.T_max) + " for an ideal drive",
+  if (drive.type() == DriveType::Ideal && !(drive.ideal.T_max > 0))
+    c.fail(drive.where, "torque_max",
+           "torque_max = " + num(drive.ideal.T_max) + " for an ideal drive",
            "a value > 0 for type=\"ideal\"");
 }
 

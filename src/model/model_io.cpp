@@ -726,31 +726,41 @@ class Loader {
     const ElementReader r = one("shearer:drive");
     d.where = r.where();
     const std::string type = r.choice("type");
-    d.type = type == "ideal" ? DriveType::Ideal : type == "dtc" ? DriveType::Dtc : DriveType::Dol;
-    const bool dtc = d.type == DriveType::Dtc;
+    const bool dtc = type == "dtc";
     for (const char* attr : {"flux_band", "torque_band", "Kp", "Ki", "torque_max"})
       if (dtc && !r.has(attr)) r.missing(attr, "required for type=\"dtc\"");
-    if (d.type == DriveType::Ideal && !r.has("torque_max"))
+    if (type == "ideal" && !r.has("torque_max"))
       r.missing("torque_max", "required for type=\"ideal\"");
+    // Every attribute is read, so the values kept for another type are checked too; the model
+    // keeps the selected kind's.
     const double w_s = 2 * kPi * mo.f_rated;
-    d.V_dc = r.number("V_dc", 3 * std::sqrt(2.0) / kPi * mo.V_rated);
-    d.T_s = r.number("T_s");
-    d.T_speed = r.number("speed_period");
-    d.d_psi = r.number("flux_band", 0);
-    d.d_T = r.number("torque_band", 0);
-    d.psi_ref = r.number("flux_ref", std::sqrt(2.0 / 3.0) * mo.V_rated / w_s);
-    d.w_base = r.number("base_speed", w_s / mo.p);
-    d.Kp = r.number("Kp", 0);
-    d.Ki = r.number("Ki", 0);
-    d.T_max = r.number("torque_max", 0);
-    d.ramp_max = r.number("ramp_max");
-    d.true_flux = r.choice("flux_source") == "true";
-    d.ideal_Kp = r.number("ideal_Kp");
-    d.ideal_Ki = r.number("ideal_Ki");
-    d.V_line = r.number("dol_voltage", mo.V_rated);
-    d.f_grid = r.number("dol_frequency", mo.f_rated);
-    d.connection = r.choice("connection") == "delta" ? Connection::Delta : Connection::Star;
-    d.t_on = r.number("switch_on");
+    DtcDriveParams c;
+    c.V_dc = r.number("V_dc", 3 * std::sqrt(2.0) / kPi * mo.V_rated);
+    c.T_s = r.number("T_s");
+    c.T_speed = r.number("speed_period");
+    c.d_psi = r.number("flux_band", 0);
+    c.d_T = r.number("torque_band", 0);
+    c.psi_ref = r.number("flux_ref", std::sqrt(2.0 / 3.0) * mo.V_rated / w_s);
+    c.w_base = r.number("base_speed", w_s / mo.p);
+    c.Kp = r.number("Kp", 0);
+    c.Ki = r.number("Ki", 0);
+    c.T_max = r.number("torque_max", 0);
+    c.ramp_max = r.number("ramp_max");
+    c.true_flux = r.choice("flux_source") == "true";
+    d.ideal.Kp = r.number("ideal_Kp");
+    d.ideal.Ki = r.number("ideal_Ki");
+    d.ideal.T_max = c.T_max;
+    DolDriveParams g;
+    g.V_line = r.number("dol_voltage", mo.V_rated);
+    g.f_grid = r.number("dol_frequency", mo.f_rated);
+    g.connection = r.choice("connection") == "delta" ? Connection::Delta : Connection::Star;
+    g.t_on = r.number("switch_on");
+    if (type == "ideal")
+      d.kind = IdealDriveKind{};
+    else if (dtc)
+      d.kind = c;
+    else
+      d.kind = g;
   }
 
   MeshParams readMesh(const tinyxml2::XMLElement* e) const {
@@ -1130,6 +1140,13 @@ class ElementWriter {
   }
   ElementWriter& integer(const std::string& name, int v) { return set(name, std::to_string(v)); }
   ElementWriter& text(const std::string& name, const std::string& v) { return set(name, v); }
+  /// Leaves an optional attribute out: it does not apply to what is written.
+  ElementWriter& omit(const std::string& name) {
+    if (spec(name).required)
+      throw std::logic_error("writeModel: " + spec_.name + " " + name + " is required");
+    omitted_.insert(name);
+    return *this;
+  }
   ElementWriter& list(const std::string& name, const std::vector<double>& v) {
     std::string s;
     for (double x : v) s += (s.empty() ? "" : " ") + formatNumber(x);
@@ -1140,6 +1157,7 @@ class ElementWriter {
   std::string str(const std::string& indent, const std::string& children = "") const {
     std::string s = indent + "<" + spec_.name;
     for (const auto& a : spec_.attributes) {
+      if (omitted_.count(a.name)) continue;
       const auto it = values_.find(a.name);
       if (it == values_.end())
         throw std::logic_error("writeModel: " + spec_.name + " " + a.name + " not written");
@@ -1162,7 +1180,45 @@ class ElementWriter {
   }
   const ElementSpec& spec_;
   std::map<std::string, std::string> values_;
+  std::set<std::string> omitted_;
 };
+
+// The drive element: its type, the selected kind's attributes, and the ideal source's gains.
+ElementWriter driveElement(const DriveParams& d) {
+  ElementWriter w("shearer:drive");
+  const char* const dtc_only[] = {"V_dc",        "T_s",      "speed_period", "flux_band",
+                                  "torque_band", "flux_ref", "base_speed",   "Kp",
+                                  "Ki",          "ramp_max", "flux_source"};
+  const char* const dol_only[] = {"dol_voltage", "dol_frequency", "connection", "switch_on"};
+  w.number("ideal_Kp", d.ideal.Kp).number("ideal_Ki", d.ideal.Ki);
+  if (const DtcDriveParams* c = d.dtc())
+    w.text("type", "dtc")
+        .number("V_dc", c->V_dc)
+        .number("T_s", c->T_s)
+        .number("speed_period", c->T_speed)
+        .number("flux_band", c->d_psi)
+        .number("torque_band", c->d_T)
+        .number("flux_ref", c->psi_ref)
+        .number("base_speed", c->w_base)
+        .number("Kp", c->Kp)
+        .number("Ki", c->Ki)
+        .number("torque_max", c->T_max)
+        .number("ramp_max", c->ramp_max)
+        .text("flux_source", c->true_flux ? "true" : "estimator");
+  else
+    for (const char* a : dtc_only) w.omit(a);
+  if (const DolDriveParams* g = d.dol())
+    w.text("type", "dol")
+        .number("dol_voltage", g->V_line)
+        .number("dol_frequency", g->f_grid)
+        .text("connection", g->connection == Connection::Delta ? "delta" : "star")
+        .number("switch_on", g->t_on);
+  else
+    for (const char* a : dol_only) w.omit(a);
+  if (d.type() == DriveType::Ideal) w.text("type", "ideal");
+  if (!d.dtc()) w.number("torque_max", d.ideal.T_max);
+  return w;
+}
 
 std::string writeMesh(const MeshParams& m, const std::string& kind, const std::string& indent) {
   ElementWriter w("shearer:mesh");
@@ -1218,6 +1274,30 @@ bool same(const SpurStageParams& a, const SpurStageParams& b) {
          a.z_2 == b.z_2 && a.module == b.module && a.alpha == b.alpha &&
          a.face_width == b.face_width && a.addendum == b.addendum && a.phase == b.phase &&
          same(a.mesh, b.mesh);
+}
+
+bool same(const DtcDriveParams& a, const DtcDriveParams& b) {
+  return a.V_dc == b.V_dc && a.T_s == b.T_s && a.T_speed == b.T_speed && a.d_psi == b.d_psi &&
+         a.d_T == b.d_T && a.psi_ref == b.psi_ref && a.w_base == b.w_base && a.Kp == b.Kp &&
+         a.Ki == b.Ki && a.T_max == b.T_max && a.ramp_max == b.ramp_max &&
+         a.true_flux == b.true_flux;
+}
+
+bool same(const DolDriveParams& a, const DolDriveParams& b) {
+  return a.V_line == b.V_line && a.f_grid == b.f_grid && a.connection == b.connection &&
+         a.t_on == b.t_on;
+}
+
+bool same(const IdealDriveKind&, const IdealDriveKind&) {
+  return true;
+}
+
+bool same(const DriveParams& a, const DriveParams& b) {
+  if (a.kind.index() != b.kind.index()) return false;
+  const bool kind = std::visit(
+      [&](const auto& x) { return same(x, std::get<std::decay_t<decltype(x)>>(b.kind)); }, a.kind);
+  return kind && a.ideal.Kp == b.ideal.Kp && a.ideal.Ki == b.ideal.Ki &&
+         a.ideal.T_max == b.ideal.T_max;
 }
 
 template <typename T>
@@ -1292,30 +1372,7 @@ std::string writeModel(const Model& m) {
            .number("rated_frequency", mo.f_rated)
            .number("rated_current", mo.I_rated)
            .str(in1);
-  const DriveParams& d = m.drive;
-  o << ElementWriter("shearer:drive")
-           .text("type", d.type == DriveType::Ideal ? "ideal"
-                         : d.type == DriveType::Dtc ? "dtc"
-                                                    : "dol")
-           .number("V_dc", d.V_dc)
-           .number("T_s", d.T_s)
-           .number("speed_period", d.T_speed)
-           .number("flux_band", d.d_psi)
-           .number("torque_band", d.d_T)
-           .number("flux_ref", d.psi_ref)
-           .number("base_speed", d.w_base)
-           .number("Kp", d.Kp)
-           .number("Ki", d.Ki)
-           .number("torque_max", d.T_max)
-           .number("ramp_max", d.ramp_max)
-           .text("flux_source", d.true_flux ? "true" : "estimator")
-           .number("ideal_Kp", d.ideal_Kp)
-           .number("ideal_Ki", d.ideal_Ki)
-           .number("dol_voltage", d.V_line)
-           .number("dol_frequency", d.f_grid)
-           .text("connection", d.connection == Connection::Delta ? "delta" : "star")
-           .number("switch_on", d.t_on)
-           .str(in1);
+  o << driveElement(m.drive).str(in1);
   for (const auto& s : m.stages)
     o << ElementWriter("shearer:parallel_stage")
              .text("name", s.name)
@@ -1389,13 +1446,7 @@ bool sameModel(const Model& a, const Model& b) {
                      ma.P_rated == mb.P_rated && ma.V_rated == mb.V_rated &&
                      ma.f_rated == mb.f_rated && ma.I_rated == mb.I_rated;
   const DriveParams &da = a.drive, &db = b.drive;
-  const bool drive = da.type == db.type && da.ideal_Kp == db.ideal_Kp &&
-                     da.ideal_Ki == db.ideal_Ki && da.V_dc == db.V_dc && da.T_s == db.T_s &&
-                     da.T_speed == db.T_speed && da.d_psi == db.d_psi && da.d_T == db.d_T &&
-                     da.psi_ref == db.psi_ref && da.w_base == db.w_base && da.Kp == db.Kp &&
-                     da.Ki == db.Ki && da.T_max == db.T_max && da.ramp_max == db.ramp_max &&
-                     da.true_flux == db.true_flux && da.V_line == db.V_line &&
-                     da.f_grid == db.f_grid && da.connection == db.connection && da.t_on == db.t_on;
+  const bool drive = same(da, db);
   const PlanetaryParams &pa = a.planetary, &pb = b.planetary;
   const bool planetary = pa.N == pb.N && pa.z_s == pb.z_s && pa.z_p == pb.z_p && pa.z_r == pb.z_r &&
                          pa.module == pb.module && pa.alpha == pb.alpha &&

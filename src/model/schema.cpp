@@ -177,7 +177,10 @@ std::vector<ElementSpec> buildSchema() {
        "exactly one",
        "The supply of the motor: `ideal` (a PI torque source on the motor speed), `dtc` (the "
        "DTC inverter of docs/theory.md section 6) or `dol` (the grid, direct on line, "
-       "docs/theory.md section 5).",
+       "docs/theory.md section 5). The attributes of the other types may stay in the file, "
+       "so a change of type needs no other edit: they are checked, and the loaded model "
+       "keeps the selected type's (and the ideal gains, which a scenario's `--drive ideal` "
+       "uses whatever the type).",
        {
            choice("type", {"ideal", "dtc", "dol"}, "", "which supply drives the motor"),
            derived("V_dc", Quantity::Voltage,

@@ -123,9 +123,9 @@ ReferenceModel::ReferenceModel(const Model& model, const Options& opt) : opt_(op
     sin_br_[n] = std::sin(br);
   }
 
-  Kp_ = model.drive.ideal_Kp;
-  Ki_ = model.drive.ideal_Ki;
-  T_max_ = model.drive.T_max;
+  Kp_ = model.drive.ideal.Kp;
+  Ki_ = model.drive.ideal.Ki;
+  T_max_ = model.drive.ideal.T_max;
 
   const DrumParams& d = model.drum;
   D_ = d.D;

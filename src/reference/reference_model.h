@@ -72,7 +72,7 @@ struct Options {
 class ReferenceModel {
  public:
   /// Builds the integrator for a model with the lumped motor axis. The motor is driven by the
-  /// ideal PI drive of model.drive (ideal_Kp, ideal_Ki, T_max) whatever model.drive.type says;
+  /// ideal PI drive of model.drive.ideal (Kp, Ki, T_max) whatever kind model.drive selects;
   /// the induction machine and DTC are not part of this model. Throws
   /// std::invalid_argument for explicit parallel stages (model.stages not empty), more than
   /// kMaxPlanets planets, a random load fluctuation (model.drum.kappa != 0), or parameters

@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "forces/constants.h"
 #include "system/steady_state.h"
 
 namespace shearer {
@@ -178,22 +179,22 @@ void DriveTrain::build() {
   // Drive.
   if (!opt_.drive) return;
   static_torque_ = addStaticTorque(forces_, motor_);
-  drive_type_ = opt_.use_model_drive ? model_.drive.type : DriveType::Ideal;
+  drive_type_ = opt_.use_model_drive ? model_.drive.type() : DriveType::Ideal;
   if (drive_type_ == DriveType::Ideal) {
-    ideal_ = &IdealSpeedDrive::add(forces_, motor_, idealDriveLaw(model_.drive), model_.op.w_m);
+    ideal_ =
+        &IdealSpeedDrive::add(forces_, motor_, idealDriveLaw(model_.drive.ideal), model_.op.w_m);
     return;
   }
   const InductionMachineParams mp = machineParams(mo);
-  const DriveParams& d = model_.drive;
-  if (drive_type_ == DriveType::Dtc) {
+  if (const DtcDriveParams* d = model_.drive.dtc()) {
     DtcReferenceRamp ramp;
     ramp.enabled = true;
     ramp.w_ref0 = model_.op.w_m;
-    dtc_ = &DtcInductionMotor::add(forces_, motor_, mp, dtcParams(d),
+    dtc_ = &DtcInductionMotor::add(forces_, motor_, mp, dtcParams(*d),
                                    DtcInductionMotor::Sampling::EventHandler, ramp);
     machine_ = dtc_;
   } else {
-    grid_ = &GridInductionMotor::add(forces_, motor_, mp, gridSupply(d));
+    grid_ = &GridInductionMotor::add(forces_, motor_, mp, gridSupply(*model_.drive.dol()));
     machine_ = grid_;
   }
 }
@@ -248,7 +249,7 @@ void DriveTrain::setAtRest(SimTK::State& s) const {
     // deeper chips and the load stalls the motor. The haul stays off until the drive has
     // reached the operating speed (at its rate limit, or 0.5 s for the ideal drive), then
     // ramps to the operating haul speed over 0.5 s.
-    const double ramp_max = dtcParams(model_.drive).ramp_max;
+    const double ramp_max = dtc_ ? dtc_->getDtcParams().ramp_max : 0.0;
     const double ramp =
         drive_type_ == DriveType::Dtc && ramp_max > 0 ? model_.op.w_m / ramp_max : 0.5;
     load_->setHaulRamp(s, 0, 0, 0);
@@ -379,7 +380,20 @@ double DriveTrain::calcEquivalentInertia() const {
 
 double DriveTrain::calcNoLoadCurrent() const {
   const double L_s = model_.motor.L_ls + model_.motor.L_m;
-  return L_s > 0 ? dtcParams(model_.drive).psi_ref / L_s / std::sqrt(2.0) : 0.0;
+  if (!(L_s > 0)) return 0.0;
+  // The flux the drive holds at no load: the DTC reference; on the grid, the winding voltage
+  // over the grid's angular frequency; for the ideal source, the motor's rated flux.
+  double psi = 0;
+  if (const DtcDriveParams* d = model_.drive.dtc()) {
+    psi = d->psi_ref;
+  } else if (const DolDriveParams* g = model_.drive.dol()) {
+    const double V_winding =
+        g->connection == Connection::Delta ? std::sqrt(3.0) * g->V_line : g->V_line;
+    psi = std::sqrt(2.0 / 3.0) * V_winding / (2 * kPi * g->f_grid);
+  } else {
+    psi = std::sqrt(2.0 / 3.0) * model_.motor.V_rated / (2 * kPi * model_.motor.f_rated);
+  }
+  return psi / L_s / std::sqrt(2.0);
 }
 
 }  // namespace shearer

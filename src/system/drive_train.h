@@ -156,8 +156,8 @@ class DriveTrain {
   /// Inertia of the whole train referred to the motor axis (2 x kinetic energy at a rolling
   /// motor speed of 1 rad/s), kg m^2.
   double calcEquivalentInertia() const;
-  /// RMS magnetizing (no-load) current at the flux reference, psi_ref / (L_ls + L_m) / sqrt 2,
-  /// A (0 without the flux reference).
+  /// RMS magnetizing (no-load) current psi / (L_ls + L_m) / sqrt 2, A, at the flux the drive
+  /// holds: the DTC reference, the grid's V / w, or the motor's rated flux for the ideal source.
   double calcNoLoadCurrent() const;
 
  private:

@@ -15,7 +15,7 @@ InductionMachineParams machineParams(const MotorParams& mo) {
   return mp;
 }
 
-DtcParams dtcParams(const DriveParams& d) {
+DtcParams dtcParams(const DtcDriveParams& d) {
   DtcParams dp;
   dp.V_dc = d.V_dc;
   dp.T_s = d.T_s;
@@ -32,7 +32,7 @@ DtcParams dtcParams(const DriveParams& d) {
   return dp;
 }
 
-GridSupply gridSupply(const DriveParams& d) {
+GridSupply gridSupply(const DolDriveParams& d) {
   GridSupply g;
   g.V_line_rms = d.V_line;
   g.f = d.f_grid;
@@ -42,10 +42,10 @@ GridSupply gridSupply(const DriveParams& d) {
   return g;
 }
 
-IdealDriveLaw idealDriveLaw(const DriveParams& d) {
+IdealDriveLaw idealDriveLaw(const IdealDriveParams& d) {
   IdealDriveLaw law;
-  law.Kp = d.ideal_Kp;
-  law.Ki = d.ideal_Ki;
+  law.Kp = d.Kp;
+  law.Ki = d.Ki;
   law.T_max = d.T_max;
   return law;
 }

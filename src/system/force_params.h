@@ -19,13 +19,13 @@ namespace shearer {
 /// in H, pole pairs).
 InductionMachineParams machineParams(const MotorParams& motor);
 /// The DTC inverter data of a model's drive element (type dtc), SI units as in DtcParams.
-DtcParams dtcParams(const DriveParams& drive);
+DtcParams dtcParams(const DtcDriveParams& drive);
 /// The grid supply of a model's drive element (type dol): line voltage (V RMS), frequency
 /// (Hz), connection and switch-on time (s); the meter period keeps its default.
-GridSupply gridSupply(const DriveParams& drive);
+GridSupply gridSupply(const DolDriveParams& drive);
 /// The ideal speed drive's law: the drive element's ideal gains (N m s/rad, N m/rad) and its
 /// torque limit T_max (N m).
-IdealDriveLaw idealDriveLaw(const DriveParams& drive);
+IdealDriveLaw idealDriveLaw(const IdealDriveParams& ideal);
 /// GoktanParams of a model's drum (dimensions in m, angles in rad).
 GoktanParams goktanParams(const DrumParams& drum);
 /// The mesh law of a model mesh with contact ratio eps and damping c (N s/m); switching

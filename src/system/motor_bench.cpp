@@ -54,14 +54,13 @@ SimTK::Body::Rigid rotorBody(double J) {
 }  // namespace
 
 bool motorBenchUsesDtc(const Model& model, const MotorBenchOverrides& o) {
-  return o.dtc.value_or(model.drive.type != DriveType::Dol);
+  return o.dtc.value_or(model.drive.type() != DriveType::Dol);
 }
 
 MotorBenchSpec resolveMotorBench(const Model& m, const MotorBenchOverrides& o) {
   MotorBenchSpec sc;
   sc.model_name = m.name;
   const MotorParams& mo = m.motor;
-  const DriveParams& d = m.drive;
   InductionMachineParams& mp = sc.machine;
   mp = machineParams(mo);
   mp.R_s = o.R_s.value_or(mp.R_s);
@@ -82,11 +81,17 @@ MotorBenchSpec resolveMotorBench(const Model& m, const MotorBenchOverrides& o) {
   sc.T_rated = mo.P_rated > 0 && w_sync_rated > 0 ? mo.P_rated / w_sync_rated : 0.0;
 
   sc.dtc = motorBenchUsesDtc(m, o);
-  sc.t_on = o.t_on.value_or(sc.dtc ? 0.0 : d.t_on);
+  const DolDriveParams* dol = m.drive.dol();
+  sc.t_on = o.t_on.value_or(dol && !sc.dtc ? dol->t_on : 0.0);
   double w_max = 0;  // largest speed the scenario asks for, rad/s
   if (sc.dtc) {
+    const DtcDriveParams* dtc = m.drive.dtc();
+    if (!dtc)
+      throw std::invalid_argument(
+          "motor data: the DTC supply needs the DTC parameters of a type=\"dtc\" shearer:drive; "
+          "the model's drive is type=\"dol\" (use --supply dol, or a model with a DTC drive)");
     DtcParams& dp = sc.drive;
-    dp = dtcParams(d);
+    dp = dtcParams(*dtc);
     dp.ramp_max = o.ramp_max.value_or(dp.ramp_max);
     dp.validate();
     sc.w_ref = o.w_ref.value_or(m.op.w_m);
@@ -94,8 +99,14 @@ MotorBenchSpec resolveMotorBench(const Model& m, const MotorBenchOverrides& o) {
     w_max = std::max({std::abs(sc.w_ref), dp.w_base});
   } else {
     GridSupply& gs = sc.grid;
-    gs = gridSupply(d);
-    gs.V_line_rms = o.V_line.value_or(gs.V_line_rms > 0 ? gs.V_line_rms : mo.V_rated);
+    // A model whose drive is not dol: the grid at the motor's rated voltage and frequency.
+    if (dol) {
+      gs = gridSupply(*dol);
+    } else {
+      gs.V_line_rms = mo.V_rated;
+      gs.f = mo.f_rated;
+    }
+    gs.V_line_rms = o.V_line.value_or(gs.V_line_rms);
     gs.f = o.f_grid.value_or(gs.f);
     gs.connection = o.connection.value_or(gs.connection);
     gs.t_on = sc.t_on;

@@ -97,8 +97,8 @@ TEST_CASE("DOL start onto a quadratic load settles where the equivalent circuit 
                                       1.0, SimTK::Vec3(0), SimTK::Inertia(0.6 * kJ, 0.6 * kJ, kJ))),
                                   SimTK::Transform());
   GridSupply g;
-  g.V_line_rms = model.drive.V_line;
-  g.f = model.drive.f_grid;
+  g.V_line_rms = model.motor.V_rated;
+  g.f = model.motor.f_rated;
   const GridInductionMotor& motor = GridInductionMotor::add(forces, rotor, m, g);
   BenchLoadParams lp;
   lp.kind = BenchLoadKind::Quadratic;
@@ -176,7 +176,7 @@ TEST_CASE("Drive train with the DTC motor holds 1350 rpm from the steady state",
   const double ripple = rmsFluctAfter(tr, 2, kSettle) / T_mean;
   const double f_sw = motor.getMeanSwitchingFrequency(s);
   const MachineSteadyState ss =
-      calcSteadyStateAtFlux(machineOf(model), model.drive.psi_ref, T_load, w_op);
+      calcSteadyStateAtFlux(machineOf(model), model.drive.dtc()->psi_ref, T_load, w_op);
   INFO("worst speed deviation " << worst * 100 << " %, i_rms " << i_rms << " A, mean T_e " << T_mean
                                 << " N m, ripple " << ripple * 100 << " %, f_sw " << f_sw << " Hz");
   CHECK(worst < kSpeedTol);

@@ -123,8 +123,10 @@ TEST_CASE("The full-scale model loads with the docs/parameters.md values", "[mod
     CHECK_THAT(m.motor.body.J, WithinRel(8.0, kUnitRel));
   }
   SECTION("drive") {
-    const DriveParams& d = m.drive;
-    CHECK(d.type == DriveType::Dtc);
+    CHECK(m.drive.type() == DriveType::Dtc);
+    REQUIRE(m.drive.dtc());
+    CHECK_FALSE(m.drive.dol());
+    const DtcDriveParams& d = *m.drive.dtc();
     CHECK_THAT(d.V_dc, WithinRel(1600, kUnitRel));
     CHECK_THAT(d.T_s, WithinRel(20e-6, kUnitRel));
     CHECK_THAT(d.T_speed, WithinRel(100e-6, kUnitRel));
@@ -137,10 +139,9 @@ TEST_CASE("The full-scale model loads with the docs/parameters.md values", "[mod
     CHECK_THAT(d.T_max, WithinRel(3900, kUnitRel));
     CHECK_THAT(d.ramp_max, WithinRel(1000 * kRpm, kUnitRel));
     CHECK_FALSE(d.true_flux);
-    CHECK_THAT(d.ideal_Kp, WithinRel(2000, kUnitRel));
-    CHECK_THAT(d.ideal_Ki, WithinRel(1e5, kUnitRel));
-    CHECK_THAT(d.V_line, WithinRel(1140, kUnitRel));
-    CHECK(d.connection == Connection::Star);
+    CHECK_THAT(m.drive.ideal.Kp, WithinRel(2000, kUnitRel));
+    CHECK_THAT(m.drive.ideal.Ki, WithinRel(1e5, kUnitRel));
+    CHECK_THAT(m.drive.ideal.T_max, WithinRel(3900, kUnitRel));
   }
   SECTION("shafts") {
     CHECK(m.stages.empty());
@@ -246,8 +247,9 @@ TEST_CASE("The test rig model loads with its documented values", "[model]") {
   CHECK(totalRatio(m) > 0);
   CHECK_THAT(totalRatio(m), WithinRel(68.0 / 21 * 68.0 / 25 * (1 + 58.0 / 14), kUnitRel));
   CHECK_THAT(m.op.w_m, WithinRel(1349.83 * kRpm, kUnitRel));
-  CHECK(1.1 * m.op.w_m < m.drive.w_base);
-  CHECK_THAT(m.drive.V_dc, WithinRel(600, kUnitRel));
+  REQUIRE(m.drive.dtc());
+  CHECK(1.1 * m.op.w_m < m.drive.dtc()->w_base);
+  CHECK_THAT(m.drive.dtc()->V_dc, WithinRel(600, kUnitRel));
   CHECK_THAT(m.op.w_m / totalRatio(m), WithinAbs(29.8 * kRpm, kDrumSpeedAbs));
 
   // 15 kW, 400 V, p = 2: the 200 hp preset scaled by 149.14 / 15 at constant per-unit
@@ -280,6 +282,27 @@ TEST_CASE("Write then read is identity for the shipped models", "[model]") {
   }
 }
 
+TEST_CASE("The drive keeps the selected type's parameters, and the writer writes only those",
+          "[model]") {
+  const std::string base = readText(modelPath("shearer.urdf"));
+  for (const char* type : {"ideal", "dtc", "dol"}) {
+    INFO(type);
+    const Model m = loadModelFromString(
+        replaceOnce(base, "type=\"dtc\"", std::string("type=\"") + type + "\""), "type.urdf");
+    const bool dtc = std::string(type) == "dtc", dol = std::string(type) == "dol";
+    CHECK((m.drive.dtc() != nullptr) == dtc);
+    CHECK((m.drive.dol() != nullptr) == dol);
+    // The ideal source is always there, with the file's gains and torque limit.
+    CHECK_THAT(m.drive.ideal.Kp, WithinRel(2000, kUnitRel));
+    CHECK_THAT(m.drive.ideal.T_max, WithinRel(3900, kUnitRel));
+    const std::string text = writeModel(m);
+    CHECK((text.find("flux_band=") != std::string::npos) == dtc);
+    CHECK((text.find("dol_voltage=") != std::string::npos) == dol);
+    CHECK(text.find("torque_max=") != std::string::npos);
+    CHECK(sameModel(m, loadModelFromString(text, "written.urdf")));
+  }
+}
+
 TEST_CASE("sameModel sees a change in any part of the model", "[model]") {
   const Model m = loadModel(modelPath("test_rig.urdf"));
   CHECK(sameModel(m, m));
@@ -293,8 +316,11 @@ TEST_CASE("sameModel sees a change in any part of the model", "[model]") {
   c.shafts[0].J += 1e-9;
   CHECK_FALSE(sameModel(m, c));
   Model d = m;
-  d.drive.connection = Connection::Delta;
+  d.drive.kind = IdealDriveKind{};
   CHECK_FALSE(sameModel(m, d));
+  Model d2 = m;
+  d2.drive.ideal.Ki *= 2;
+  CHECK_FALSE(sameModel(m, d2));
   // Where a value came from is not part of the model.
   Model e = m;
   e.planetary.where.line += 3;
@@ -382,14 +408,25 @@ TEST_CASE("The base model of the invalid files is valid and loads without warnin
   CHECK(warnings.empty());
   // Defaults documented in models/README.md, applied where the base leaves them out.
   CHECK_THAT(m.motor.f_rated, WithinRel(50, kUnitRel));
-  CHECK_THAT(m.drive.T_speed, WithinRel(100e-6, kUnitRel));
-  CHECK_THAT(m.drive.ramp_max, WithinRel(1000 * kRpm, kUnitRel));
-  CHECK_THAT(m.drive.ideal_Kp, WithinRel(2000, kUnitRel));
-  CHECK_THAT(m.drive.ideal_Ki, WithinRel(1e5, kUnitRel));
-  CHECK_THAT(m.drive.V_dc, WithinRel(3 * std::sqrt(2.0) / kPi * 400, kUnitRel));
-  CHECK_THAT(m.drive.psi_ref, WithinRel(std::sqrt(2.0 / 3.0) * 400 / (100 * kPi), kUnitRel));
-  CHECK_THAT(m.drive.w_base, WithinRel(1500 * kRpm, kUnitRel));
-  CHECK_THAT(m.drive.V_line, WithinRel(400, kUnitRel));
+  REQUIRE(m.drive.dtc());
+  const DtcDriveParams& dtc = *m.drive.dtc();
+  CHECK_THAT(dtc.T_speed, WithinRel(100e-6, kUnitRel));
+  CHECK_THAT(dtc.ramp_max, WithinRel(1000 * kRpm, kUnitRel));
+  CHECK_THAT(m.drive.ideal.Kp, WithinRel(2000, kUnitRel));
+  CHECK_THAT(m.drive.ideal.Ki, WithinRel(1e5, kUnitRel));
+  CHECK(m.drive.ideal.T_max == dtc.T_max);
+  CHECK_THAT(dtc.V_dc, WithinRel(3 * std::sqrt(2.0) / kPi * 400, kUnitRel));
+  CHECK_THAT(dtc.psi_ref, WithinRel(std::sqrt(2.0 / 3.0) * 400 / (100 * kPi), kUnitRel));
+  CHECK_THAT(dtc.w_base, WithinRel(1500 * kRpm, kUnitRel));
+  // The grid's defaults, with the same element switched to type="dol".
+  const Model g = loadModelFromString(
+      replaceOnce(readText(dataPath("model_base.urdf")), "type=\"dtc\"", "type=\"dol\""),
+      "dol.urdf");
+  REQUIRE(g.drive.dol());
+  CHECK_THAT(g.drive.dol()->V_line, WithinRel(400, kUnitRel));
+  CHECK_THAT(g.drive.dol()->f_grid, WithinRel(50, kUnitRel));
+  CHECK(g.drive.dol()->connection == Connection::Star);
+  CHECK(g.drive.dol()->t_on == 0);
   CHECK_THAT(m.planetary.alpha, WithinRel(20 * kDeg, kUnitRel));
   CHECK(m.planetary.addendum == 1.0);
   CHECK(m.planetary.gamma_rs == 0.0);

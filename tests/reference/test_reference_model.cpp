@@ -49,12 +49,10 @@ Model defaultModel() {
   m.motor.P_rated = 300e3;
   m.motor.V_rated = 1140;
   // Ideal drive: docs/parameters.md gives no separate ideal-drive gains; use the speed PI's.
-  m.drive.type = shearer::DriveType::Ideal;
-  m.drive.ideal_Kp = 540;
-  m.drive.ideal_Ki = 6800;
-  m.drive.Kp = 540;
-  m.drive.Ki = 6800;
-  m.drive.T_max = 3900;
+  m.drive.kind = shearer::IdealDriveKind{};
+  m.drive.ideal.Kp = 540;
+  m.drive.ideal.Ki = 6800;
+  m.drive.ideal.T_max = 3900;
   m.input_shaft.from = "motor";
   m.input_shaft.to = "sun";
   m.input_shaft.ratio = 9.107;
@@ -592,10 +590,10 @@ TEST_CASE("Reference ideal drive clamps at the torque limit without winding up",
   r.setSteadyRolling(m.op.w_m);
   r.options().w_ref = m.op.w_m + 20.0;
   r.advanceTo(0.01);
-  CHECK(r.T_m() == m.drive.T_max);
+  CHECK(r.T_m() == m.drive.ideal.T_max);
   const double I0 = r.driveIntegral();
   r.advanceTo(0.02);
-  CHECK(r.T_m() == m.drive.T_max);
+  CHECK(r.T_m() == m.drive.ideal.T_max);
   CHECK(r.driveIntegral() == I0);
   r.options().drive = false;
   CHECK(r.T_m() == 0.0);

@@ -34,13 +34,26 @@ struct Steady {
   }
 };
 
+// The model with its drive on the grid at the motor's rated voltage and frequency, star.
+void useGrid(Model& m, double t_on) {
+  DolDriveParams g;
+  g.V_line = m.motor.V_rated;
+  g.f_grid = m.motor.f_rated;
+  g.t_on = t_on;
+  m.drive.kind = g;
+}
+
+void useDrive(Model& m, DriveType type) {
+  if (type == DriveType::Dol) useGrid(m, 0);
+  if (type == DriveType::Ideal) m.drive.kind = IdealDriveKind{};
+}
+
 }  // namespace
 
 TEST_CASE("Every guard is quiet in steady cutting at the operating point", "[reliability]") {
   for (DriveType type : {DriveType::Dtc, DriveType::Dol, DriveType::Ideal}) {
     Model m = shearerModel();
-    m.drive.type = type;
-    if (type == DriveType::Dol) m.drive.t_on = 0;
+    useDrive(m, type);
     INFO(static_cast<int>(type));
     Steady st(m);
     const GuardLimits lim = defaultGuardLimits();
@@ -81,7 +94,7 @@ TEST_CASE("The overspeed guard trips above its limit and defaults to 1.3 x the o
 TEST_CASE("The flux guard sees collapse and runaway against the DTC reference", "[reliability]") {
   Steady st(shearerModel());
   const InductionMotorElement& motor = *st.train.getInductionMotor();
-  const DriveParams& d = shearerModel().drive;
+  const DtcDriveParams& d = *shearerModel().drive.dtc();
   // 1350 r/min is below the 1500 r/min base speed: the reference is psi_ref itself.
   CHECK_THAT(fluxReference(st.train, st.s), WithinRel(d.psi_ref, kFormulaRel));
   const MachineFluxes psi = motor.getFluxes(st.s);
@@ -107,26 +120,25 @@ TEST_CASE("The flux guard sees collapse and runaway against the DTC reference", 
 TEST_CASE("On the grid the flux reference is the winding voltage over the grid frequency",
           "[reliability]") {
   Model m = shearerModel();
-  m.drive.type = DriveType::Dol;
-  m.drive.t_on = 0;
+  useGrid(m, 0);
   Steady st(m);
   // Star: sqrt(2) V_line / sqrt(3) / (2 pi f).
-  const double expected = std::sqrt(2.0 / 3.0) * m.drive.V_line / (kTwoPi * m.drive.f_grid);
+  const double expected =
+      std::sqrt(2.0 / 3.0) * m.drive.dol()->V_line / (kTwoPi * m.drive.dol()->f_grid);
   CHECK_THAT(fluxReference(st.train, st.s), WithinRel(expected, kFormulaRel));
 }
 
 TEST_CASE("The flux guard waits five stator transient time constants after switch-on",
           "[reliability]") {
   Model m = shearerModel();
-  m.drive.type = DriveType::Dol;
-  m.drive.t_on = 0.25;
+  useGrid(m, 0.25);
   DriveTrain train(m, Steady::options());
   const MotorParams& p = m.motor;
   const double L_s = p.L_ls + p.L_m, L_r = p.L_lr + p.L_m;
   const double sigma = 1 - p.L_m * p.L_m / (L_s * L_r);
   CHECK_THAT(fluxStartupTime(train), WithinRel(0.25 + 5 * sigma * L_s / p.R_s, kFormulaRel));
   // The ideal drive has no machine and no start-up.
-  m.drive.type = DriveType::Ideal;
+  useDrive(m, DriveType::Ideal);
   CHECK(fluxStartupTime(DriveTrain(m, Steady::options())) == 0);
 }
 

@@ -27,7 +27,9 @@ TEST_CASE("The parameter mapping copies the model's motor and grid data", "[syst
   CHECK(mp.R_s == m.motor.R_s);
   CHECK(mp.L_m == m.motor.L_m);
   CHECK(mp.p == m.motor.p);
-  DriveParams d = m.drive;
+  DolDriveParams d;
+  d.V_line = 1000;
+  d.f_grid = 60;
   d.connection = Connection::Delta;
   d.t_on = 0.25;
   const GridSupply g = gridSupply(d);
@@ -35,10 +37,41 @@ TEST_CASE("The parameter mapping copies the model's motor and grid data", "[syst
   CHECK(g.f == d.f_grid);
   CHECK(g.connection == WindingConnection::Delta);
   CHECK(g.t_on == 0.25);
-  const DtcParams dp = dtcParams(m.drive);
-  CHECK(dp.T_s == m.drive.T_s);
-  CHECK(dp.ramp_max == m.drive.ramp_max);
-  CHECK(idealDriveLaw(m.drive).T_max == m.drive.T_max);
+  REQUIRE(m.drive.dtc());
+  const DtcParams dp = dtcParams(*m.drive.dtc());
+  CHECK(dp.T_s == m.drive.dtc()->T_s);
+  CHECK(dp.ramp_max == m.drive.dtc()->ramp_max);
+  CHECK(dp.T_max == m.drive.dtc()->T_max);
+  const IdealDriveLaw law = idealDriveLaw(m.drive.ideal);
+  CHECK(law.Kp == m.drive.ideal.Kp);
+  CHECK(law.Ki == m.drive.ideal.Ki);
+  CHECK(law.T_max == m.drive.ideal.T_max);
+}
+
+TEST_CASE("The motor bench takes the grid from the rated values when the model's drive is not dol",
+          "[system]") {
+  MotorBenchOverrides o;
+  o.dtc = false;
+  const Model& m = shearerModel();
+  REQUIRE(m.drive.dtc());
+  const MotorBenchSpec sc = resolveMotorBench(m, o);
+  CHECK(sc.grid.V_line_rms == m.motor.V_rated);
+  CHECK(sc.grid.f == m.motor.f_rated);
+  CHECK(sc.grid.connection == WindingConnection::Star);
+  CHECK(sc.t_on == 0);
+  // The inverter needs the DTC data a dol model does not hold: a clear refusal.
+  Model dol = m;
+  DolDriveParams g;
+  g.V_line = 1000;
+  g.f_grid = 60;
+  dol.drive.kind = g;
+  o.dtc = true;
+  CHECK_THROWS_WITH(resolveMotorBench(dol, o), Contains("type=\"dtc\" shearer:drive"));
+  o.dtc.reset();
+  const MotorBenchSpec from_model = resolveMotorBench(dol, o);
+  CHECK_FALSE(from_model.dtc);
+  CHECK(from_model.grid.V_line_rms == 1000);
+  CHECK(from_model.grid.f == 60);
 }
 
 TEST_CASE("The motor bench resolves the model's data and the overrides", "[system]") {
