@@ -426,8 +426,8 @@ class Loader {
     Model m;
     m.name = robot_->Attribute("name") ? robot_->Attribute("name") : "";
     m.source_file = src_.file();
-    readOperatingPoint(m.op);
-    readMotor(m.motor);
+    for (const ElementSpec& e : modelSchema())
+      if (e.isBound()) readBound(m, e);
     readDrive(m.drive, m.motor);
     readPlanetary(m.planetary);
     readStages(m);
@@ -698,28 +698,29 @@ class Loader {
     return ElementReader(src_, v[0], *findElementSpec(name));
   }
 
-  void readOperatingPoint(OperatingPoint& op) {
-    const ElementReader r = one("shearer:operating_point");
-    op.where = r.where();
-    op.w_m = r.number("motor_speed");
-    op.v_q = r.number("haul_speed");
-    op.hard = r.choice("seam") == "hard";
-  }
-
-  void readMotor(MotorParams& mo) {
-    const ElementReader r = one("shearer:motor");
-    mo.where = r.where();
-    mo.body.link = r.text("link");
-    mo.R_s = r.number("R_s");
-    mo.R_r = r.number("R_r");
-    mo.L_ls = r.number("L_ls");
-    mo.L_lr = r.number("L_lr");
-    mo.L_m = r.number("L_m");
-    mo.p = r.integer("pole_pairs");
-    mo.P_rated = r.number("rated_power");
-    mo.V_rated = r.number("rated_voltage");
-    mo.f_rated = r.number("rated_frequency");
-    mo.I_rated = r.number("rated_current");
+  // A bound element (ElementSpec::isBound): every attribute read into its field.
+  void readBound(Model& m, const ElementSpec& spec) const {
+    const ElementReader r = one(spec.name);
+    spec.set_where(m, r.where());
+    for (const AttributeSpec& a : spec.attributes) {
+      switch (a.kind) {
+        case AttrKind::Number:
+          a.field.set(m, r.number(a.name));
+          break;
+        case AttrKind::Integer:
+          a.field.set(m, r.integer(a.name));
+          break;
+        case AttrKind::Text:
+          a.field.set(m, r.text(a.name));
+          break;
+        case AttrKind::Choice:
+          a.field.set(m, r.choice(a.name));
+          break;
+        case AttrKind::NumberList:
+          a.field.set(m, r.list(a.name));
+          break;
+      }
+    }
   }
 
   void readDrive(DriveParams& d, const MotorParams& mo) {
@@ -1183,6 +1184,30 @@ class ElementWriter {
   std::set<std::string> omitted_;
 };
 
+// A bound element (ElementSpec::isBound): every attribute from its field.
+ElementWriter boundElement(const Model& m, const ElementSpec& spec) {
+  ElementWriter w(spec.name);
+  for (const AttributeSpec& a : spec.attributes) {
+    const AttrValue v = a.field.get(m);
+    switch (a.kind) {
+      case AttrKind::Number:
+        w.number(a.name, std::get<double>(v));
+        break;
+      case AttrKind::Integer:
+        w.integer(a.name, std::get<int>(v));
+        break;
+      case AttrKind::Text:
+      case AttrKind::Choice:
+        w.text(a.name, std::get<std::string>(v));
+        break;
+      case AttrKind::NumberList:
+        w.list(a.name, std::get<std::vector<double>>(v));
+        break;
+    }
+  }
+  return w;
+}
+
 // The drive element: its type, the selected kind's attributes, and the ideal source's gains.
 ElementWriter driveElement(const DriveParams& d) {
   ElementWriter w("shearer:drive");
@@ -1353,25 +1378,8 @@ std::string writeModel(const Model& m) {
                   exactOffset(p.carrier.y, p.planet.y));
 
   const std::string in1 = "  ", in2 = "    ";
-  o << ElementWriter("shearer:operating_point")
-           .number("motor_speed", m.op.w_m)
-           .number("haul_speed", m.op.v_q)
-           .text("seam", m.op.hard ? "hard" : "soft")
-           .str(in1);
-  const MotorParams& mo = m.motor;
-  o << ElementWriter("shearer:motor")
-           .text("link", mo.body.link)
-           .number("R_s", mo.R_s)
-           .number("R_r", mo.R_r)
-           .number("L_ls", mo.L_ls)
-           .number("L_lr", mo.L_lr)
-           .number("L_m", mo.L_m)
-           .integer("pole_pairs", mo.p)
-           .number("rated_power", mo.P_rated)
-           .number("rated_voltage", mo.V_rated)
-           .number("rated_frequency", mo.f_rated)
-           .number("rated_current", mo.I_rated)
-           .str(in1);
+  for (const ElementSpec& e : modelSchema())
+    if (e.isBound()) o << boundElement(m, e).str(in1);
   o << driveElement(m.drive).str(in1);
   for (const auto& s : m.stages)
     o << ElementWriter("shearer:parallel_stage")
@@ -1440,11 +1448,13 @@ std::string writeModel(const Model& m) {
 }
 
 bool sameModel(const Model& a, const Model& b) {
-  const MotorParams &ma = a.motor, &mb = b.motor;
-  const bool motor = same(ma.body, mb.body) && ma.R_s == mb.R_s && ma.R_r == mb.R_r &&
-                     ma.L_ls == mb.L_ls && ma.L_lr == mb.L_lr && ma.L_m == mb.L_m && ma.p == mb.p &&
-                     ma.P_rated == mb.P_rated && ma.V_rated == mb.V_rated &&
-                     ma.f_rated == mb.f_rated && ma.I_rated == mb.I_rated;
+  // The bound elements, attribute by attribute; the motor's body (inertia, position) comes
+  // from the URDF part.
+  bool bound = true;
+  for (const ElementSpec& e : modelSchema())
+    if (e.isBound())
+      for (const AttributeSpec& f : e.attributes) bound = bound && f.field.get(a) == f.field.get(b);
+  const bool motor = same(a.motor.body, b.motor.body);
   const DriveParams &da = a.drive, &db = b.drive;
   const bool drive = same(da, db);
   const PlanetaryParams &pa = a.planetary, &pb = b.planetary;
@@ -1463,10 +1473,9 @@ bool sameModel(const Model& a, const Model& b) {
                     ra.kappa == rb.kappa && ra.fluct_bandwidth == rb.fluct_bandwidth;
   const bool coal =
       a.coal.sigma_t_hard == b.coal.sigma_t_hard && a.coal.sigma_t_soft == b.coal.sigma_t_soft;
-  const bool op = a.op.w_m == b.op.w_m && a.op.v_q == b.op.v_q && a.op.hard == b.op.hard;
-  return a.name == b.name && motor && drive && sameList(a.shafts, b.shafts) &&
+  return a.name == b.name && bound && motor && drive && sameList(a.shafts, b.shafts) &&
          sameList(a.stages, b.stages) && same(a.input_shaft, b.input_shaft) && planetary &&
-         same(a.output_shaft, b.output_shaft) && drum && coal && op;
+         same(a.output_shaft, b.output_shaft) && drum && coal;
 }
 
 void validateModel(const Model& model, std::vector<std::string>* warnings) {

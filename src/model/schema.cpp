@@ -100,6 +100,17 @@ AttributeSpec choice(std::string name, std::vector<std::string> choices, std::st
   return a;
 }
 
+AttributeSpec bind(AttributeSpec a, FieldBinding f) {
+  a.field = std::move(f);
+  return a;
+}
+
+// The set_where of a bound element whose struct is the Model member `part`.
+template <class Part>
+std::function<void(Model&, const SourceRef&)> whereOf(Part Model::*part) {
+  return [=](Model& m, const SourceRef& w) { (m.*part).where = w; };
+}
+
 std::vector<AttributeSpec> meshAttributes() {
   AttributeSpec kind = choice("kind", {"sun_planet", "ring_planet", "external"}, "",
                               "which mesh: sun_planet or ring_planet inside "
@@ -130,19 +141,24 @@ std::vector<AttributeSpec> meshAttributes() {
 std::vector<ElementSpec> buildSchema() {
   std::vector<ElementSpec> s;
 
-  s.push_back(
-      {"shearer:operating_point",
-       "robot",
-       "exactly one",
-       "The operating point the model declares: where steady_cut runs and scenarios "
-       "start.",
-       {
-           required("motor_speed", Quantity::AngularSpeed, positive(),
-                    "motor speed w_m (the drive's speed reference)"),
-           required("haul_speed", Quantity::LinearSpeed, nonNegative(),
-                    "haul speed v_q of the shearer along the face"),
-           choice("seam", {"hard", "soft"}, "hard", "which coal strength of shearer:coal is cut"),
-       }});
+  s.push_back({"shearer:operating_point",
+               "robot",
+               "exactly one",
+               "The operating point the model declares: where steady_cut runs and scenarios "
+               "start.",
+               {
+                   bind(required("motor_speed", Quantity::AngularSpeed, positive(),
+                                 "motor speed w_m (the drive's speed reference)"),
+                        field(&Model::op, &OperatingPoint::w_m)),
+                   bind(required("haul_speed", Quantity::LinearSpeed, nonNegative(),
+                                 "haul speed v_q of the shearer along the face"),
+                        field(&Model::op, &OperatingPoint::v_q)),
+                   // hard = true: the words in the order of the bool's values.
+                   bind(choice("seam", {"hard", "soft"}, "hard",
+                               "which coal strength of shearer:coal is cut"),
+                        choiceField({"soft", "hard"}, &Model::op, &OperatingPoint::hard)),
+               },
+               whereOf(&Model::op)});
 
   s.push_back(
       {"shearer:motor",
@@ -152,24 +168,36 @@ std::vector<ElementSpec> buildSchema() {
        "to the stator. The rotor's inertia is the URDF link named by `link` (with no "
        "explicit stages it includes the lumped parallel stages).",
        {
-           text("link", "motor", "URDF link of the rotor"),
-           required("R_s", Quantity::Resistance, positive(), "stator resistance"),
-           required("R_r", Quantity::Resistance, positive(),
-                    "rotor resistance referred to the stator"),
-           required("L_ls", Quantity::Inductance, positive(), "stator leakage inductance"),
-           required("L_lr", Quantity::Inductance, positive(),
-                    "rotor leakage inductance referred to the stator"),
-           required("L_m", Quantity::Inductance, positive(), "magnetising inductance"),
-           integer("pole_pairs", atLeastOne(), "pole pairs p"),
-           required("rated_power", Quantity::Power, positive(),
-                    "rated mechanical power (informative)"),
-           required("rated_voltage", Quantity::Voltage, positive(),
-                    "rated RMS line-to-line voltage"),
-           optional("rated_frequency", Quantity::Frequency, "50 Hz", positive(),
-                    "rated supply frequency"),
-           required("rated_current", Quantity::Current, positive(),
-                    "rated RMS line current (the default allowable current)"),
-       }});
+           bind(text("link", "motor", "URDF link of the rotor"),
+                field(&Model::motor, &MotorParams::body, &BodyParams::link)),
+           bind(required("R_s", Quantity::Resistance, positive(), "stator resistance"),
+                field(&Model::motor, &MotorParams::R_s)),
+           bind(required("R_r", Quantity::Resistance, positive(),
+                         "rotor resistance referred to the stator"),
+                field(&Model::motor, &MotorParams::R_r)),
+           bind(required("L_ls", Quantity::Inductance, positive(), "stator leakage inductance"),
+                field(&Model::motor, &MotorParams::L_ls)),
+           bind(required("L_lr", Quantity::Inductance, positive(),
+                         "rotor leakage inductance referred to the stator"),
+                field(&Model::motor, &MotorParams::L_lr)),
+           bind(required("L_m", Quantity::Inductance, positive(), "magnetising inductance"),
+                field(&Model::motor, &MotorParams::L_m)),
+           bind(integer("pole_pairs", atLeastOne(), "pole pairs p"),
+                field(&Model::motor, &MotorParams::p)),
+           bind(required("rated_power", Quantity::Power, positive(),
+                         "rated mechanical power (informative)"),
+                field(&Model::motor, &MotorParams::P_rated)),
+           bind(required("rated_voltage", Quantity::Voltage, positive(),
+                         "rated RMS line-to-line voltage"),
+                field(&Model::motor, &MotorParams::V_rated)),
+           bind(optional("rated_frequency", Quantity::Frequency, "50 Hz", positive(),
+                         "rated supply frequency"),
+                field(&Model::motor, &MotorParams::f_rated)),
+           bind(required("rated_current", Quantity::Current, positive(),
+                         "rated RMS line current (the default allowable current)"),
+                field(&Model::motor, &MotorParams::I_rated)),
+       },
+       whereOf(&Model::motor)});
 
   s.push_back(
       {"shearer:drive",

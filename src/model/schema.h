@@ -6,6 +6,8 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "model/model.h"
@@ -40,6 +42,50 @@ struct Range {
   bool contains(double v) const;
 };
 
+/// An attribute's value as the loader reads it and the writer writes it: a number in SI units
+/// (Number), a whole number (Integer), a name or a choice's word (Text, Choice), or a list of
+/// numbers in SI units (NumberList).
+using AttrValue = std::variant<double, int, std::string, std::vector<double>>;
+
+/// Where an attribute's value lives in a Model: with it, the loader, the writer and sameModel
+/// handle the attribute from the schema alone, with no code of their own.
+struct FieldBinding {
+  std::function<void(Model&, const AttrValue&)> set;
+  std::function<AttrValue(const Model&)> get;
+  explicit operator bool() const { return bool(set); }
+};
+
+/// The binding of the field reached from a Model by a chain of member pointers, e.g.
+/// field(&Model::motor, &MotorParams::R_s). The field is a double, int, std::string or
+/// std::vector<double>.
+template <class... Members>
+FieldBinding field(Members... path) {
+  FieldBinding b;
+  b.set = [=](Model& m, const AttrValue& v) {
+    auto& f = (m.*....*path);
+    f = std::get<std::decay_t<decltype(f)>>(v);
+  };
+  b.get = [=](const Model& m) -> AttrValue { return (m.*....*path); };
+  return b;
+}
+
+/// The binding of an enum (or bool) field to a choice: words[i] is the value T(i).
+template <class... Members>
+FieldBinding choiceField(std::vector<std::string> words, Members... path) {
+  FieldBinding b;
+  b.set = [=](Model& m, const AttrValue& v) {
+    auto& f = (m.*....*path);
+    using T = std::decay_t<decltype(f)>;
+    const std::string& word = std::get<std::string>(v);
+    for (std::size_t i = 0; i < words.size(); ++i)
+      if (words[i] == word) f = static_cast<T>(i);
+  };
+  b.get = [=](const Model& m) -> AttrValue {
+    return words.at(static_cast<std::size_t>((m.*....*path)));
+  };
+  return b;
+}
+
 /// One attribute of an extension element.
 struct AttributeSpec {
   std::string name;
@@ -51,6 +97,7 @@ struct AttributeSpec {
   Range range;
   std::vector<std::string> choices;  ///< for Choice
   std::string meaning;               ///< one line for the tag reference
+  FieldBinding field;                ///< where the value lives, for a bound element
 };
 
 /// One extension element.
@@ -60,6 +107,12 @@ struct ElementSpec {
   std::string count;    ///< how many, e.g. "exactly one"
   std::string meaning;  ///< one paragraph for the tag reference
   std::vector<AttributeSpec> attributes;
+  /// Set for a bound element: one that appears exactly once in <robot>, with every attribute
+  /// bound to a field and no derived or conditional default. The loader, the writer and
+  /// sameModel then handle it from the schema alone; this stores where it was read.
+  std::function<void(Model&, const SourceRef&)> set_where = nullptr;
+  /// Whether the element is bound (see set_where).
+  bool isBound() const { return bool(set_where); }
   /// The attribute spec, or nullptr.
   const AttributeSpec* find(const std::string& attribute) const;
   /// Names of all attributes, in order.

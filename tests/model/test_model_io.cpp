@@ -738,3 +738,55 @@ TEST_CASE("models README documents every extension element and attribute", "[mod
     }
   }
 }
+
+TEST_CASE("Every attribute of a bound element is read, written and compared through its field",
+          "[model]") {
+  const Model m = loadModel(modelPath("shearer.urdf"));
+  int bound_elements = 0;
+  for (const ElementSpec& e : modelSchema()) {
+    if (!e.isBound()) continue;
+    ++bound_elements;
+    for (const AttributeSpec& a : e.attributes) {
+      INFO(e.name + " " + a.name);
+      REQUIRE(a.field);
+      // The loader fills a bound attribute from the file or the schema's default alone.
+      CHECK((a.required || !a.default_value.empty()));
+      CHECK(a.default_doc.empty());
+      const AttrValue now = a.field.get(m);
+      AttrValue next = now;
+      switch (a.kind) {
+        case AttrKind::Number: {
+          const double x = std::get<double>(now);
+          next = x != 0 ? 1.25 * x : 1.0;
+          REQUIRE(a.range.contains(std::get<double>(next)));
+          break;
+        }
+        case AttrKind::Integer:
+          next = std::get<int>(now) + 1;
+          break;
+        case AttrKind::NumberList:
+          next = std::vector<double>{1.0, 2.0};
+          break;
+        case AttrKind::Text:
+          next = std::get<std::string>(now) + "_renamed";
+          break;
+        case AttrKind::Choice:
+          for (const std::string& word : a.choices)
+            if (word != std::get<std::string>(now)) next = word;
+          break;
+      }
+      if (next == now) continue;  // a choice with one word
+      Model changed = m;
+      a.field.set(changed, next);
+      CHECK(a.field.get(changed) == next);
+      CHECK_FALSE(sameModel(m, changed));
+      // A renamed link must be renamed in the URDF part too: the value alone cannot load.
+      if (a.kind == AttrKind::Text) continue;
+      const Model back = loadModelFromString(writeModel(changed), "changed.urdf");
+      CHECK(a.field.get(back) == next);
+      CHECK(sameModel(changed, back));
+    }
+  }
+  // The operating point and the motor are bound.
+  CHECK(bound_elements >= 2);
+}
