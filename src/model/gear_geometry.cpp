@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "forces/constants.h"
+#include "model/tvms.h"
 
 namespace shearer {
 
@@ -60,9 +61,10 @@ PlanetaryGeometry planetaryGeometry(const PlanetaryParams& p) {
   g.r_c = g.r_s + g.r_p;
   g.eps_sp = contactRatioExternal(p.module, p.z_s, p.z_p, p.alpha, p.addendum);
   g.eps_rp = contactRatioInternal(p.module, p.z_p, p.z_r, p.alpha, p.addendum);
+  // The phases the tooth positions give (tests/model/test_planet_phasing.cpp derives them).
   for (double phi : p.planet_angles) {
-    g.gamma_s.push_back(frac(p.z_s * phi / kTwoPi));
-    g.gamma_r.push_back(frac(frac(-p.z_r * phi / kTwoPi) + p.gamma_rs));
+    g.gamma_s.push_back(tvms::sunMeshPhase(p.z_s, phi));
+    g.gamma_r.push_back(frac(tvms::ringMeshPhase(p.z_r, phi) + p.gamma_rs));
   }
   g.ratio = 1.0 + static_cast<double>(p.z_r) / p.z_s;
   return g;

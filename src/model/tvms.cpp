@@ -368,12 +368,26 @@ std::vector<double> meshCycle(const GearPair& pair, int samples) {
   return k;
 }
 
+namespace {
+
+// A phase within round-off of a whole cycle is a whole cycle: z phi / 2 pi for a planet angle
+// typed in degrees (120 deg) misses its integer by about 1e-15, and 1 - 1e-15 would put an
+// in-phase planet a full cycle's worth of switching away from its neighbours. 1e-9 cycles is
+// 25 pm of a 25 mm base pitch, far below any assembly tolerance.
+constexpr double kWholeCycleSnap = 1e-9;
+
+double phaseOfCycles(double x) {
+  return std::abs(x - std::round(x)) < kWholeCycleSnap ? 0.0 : fracPart(x);
+}
+
+}  // namespace
+
 double sunMeshPhase(int z_s, double phi) {
-  return fracPart(-z_s * phi / kTwoPi);
+  return phaseOfCycles(-z_s * phi / kTwoPi);
 }
 
 double ringMeshPhase(int z_r, double phi) {
-  return fracPart(z_r * phi / kTwoPi);
+  return phaseOfCycles(z_r * phi / kTwoPi);
 }
 
 }  // namespace shearer::tvms

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "forces/constants.h"
+#include "model/gear_geometry.h"
 #include "model/tvms.h"
 
 using Catch::Matchers::WithinAbs;
@@ -232,6 +233,30 @@ TEST_CASE("planet mesh phases follow the tooth positions", "[tvms][phasing]") {
     for (double o : offsets) CHECK_THAT(cycleDiff(o, offsets.front()), WithinAbs(0.0, kPhaseAbs));
   }
 
+  SECTION("the simulated meshes take the phases of the tooth positions") {
+    // planetaryGeometry gives the drive train, the reference integrator and the modal
+    // analysis their phases: the same as the teeth, for every planet of the unequal layout.
+    PlanetaryParams pl;
+    pl.z_s = z_s;
+    pl.z_p = z_p;
+    pl.z_r = z_r;
+    pl.module = m;
+    pl.alpha = alpha;
+    pl.addendum = 1.0;
+    pl.N = static_cast<int>(k_n.size());
+    for (int k : k_n) pl.planet_angles.push_back(kTwoPi * k / (z_s + z_r));
+    const PlanetaryGeometry g = planetaryGeometry(pl);
+    const double u_s0 = sunPhase(0.0, 0.0), u_r0 = ringPhase(0.0, 0.0);
+    for (std::size_t n = 0; n < k_n.size(); ++n) {
+      INFO("planet " << n + 1);
+      const double phi = pl.planet_angles[n];
+      CHECK_THAT(cycleDiff(g.gamma_s[n], frac1(sunPhase(0.0, phi) - u_s0)),
+                 WithinAbs(0.0, kPhaseAbs));
+      CHECK_THAT(cycleDiff(g.gamma_r[n], frac1(ringPhase(0.0, phi) - u_r0)),
+                 WithinAbs(0.0, kPhaseAbs));
+    }
+  }
+
   SECTION("the spacing chosen tells the two sign conventions apart") {
     // For planet 1 (k = 20) frac(z_s phi/2pi) = 0.048 against frac(-z_s phi/2pi) = 0.952.
     const double phi = kTwoPi * k_n[1] / (z_s + z_r);
@@ -240,4 +265,16 @@ TEST_CASE("planet mesh phases follow the tooth positions", "[tvms][phasing]") {
     CHECK(std::abs(cycleDiff(tvms::ringMeshPhase(z_r, phi), frac1(-z_r * phi / kTwoPi))) >
           kDistinctAbs);
   }
+}
+
+TEST_CASE("a planet angle typed in degrees gives in-phase planets exactly in phase",
+          "[tvms][phasing]") {
+  // 18 and 66 teeth, planets at 120 and 240 degrees: z phi / 2 pi = 6, 12, 22 and 44 in
+  // exact arithmetic, within 1e-15 of it in floating point.
+  for (double phi : {120 * kRadPerDeg, 240 * kRadPerDeg}) {
+    CHECK(tvms::sunMeshPhase(18, phi) == 0.0);
+    CHECK(tvms::ringMeshPhase(66, phi) == 0.0);
+  }
+  // A planet a quarter turn on with 17 teeth is a quarter cycle back: 1 - 0.25.
+  CHECK_THAT(tvms::sunMeshPhase(17, 90 * kRadPerDeg), WithinAbs(0.75, kPhaseAbs));
 }
