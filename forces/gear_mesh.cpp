@@ -1,5 +1,6 @@
 #include "forces/gear_mesh.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "forces/constants.h"
@@ -47,9 +48,18 @@ double deflectionRate(const GearMeshLaw& law, const GearMeshGeometry& g, double 
 }  // namespace
 
 void GearMeshLaw::validate() const {
-  checks::requirePositive(kOwner, "single-pair stiffness k_single", "N/m", k_single);
-  checks::requirePositive(kOwner, "double-pair stiffness k_double", "N/m", k_double);
-  if (!(eps >= 1.0 && eps < kMaxRectangularContactRatio))
+  if (!k_pair.empty()) {
+    if (k_pair.size() < 2)
+      checks::reject(kOwner, "the single-pair stiffness table needs at least 2 points",
+                     static_cast<double>(k_pair.size()));
+    for (double k : k_pair) checks::requirePositive(kOwner, "single-pair stiffness", "N/m", k);
+    if (!(eps >= 1.0) || !std::isfinite(eps))
+      checks::reject(kOwner, "contact ratio eps must be >= 1", eps);
+  } else {
+    checks::requirePositive(kOwner, "single-pair stiffness k_single", "N/m", k_single);
+    checks::requirePositive(kOwner, "double-pair stiffness k_double", "N/m", k_double);
+  }
+  if (k_pair.empty() && !(eps >= 1.0 && eps < kMaxRectangularContactRatio))
     checks::reject(kOwner,
                    "contact ratio eps must be >= 1 and below 2 (the rectangular law alternates "
                    "one and two tooth pairs)",
@@ -60,7 +70,61 @@ void GearMeshLaw::validate() const {
 }
 
 double GearMeshLaw::stiffness(double xi) const {
-  return fracPart(xi) < eps - 1.0 ? k_double : k_single;
+  const double u = fracPart(xi);
+  if (k_pair.empty()) return u < eps - 1.0 ? k_double : k_single;
+  double k = 0;
+  for (double s = u; s < eps; s += 1.0) k += pairStiffness(s);
+  return k;
+}
+
+double GearMeshLaw::pairStiffness(double s) const {
+  const double x = s / eps * static_cast<double>(k_pair.size() - 1);
+  const std::size_t last = k_pair.size() - 2;
+  const std::size_t i = x <= 0 ? 0 : std::min(static_cast<std::size_t>(x), last);
+  const double t = x - static_cast<double>(i);
+  return k_pair[i] + t * (k_pair[i + 1] - k_pair[i]);
+}
+
+namespace {
+
+// The values of the geometry law at the cycle positions where its extremes can lie.
+std::vector<double> extremeCandidates(const GearMeshLaw& law) {
+  // k(u) is linear between the points frac(s_i) of the table and jumps where a pair enters
+  // (u = 0) or leaves (u = frac(eps)): its extremes lie at those points or just beside a jump.
+  constexpr double kBeside = 1e-12;  // cycles: the side of a jump, far below a table step
+  std::vector<double> k;
+  const double n = static_cast<double>(law.k_pair.size() - 1);
+  for (std::size_t i = 0; i < law.k_pair.size(); ++i) k.push_back(law.stiffness(law.eps * i / n));
+  const double exit = fracPart(law.eps);
+  for (double u : {0.0, 1.0 - kBeside, exit, exit - kBeside}) k.push_back(law.stiffness(u));
+  return k;
+}
+
+}  // namespace
+
+double GearMeshLaw::minStiffness() const {
+  if (k_pair.empty()) return std::min(k_single, k_double);
+  const std::vector<double> k = extremeCandidates(*this);
+  return *std::min_element(k.begin(), k.end());
+}
+
+double GearMeshLaw::maxStiffness() const {
+  if (k_pair.empty()) return std::max(k_single, k_double);
+  const std::vector<double> k = extremeCandidates(*this);
+  return *std::max_element(k.begin(), k.end());
+}
+
+double GearMeshLaw::meanStiffness() const {
+  if (k_pair.empty()) {
+    if (eps >= 2.0) return k_double;
+    const double duty = eps - 1.0;
+    return duty * k_double + (1.0 - duty) * k_single;
+  }
+  // Each pair is in contact for eps cycles and a new one enters every cycle: the mean over a
+  // cycle is the integral of k_pair over the path (trapezoids: exact for the interpolant).
+  double sum = 0;
+  for (std::size_t i = 0; i + 1 < k_pair.size(); ++i) sum += 0.5 * (k_pair[i] + k_pair[i + 1]);
+  return sum * eps / static_cast<double>(k_pair.size() - 1);
 }
 
 double GearMeshLaw::error(double xi) const {

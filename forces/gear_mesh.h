@@ -4,6 +4,8 @@
 
 #include <Simbody.h>
 
+#include <vector>
+
 namespace shearer {
 
 /// The rectangular law alternates one and two tooth pairs in contact, so it holds for
@@ -13,7 +15,10 @@ constexpr double kMaxRectangularContactRatio = 2.0;
 /// The mesh law along the line of action.
 ///
 ///   xi            mesh cycle coordinate (teeth passed), -
-///   k(xi)         k_double for frac(xi) < eps - 1, else k_single (rectangular), N/m
+///   k(xi)         rectangular: k_double for frac(xi) < eps - 1, else k_single, N/m;
+///                 geometry (k_pair given): sum of k_pair(frac(xi) + j) over the pairs in
+///                 contact, j = 0, 1, ... with frac(xi) + j < eps: a pair enters at
+///                 frac(xi) = 0 and leaves eps cycles later, N/m
 ///   e(xi)         e_a sin(2 pi xi + e_phase), profile error, m
 ///   delta         deflection along the line of action, m (positive = teeth pressed)
 ///   F             k(xi) * d + c * d(delta)/dt, N, with d = delta, or with backlash b > 0 the
@@ -26,11 +31,26 @@ struct GearMeshLaw {
   double e_a = 0;       ///< profile error amplitude, m, >= 0
   double e_phase = 0;   ///< profile error phase, rad
   double backlash = 0;  ///< total backlash, m, >= 0
+  /// Single-pair stiffness along the path of contact, N/m (each > 0), at pair progress
+  /// s_i = i eps / (n - 1) mesh cycles, i = 0 .. n - 1 (n >= 2), linearly interpolated: the
+  /// geometry law. Empty: the rectangular law (k_single, k_double).
+  std::vector<double> k_pair;
 
   /// Throws std::invalid_argument naming the parameter when out of range.
   void validate() const;
   /// Stiffness at mesh-cycle coordinate xi, N/m.
   double stiffness(double xi) const;
+  /// Single-pair stiffness of the geometry law at pair progress s (mesh cycles since the pair
+  /// entered contact, 0 <= s <= eps), N/m.
+  double pairStiffness(double s) const;
+  /// Mean of k(xi) over one mesh cycle, N/m: d k_double + (1 - d) k_single, d = eps - 1, for
+  /// the rectangular law, the integral of k_pair over [0, eps] for the geometry law.
+  double meanStiffness() const;
+  /// Least and largest k(xi) over one mesh cycle, N/m: k_single and k_double for the
+  /// rectangular law; for the geometry law the extremes of the interpolant, taken at the
+  /// table points and on both sides of a pair's entry and exit.
+  double minStiffness() const;
+  double maxStiffness() const;
   /// Profile error e(xi), m.
   double error(double xi) const;
   /// de/dxi, m per cycle.

@@ -40,13 +40,13 @@ const SimTK::MobilizedBody& bodyOf(const DriveTrain& t, const std::string& link)
   throw std::invalid_argument("modal analysis: no body for link '" + link + "'");
 }
 
+// The stiffness of a mesh in a contact condition: single and double contact are the
+// rectangular law's k_single and k_double, and the least and the largest stiffness over a
+// cycle of the tooth-geometry law; the mean is the mean over a cycle.
 double contactStiffness(const GearMeshLaw& law, Contact c) {
   if (c == Contact::Single) return law.k_single;
   if (c == Contact::Double) return law.k_double;
-  MeshParams mp;
-  mp.k_single = law.k_single;
-  mp.k_double = law.k_double;
-  return meanMeshStiffness(mp, law.eps);
+  return law.meanStiffness();
 }
 
 bool isMean(const MeshCondition& c) {
@@ -237,21 +237,19 @@ Eigen::MatrixXd fdStiffness(const Model& model, const ModalOptions& o, const Mes
     return calcStiffnessFD(t.getSystem(), s, o.fd_step);
   }
   Model m = model;
-  auto freeze = [](MeshParams& mp, double eps, Contact contact) {
-    GearMeshLaw law;
-    law.k_single = mp.k_single;
-    law.k_double = mp.k_double;
-    law.eps = eps;
-    mp.k_single = mp.k_double = contactStiffness(law, contact);
+  auto freeze = [](MeshParams& mp, double eps, const tvms::GearPair& pair, Contact contact) {
+    mp.k_single = mp.k_double = contactStiffness(gearMeshLaw(mp, eps, pair, true), contact);
+    mp.shape = StiffnessShape::Rectangular;
   };
   const Contact stage = stageContact(c);
   for (SpurStageParams& st : m.stages)
-    freeze(st.mesh, contactRatioExternal(st.module, st.z_1, st.z_2, st.alpha, st.addendum), stage);
+    freeze(st.mesh, contactRatioExternal(st.module, st.z_1, st.z_2, st.alpha, st.addendum),
+           stagePair(st), stage);
   if (stage != Contact::Mean) {
     // Uniform condition: every planetary mesh frozen at that contact, position irrelevant.
     const PlanetaryGeometry g = planetaryGeometry(m.planetary);
-    freeze(m.planetary.sun_planet, g.eps_sp, stage);
-    freeze(m.planetary.ring_planet, g.eps_rp, stage);
+    freeze(m.planetary.sun_planet, g.eps_sp, sunPlanetPair(m.planetary), stage);
+    freeze(m.planetary.ring_planet, g.eps_rp, ringPlanetPair(m.planetary), stage);
     DriveTrain t(m, modalBuildOptions(o.mesh_form, true));
     SimTK::State s = t.makeState();
     return calcStiffnessFD(t.getSystem(), s, o.fd_step);
@@ -266,8 +264,13 @@ Eigen::MatrixXd fdStiffness(const Model& model, const ModalOptions& o, const Mes
   for (int n = 0; n < t.getNumPlanets(); ++n) {
     const GearMeshLaw& ls = t.getSunPlanetMesh(n).getLaw();
     const GearMeshLaw& lr = t.getRingPlanetMesh(n).getLaw();
-    if (t.getSunPlanetMesh(n).calcStiffness(s) != (c.sp_double.at(n) ? ls.k_double : ls.k_single) ||
-        t.getRingPlanetMesh(n).calcStiffness(s) != (c.rp_double.at(n) ? lr.k_double : lr.k_single))
+    // A rectangular mesh must be in the condition's contact state at tau; a tooth-geometry
+    // mesh takes its stiffness at that position.
+    const bool sp_off = ls.k_pair.empty() && t.getSunPlanetMesh(n).calcStiffness(s) !=
+                                                 (c.sp_double.at(n) ? ls.k_double : ls.k_single);
+    const bool rp_off = lr.k_pair.empty() && t.getRingPlanetMesh(n).calcStiffness(s) !=
+                                                 (c.rp_double.at(n) ? lr.k_double : lr.k_single);
+    if (sp_off || rp_off)
       throw std::logic_error("meshing condition '" + c.name + "': the meshes at tau = " +
                              std::to_string(c.tau) + " are not in this contact state");
   }

@@ -50,6 +50,61 @@ double frac(double x) {
   return f >= 1.0 ? 0.0 : f;
 }
 
+double rootRadius(double module, int z, double dedendum, bool internal) {
+  tvms::ToothGeometry g{z, module, 0.0, 1.0, internal, {}};
+  g.blank.dedendum = dedendum;
+  return tvms::toothRadii(g).r_f;
+}
+
+namespace {
+
+// A gear of the model's layout; the body ratio of the fillet-foundation term from its bore
+// (external) or rim (ring) radius.
+tvms::ToothGeometry gear(int z, double module, double alpha, double addendum,
+                         const ToothBodyParams& teeth, bool internal, double body_radius) {
+  tvms::ToothGeometry g{z, module, alpha, addendum, internal, {}};
+  g.blank.dedendum = teeth.dedendum;
+  const double r_f = rootRadius(module, z, teeth.dedendum, internal);
+  g.blank.body_ratio = internal ? body_radius / r_f : r_f / body_radius;
+  return g;
+}
+
+tvms::ToothMaterial steel(const ToothBodyParams& teeth) {
+  tvms::ToothMaterial m;
+  m.E = teeth.E;
+  m.nu = teeth.nu;
+  return m;
+}
+
+}  // namespace
+
+tvms::GearPair sunPlanetPair(const PlanetaryParams& p) {
+  tvms::GearPair pair;
+  pair.g1 = gear(p.z_s, p.module, p.alpha, p.addendum, p.teeth, false, p.r_bore_sun);
+  pair.g2 = gear(p.z_p, p.module, p.alpha, p.addendum, p.teeth, false, p.r_bore_planet);
+  pair.face_width = p.face_width;
+  pair.material = steel(p.teeth);
+  return pair;
+}
+
+tvms::GearPair ringPlanetPair(const PlanetaryParams& p) {
+  tvms::GearPair pair;
+  pair.g1 = gear(p.z_p, p.module, p.alpha, p.addendum, p.teeth, false, p.r_bore_planet);
+  pair.g2 = gear(p.z_r, p.module, p.alpha, p.addendum, p.teeth, true, p.r_rim_ring);
+  pair.face_width = p.face_width;
+  pair.material = steel(p.teeth);
+  return pair;
+}
+
+tvms::GearPair stagePair(const SpurStageParams& s) {
+  tvms::GearPair pair;
+  pair.g1 = gear(s.z_1, s.module, s.alpha, s.addendum, s.teeth, false, s.r_bore_1);
+  pair.g2 = gear(s.z_2, s.module, s.alpha, s.addendum, s.teeth, false, s.r_bore_2);
+  pair.face_width = s.face_width;
+  pair.material = steel(s.teeth);
+  return pair;
+}
+
 PlanetaryGeometry planetaryGeometry(const PlanetaryParams& p) {
   PlanetaryGeometry g;
   g.r_s = pitchRadius(p.module, p.z_s);
@@ -78,8 +133,12 @@ double meanMeshStiffness(const MeshParams& m, double eps) {
 
 double meshDamping(const MeshParams& m, double eps, double J1, double r_b1, double J2,
                    double r_b2) {
+  return meshDamping(m.zeta, meanMeshStiffness(m, eps), J1, r_b1, J2, r_b2);
+}
+
+double meshDamping(double zeta, double k_mean, double J1, double r_b1, double J2, double r_b2) {
   const double m_e = J1 * J2 / (J1 * r_b2 * r_b2 + J2 * r_b1 * r_b1);
-  return 2.0 * m.zeta * std::sqrt(meanMeshStiffness(m, eps) * m_e);
+  return 2.0 * zeta * std::sqrt(k_mean * m_e);
 }
 
 double totalRatio(const Model& model) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "model/model.h"
+#include "model/tvms.h"
 
 namespace shearer {
 
@@ -41,12 +42,25 @@ PlanetaryGeometry planetaryGeometry(const PlanetaryParams& p);
 /// Fractional part in [0, 1).
 double frac(double x);
 
+/// Root radius, m: m (z / 2 - h_f*) for external teeth, m (z / 2 + h_f*) for a ring.
+double rootRadius(double module, int z, double dedendum, bool internal);
+
+/// The sun-planet tooth pair of the model (gear 1 the sun), for the mesh stiffness from the
+/// tooth geometry: teeth, module, pressure angle, addendum, dedendum, bore radii, steel.
+tvms::GearPair sunPlanetPair(const PlanetaryParams& planetary);
+/// The ring-planet tooth pair (gear 1 the planet, gear 2 the ring, internal).
+tvms::GearPair ringPlanetPair(const PlanetaryParams& planetary);
+/// The tooth pair of an explicit stage (gear 1 the driver).
+tvms::GearPair stagePair(const SpurStageParams& stage);
+
 /// Duty-cycle mean stiffness (eps - 1) k_double + (2 - eps) k_single, N/m (1 <= eps <= 2);
 /// for eps >= 2 the double-tooth value.
 double meanMeshStiffness(const MeshParams& m, double eps);
 
 /// Mesh damping c = 2 zeta sqrt(k_mean m_e), m_e = J1 J2 / (J1 r_b2^2 + J2 r_b1^2), N s/m.
 double meshDamping(const MeshParams& m, double eps, double J1, double r_b1, double J2, double r_b2);
+/// The same from the mesh's mean stiffness k_mean (N/m) and damping ratio zeta (-), N s/m.
+double meshDamping(double zeta, double k_mean, double J1, double r_b1, double J2, double r_b2);
 
 /// Motor speed / drum speed at steady state, -: i_mp (1 + z_r / z_s), times -z_2 / z_1 for
 /// each explicit external stage (each reverses the direction). Negative: the drum would turn

@@ -30,7 +30,17 @@ struct BodyParams {
 };
 
 /// Shape of the mesh-stiffness wave over one mesh cycle (docs/theory.md section 3.2).
-enum class StiffnessShape { Rectangular };
+enum class StiffnessShape {
+  Rectangular,  ///< k_double while two pairs are in contact, else k_single
+  Geometry,     ///< the mesh stiffness of the tooth geometry (docs/tvms.md)
+};
+
+/// The gear steel and the tooth root, for the mesh stiffness from the tooth geometry.
+struct ToothBodyParams {
+  double dedendum = 0;  ///< dedendum coefficient h_f*, -, in [1, 1.5]
+  double E = 0;         ///< Young's modulus, Pa, > 0
+  double nu = 0;        ///< Poisson's ratio, -, in [0, 0.5)
+};
 
 /// Stiffness, damping, error and backlash of one gear mesh (docs/theory.md sections 3.1-3.2).
 struct MeshParams {
@@ -65,6 +75,10 @@ struct PlanetaryParams {
   double alpha = 0;                       ///< pressure angle, rad
   double face_width = 0;                  ///< face width, m
   double addendum = 0;                    ///< addendum coefficient h_a*, - (tip radius r + h_a* m)
+  ToothBodyParams teeth;                  ///< dedendum and steel of the three gears
+  double r_bore_sun = 0;                  ///< sun bore radius, m, below its root radius
+  double r_bore_planet = 0;               ///< planet bore radius, m, below its root radius
+  double r_rim_ring = 0;                  ///< ring rim outer radius, m, above its root radius
   std::vector<double> planet_angles;      ///< phi_n, rad, one per planet (resolved)
   double gamma_rs = 0;                    ///< sun/ring mesh phase offset, cycles in [0, 1)
   MeshParams sun_planet;                  ///< external meshes
@@ -86,6 +100,9 @@ struct SpurStageParams {
   double alpha = 0;       ///< rad
   double face_width = 0;  ///< m
   double addendum = 0;    ///< -
+  ToothBodyParams teeth;  ///< dedendum and steel of both gears
+  double r_bore_1 = 0;    ///< driver bore radius, m, below its root radius
+  double r_bore_2 = 0;    ///< driven bore radius, m, below its root radius
   double phase = 0;       ///< mesh cycle phase, cycles in [0, 1)
   MeshParams mesh;
   SourceRef where;

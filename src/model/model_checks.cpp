@@ -101,6 +101,19 @@ void checkContactRatio(const Checker& c, const SourceRef& where, double eps,
            "addendum)");
 }
 
+// A bore inside the root circle of external teeth, or a ring's rim outside its root circle.
+void checkBody(const Checker& c, const SourceRef& where, const char* attr, const char* gear,
+               double radius, double module, int z, double dedendum, bool internal) {
+  const double r_f = rootRadius(module, z, dedendum, internal);
+  if (internal ? !(radius > r_f) : !(radius > 0 && radius < r_f))
+    c.fail(where, attr,
+           std::string(attr) + " " + mm(radius) + " of the " + gear + " is " +
+               (internal ? "not outside" : "not inside") + " its root circle (radius " + mm(r_f) +
+               ")",
+           internal ? "a rim radius above the ring's root radius"
+                    : "a bore radius between 0 and the gear's root radius");
+}
+
 double angleBetween(double a, double b) {
   return std::fabs(std::remainder(a - b, 2 * kPi));
 }
@@ -194,6 +207,10 @@ void checkPlanetary(const Checker& c, const PlanetaryParams& p) {
   checkContactRatio(c, p.where, g.eps_rp, "ring-planet");
   checkMesh(c, p.sun_planet, "sun-planet mesh");
   checkMesh(c, p.ring_planet, "ring-planet mesh");
+  const double h = p.teeth.dedendum;
+  checkBody(c, p.where, "sun_bore_radius", "sun", p.r_bore_sun, p.module, p.z_s, h, false);
+  checkBody(c, p.where, "planet_bore_radius", "planet", p.r_bore_planet, p.module, p.z_p, h, false);
+  checkBody(c, p.where, "ring_rim_radius", "ring", p.r_rim_ring, p.module, p.z_r, h, true);
 
   // Joint origins place the bodies; the simulator takes the geometry from the teeth.
   for (const BodyParams* b : {&p.sun, &p.ring}) {
@@ -237,6 +254,10 @@ void checkChain(const Checker& c, const Model& m) {
     const double eps = contactRatioExternal(s.module, s.z_1, s.z_2, s.alpha, s.addendum);
     checkContactRatio(c, s.where, eps, "stage '" + s.name + "'");
     checkMesh(c, s.mesh, "stage '" + s.name + "' mesh");
+    checkBody(c, s.where, "driver_bore_radius", "driver", s.r_bore_1, s.module, s.z_1,
+              s.teeth.dedendum, false);
+    checkBody(c, s.where, "driven_bore_radius", "driven gear", s.r_bore_2, s.module, s.z_2,
+              s.teeth.dedendum, false);
     const BodyParams* b1 = findBody(m, s.driver);
     const BodyParams* b2 = findBody(m, s.driven);
     if (b1 && b2) {

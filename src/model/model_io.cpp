@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "forces/constants.h"
+#include "model/gear_geometry.h"
 #include "model/model_checks.h"
 #include "model/schema.h"
 #include "model/units.h"
@@ -764,6 +765,14 @@ class Loader {
       d.kind = g;
   }
 
+  static ToothBodyParams readToothBody(const ElementReader& r) {
+    ToothBodyParams t;
+    t.dedendum = r.number("dedendum");
+    t.E = r.number("youngs_modulus");
+    t.nu = r.number("poisson_ratio");
+    return t;
+  }
+
   MeshParams readMesh(const tinyxml2::XMLElement* e) const {
     const ElementReader r(src_, e, *findElementSpec("shearer:mesh"));
     MeshParams m;
@@ -774,8 +783,8 @@ class Loader {
     m.e_a = r.number("profile_error");
     m.e_phase = r.number("profile_error_phase");
     m.backlash = r.number("backlash");
-    r.choice("shape");  // rectangular is the only shape so far
-    m.shape = StiffnessShape::Rectangular;
+    m.shape =
+        r.choice("shape") == "geometry" ? StiffnessShape::Geometry : StiffnessShape::Rectangular;
     return m;
   }
 
@@ -790,6 +799,13 @@ class Loader {
     p.alpha = r.number("pressure_angle");
     p.face_width = r.number("face_width");
     p.addendum = r.number("addendum");
+    p.teeth = readToothBody(r);
+    p.r_bore_sun =
+        r.number("sun_bore_radius", 0.5 * rootRadius(p.module, p.z_s, p.teeth.dedendum, false));
+    p.r_bore_planet =
+        r.number("planet_bore_radius", 0.5 * rootRadius(p.module, p.z_p, p.teeth.dedendum, false));
+    p.r_rim_ring = r.number("ring_rim_radius",
+                            rootRadius(p.module, p.z_r, p.teeth.dedendum, true) + 4 * p.module);
     p.planet_angles = r.has("planet_angles") ? r.list("planet_angles") : equallySpacedAngles(p.N);
     p.gamma_rs = r.number("ring_phase");
     p.sun.link = r.text("sun");
@@ -842,6 +858,11 @@ class Loader {
       s.alpha = r.number("pressure_angle");
       s.face_width = r.number("face_width");
       s.addendum = r.number("addendum");
+      s.teeth = readToothBody(r);
+      s.r_bore_1 = r.number("driver_bore_radius",
+                            0.5 * rootRadius(s.module, s.z_1, s.teeth.dedendum, false));
+      s.r_bore_2 = r.number("driven_bore_radius",
+                            0.5 * rootRadius(s.module, s.z_2, s.teeth.dedendum, false));
       s.phase = r.number("phase");
       const tinyxml2::XMLElement* mesh = nullptr;
       for (const auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
@@ -1254,7 +1275,7 @@ std::string writeMesh(const MeshParams& m, const std::string& kind, const std::s
       .number("profile_error", m.e_a)
       .number("profile_error_phase", m.e_phase)
       .number("backlash", m.backlash)
-      .text("shape", "rectangular");
+      .text("shape", m.shape == StiffnessShape::Geometry ? "geometry" : "rectangular");
   return w.str(indent);
 }
 
@@ -1290,6 +1311,10 @@ bool same(const MeshParams& a, const MeshParams& b) {
          a.e_a == b.e_a && a.e_phase == b.e_phase && a.backlash == b.backlash && a.shape == b.shape;
 }
 
+bool same(const ToothBodyParams& a, const ToothBodyParams& b) {
+  return a.dedendum == b.dedendum && a.E == b.E && a.nu == b.nu;
+}
+
 bool same(const ShaftParams& a, const ShaftParams& b) {
   return a.from == b.from && a.to == b.to && a.ratio == b.ratio && a.k == b.k && a.c == b.c;
 }
@@ -1297,7 +1322,8 @@ bool same(const ShaftParams& a, const ShaftParams& b) {
 bool same(const SpurStageParams& a, const SpurStageParams& b) {
   return a.name == b.name && a.driver == b.driver && a.driven == b.driven && a.z_1 == b.z_1 &&
          a.z_2 == b.z_2 && a.module == b.module && a.alpha == b.alpha &&
-         a.face_width == b.face_width && a.addendum == b.addendum && a.phase == b.phase &&
+         a.face_width == b.face_width && a.addendum == b.addendum && same(a.teeth, b.teeth) &&
+         a.r_bore_1 == b.r_bore_1 && a.r_bore_2 == b.r_bore_2 && a.phase == b.phase &&
          same(a.mesh, b.mesh);
 }
 
@@ -1392,6 +1418,11 @@ std::string writeModel(const Model& m) {
              .number("pressure_angle", s.alpha)
              .number("face_width", s.face_width)
              .number("addendum", s.addendum)
+             .number("dedendum", s.teeth.dedendum)
+             .number("youngs_modulus", s.teeth.E)
+             .number("poisson_ratio", s.teeth.nu)
+             .number("driver_bore_radius", s.r_bore_1)
+             .number("driven_bore_radius", s.r_bore_2)
              .number("phase", s.phase)
              .str(in1, writeMesh(s.mesh, "external", in2));
   const std::pair<const char*, const ShaftParams*> shafts[] = {{"input", &m.input_shaft},
@@ -1414,6 +1445,12 @@ std::string writeModel(const Model& m) {
            .number("pressure_angle", p.alpha)
            .number("face_width", p.face_width)
            .number("addendum", p.addendum)
+           .number("dedendum", p.teeth.dedendum)
+           .number("youngs_modulus", p.teeth.E)
+           .number("poisson_ratio", p.teeth.nu)
+           .number("sun_bore_radius", p.r_bore_sun)
+           .number("planet_bore_radius", p.r_bore_planet)
+           .number("ring_rim_radius", p.r_rim_ring)
            .list("planet_angles", p.planet_angles)
            .number("ring_phase", p.gamma_rs)
            .text("sun", p.sun.link)
@@ -1458,14 +1495,15 @@ bool sameModel(const Model& a, const Model& b) {
   const DriveParams &da = a.drive, &db = b.drive;
   const bool drive = same(da, db);
   const PlanetaryParams &pa = a.planetary, &pb = b.planetary;
-  const bool planetary = pa.N == pb.N && pa.z_s == pb.z_s && pa.z_p == pb.z_p && pa.z_r == pb.z_r &&
-                         pa.module == pb.module && pa.alpha == pb.alpha &&
-                         pa.face_width == pb.face_width && pa.addendum == pb.addendum &&
-                         pa.planet_angles == pb.planet_angles && pa.gamma_rs == pb.gamma_rs &&
-                         same(pa.sun_planet, pb.sun_planet) &&
-                         same(pa.ring_planet, pb.ring_planet) && pa.k_r == pb.k_r &&
-                         pa.c_r == pb.c_r && same(pa.sun, pb.sun) && same(pa.planet, pb.planet) &&
-                         same(pa.carrier, pb.carrier) && same(pa.ring, pb.ring);
+  const bool planetary =
+      pa.N == pb.N && pa.z_s == pb.z_s && pa.z_p == pb.z_p && pa.z_r == pb.z_r &&
+      pa.module == pb.module && pa.alpha == pb.alpha && pa.face_width == pb.face_width &&
+      pa.addendum == pb.addendum && same(pa.teeth, pb.teeth) && pa.r_bore_sun == pb.r_bore_sun &&
+      pa.r_bore_planet == pb.r_bore_planet && pa.r_rim_ring == pb.r_rim_ring &&
+      pa.planet_angles == pb.planet_angles && pa.gamma_rs == pb.gamma_rs &&
+      same(pa.sun_planet, pb.sun_planet) && same(pa.ring_planet, pb.ring_planet) &&
+      pa.k_r == pb.k_r && pa.c_r == pb.c_r && same(pa.sun, pb.sun) && same(pa.planet, pb.planet) &&
+      same(pa.carrier, pb.carrier) && same(pa.ring, pb.ring);
   const DrumParams &ra = a.drum, &rb = b.drum;
   const bool drum = same(ra.body, rb.body) && ra.D == rb.D && ra.N_l == rb.N_l &&
                     ra.m_l == rb.m_l && ra.alpha_a == rb.alpha_a && ra.psi == rb.psi &&

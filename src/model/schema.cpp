@@ -35,6 +35,13 @@ Range cycle() {
 Range anyValue() {
   return {};
 }
+Range dedendumRange() {
+  return {1.0, 1.5, false, false, "in [1, 1.5]"};
+}
+Range poissonRange() {
+  return {0.0, 0.5, false, true, "in [0, 0.5)"};
+}
+
 Range openDegrees(double hi_deg) {
   std::ostringstream s;
   s << "0 < value < " << hi_deg << " deg";
@@ -100,6 +107,19 @@ AttributeSpec choice(std::string name, std::vector<std::string> choices, std::st
   return a;
 }
 
+// The tooth and blank attributes of the mesh stiffness from the geometry (docs/tvms.md),
+// shared by shearer:planetary and shearer:parallel_stage.
+std::vector<AttributeSpec> toothBodyAttributes() {
+  return {
+      optional("dedendum", Quantity::Dimensionless, "1.25", dedendumRange(),
+               "dedendum coefficient h_f* (root radius r - h_f* m; ring r + h_f* m)"),
+      optional("youngs_modulus", Quantity::Stress, "206.8 GPa", positive(),
+               "Young's modulus E of the gear steel"),
+      optional("poisson_ratio", Quantity::Dimensionless, "0.3", poissonRange(),
+               "Poisson's ratio nu of the gear steel"),
+  };
+}
+
 AttributeSpec bind(AttributeSpec a, FieldBinding f) {
   a.field = std::move(f);
   return a;
@@ -132,9 +152,10 @@ std::vector<AttributeSpec> meshAttributes() {
                "phase of the profile error"),
       optional("backlash", Quantity::Length, "0 m", nonNegative(),
                "total backlash b along the line of action (0: no dead band)"),
-      choice("shape", {"rectangular"}, "rectangular",
-             "stiffness wave over one mesh cycle: k_double for frac(xi) < eps - 1, else "
-             "k_single"),
+      choice("shape", {"rectangular", "geometry"}, "rectangular",
+             "stiffness over the mesh cycle: `rectangular`, k_double for frac(xi) < eps - 1, "
+             "else k_single; `geometry`, the mesh stiffness of the tooth geometry "
+             "(docs/tvms.md), k_single and k_double then unused"),
   };
 }
 
@@ -310,6 +331,15 @@ std::vector<ElementSpec> buildSchema() {
              required("face_width", Quantity::Length, positive(), "face width b"),
              optional("addendum", Quantity::Dimensionless, "1", positive(),
                       "addendum coefficient h_a* (tip radius r + h_a* m)"),
+             toothBodyAttributes()[0],
+             toothBodyAttributes()[1],
+             toothBodyAttributes()[2],
+             derived("sun_bore_radius", Quantity::Length, "half the sun's root radius", positive(),
+                     "bore (hub) radius of the sun, below its root circle"),
+             derived("planet_bore_radius", Quantity::Length, "half the planet's root radius",
+                     positive(), "bore radius of a planet, below its root circle"),
+             derived("ring_rim_radius", Quantity::Length, "the ring's root radius + 4 module",
+                     positive(), "outer radius of the ring's rim, above its root circle"),
              angles,
              optional("ring_phase", Quantity::Dimensionless, "0", cycle(),
                       "sun/ring mesh phase offset gamma_rs, in mesh cycles"),
@@ -324,28 +354,36 @@ std::vector<ElementSpec> buildSchema() {
          }});
   }
 
-  s.push_back({"shearer:parallel_stage",
-               "robot",
-               "any number, in chain order",
-               "An explicit parallel-axis external spur pair (docs/theory.md section 3.4). "
-               "Stages form a chain: the first is driven by the motor link, each next one by "
-               "the previous one's driven link; the input shaft starts at the last driven link. "
-               "Contains one shearer:mesh.",
-               {
-                   text("name", "", "unique name of the stage"),
-                   text("driver", "", "URDF link of the driving gear's body"),
-                   text("driven", "", "URDF link of the driven gear's body"),
-                   integer("driver_teeth", atLeastOne(), "driver teeth z_1"),
-                   integer("driven_teeth", atLeastOne(), "driven teeth z_2"),
-                   required("module", Quantity::Length, positive(), "module m"),
-                   optional("pressure_angle", Quantity::Angle, "20 deg", openDegrees(45),
-                            "pressure angle alpha"),
-                   required("face_width", Quantity::Length, positive(), "face width b"),
-                   optional("addendum", Quantity::Dimensionless, "1", positive(),
-                            "addendum coefficient h_a*"),
-                   optional("phase", Quantity::Dimensionless, "0", cycle(),
-                            "mesh cycle phase at zero angles, in mesh cycles"),
-               }});
+  s.push_back(
+      {"shearer:parallel_stage",
+       "robot",
+       "any number, in chain order",
+       "An explicit parallel-axis external spur pair (docs/theory.md section 3.4). "
+       "Stages form a chain: the first is driven by the motor link, each next one by "
+       "the previous one's driven link; the input shaft starts at the last driven link. "
+       "Contains one shearer:mesh.",
+       {
+           text("name", "", "unique name of the stage"),
+           text("driver", "", "URDF link of the driving gear's body"),
+           text("driven", "", "URDF link of the driven gear's body"),
+           integer("driver_teeth", atLeastOne(), "driver teeth z_1"),
+           integer("driven_teeth", atLeastOne(), "driven teeth z_2"),
+           required("module", Quantity::Length, positive(), "module m"),
+           optional("pressure_angle", Quantity::Angle, "20 deg", openDegrees(45),
+                    "pressure angle alpha"),
+           required("face_width", Quantity::Length, positive(), "face width b"),
+           optional("addendum", Quantity::Dimensionless, "1", positive(),
+                    "addendum coefficient h_a*"),
+           toothBodyAttributes()[0],
+           toothBodyAttributes()[1],
+           toothBodyAttributes()[2],
+           derived("driver_bore_radius", Quantity::Length, "half the driver's root radius",
+                   positive(), "bore radius of the driving gear, below its root circle"),
+           derived("driven_bore_radius", Quantity::Length, "half the driven gear's root radius",
+                   positive(), "bore radius of the driven gear, below its root circle"),
+           optional("phase", Quantity::Dimensionless, "0", cycle(),
+                    "mesh cycle phase at zero angles, in mesh cycles"),
+       }});
 
   s.push_back({"shearer:mesh", "shearer:planetary, shearer:parallel_stage",
                "one per kind in shearer:planetary; one in shearer:parallel_stage",

@@ -21,7 +21,7 @@ const std::map<Quantity, std::vector<UnitInfo>>& unitTable() {
        {{"rad/s^2", 1.0}, {"rpm/s", kRadPerSPerRpm}, {"r/min/s", kRadPerSPerRpm}}},
       {Quantity::LinearSpeed, {{"m/s", 1.0}, {"m/min", 1.0 / 60.0}}},
       {Quantity::Length, {{"m", 1.0}, {"mm", 1e-3}, {"um", 1e-6}}},
-      {Quantity::Stress, {{"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}}},
+      {Quantity::Stress, {{"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}}},
       {Quantity::Time, {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}}},
       {Quantity::Frequency, {{"Hz", 1.0}, {"kHz", 1e3}}},
       {Quantity::Inductance, {{"H", 1.0}, {"mH", 1e-3}, {"uH", 1e-6}}},

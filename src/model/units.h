@@ -15,7 +15,7 @@ enum class Quantity {
   AngularAcceleration,  ///< rad/s^2, rpm/s (r/min/s)
   LinearSpeed,          ///< m/s, m/min
   Length,               ///< m, mm, um
-  Stress,               ///< Pa, kPa, MPa
+  Stress,               ///< Pa, kPa, MPa, GPa
   Time,                 ///< s, ms, us
   Frequency,            ///< Hz, kHz
   Inductance,           ///< H, mH, uH

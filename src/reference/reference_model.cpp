@@ -54,6 +54,10 @@ ReferenceModel::ReferenceModel(const Model& model, const Options& opt) : opt_(op
           "explicit parallel stages (model.stages) are not implemented; lump them into the "
           "motor inertia and input_shaft.ratio");
   const PlanetaryParams& p = model.planetary;
+  require(p.sun_planet.shape == StiffnessShape::Rectangular &&
+              p.ring_planet.shape == StiffnessShape::Rectangular,
+          "the reference integrator implements the rectangular mesh stiffness only (a mesh "
+          "has shape=\"geometry\")");
   require(p.N >= 1 && p.N <= kMaxPlanets, "planet count must be 1.." + std::to_string(kMaxPlanets));
   require(static_cast<int>(p.planet_angles.size()) == p.N,
           "planetary.planet_angles must hold one angle per planet");

@@ -10,6 +10,18 @@
 namespace shearer {
 namespace {
 
+// The law of one mesh, its damping from the mean of its stiffness law (docs/theory.md
+// section 3.2): the rectangular mean, or the mean of the tooth-geometry stiffness.
+GearMeshLaw dampedMeshLaw(const MeshParams& m, double eps, const tvms::GearPair& pair,
+                          bool switching, double J1, double r_b1, double J2, double r_b2) {
+  const double k_mean = m.shape == StiffnessShape::Geometry
+                            ? gearMeshLaw(m, eps, pair, true).meanStiffness()
+                            : meanMeshStiffness(m, eps);
+  GearMeshLaw law = gearMeshLaw(m, eps, pair, switching);
+  law.c = meshDamping(m.zeta, k_mean, J1, r_b1, J2, r_b2);
+  return law;
+}
+
 /// Below this drum speed the cutting torque fades out (a pick that does not move forward
 /// cuts nothing), rad/s.
 constexpr double kCuttingFadeSpeed = 0.01;
@@ -79,8 +91,10 @@ void DriveTrain::build() {
 
   // Planetary meshes in the carrier frame.
   const MeshParams sp = stripped(pl.sun_planet, opt_), rp = stripped(pl.ring_planet, opt_);
-  const double c_sp = meshDamping(sp, geom_.eps_sp, pl.sun.J, geom_.r_bs, pl.planet.J, geom_.r_bp);
-  const double c_rp = meshDamping(rp, geom_.eps_rp, pl.ring.J, geom_.r_br, pl.planet.J, geom_.r_bp);
+  const GearMeshLaw law_sp = dampedMeshLaw(sp, geom_.eps_sp, sunPlanetPair(pl), opt_.switching,
+                                           pl.sun.J, geom_.r_bs, pl.planet.J, geom_.r_bp);
+  const GearMeshLaw law_rp = dampedMeshLaw(rp, geom_.eps_rp, ringPlanetPair(pl), opt_.switching,
+                                           pl.ring.J, geom_.r_br, pl.planet.J, geom_.r_bp);
   for (int n = 0; n < pl.N; ++n) {
     const double phi = pl.planet_angles[n];
     const SimTK::Vec2 cp(geom_.r_c * std::cos(phi), geom_.r_c * std::sin(phi));
@@ -94,17 +108,14 @@ void DriveTrain::build() {
     ge.c_2 = cp;
     ge.gear1_absolute = true;
     ge.gear2_absolute = false;
-    sp_.push_back(&GearMesh::add(forces_, sun_, planets_[n], carrier_,
-                                 gearMeshLaw(sp, geom_.eps_sp, c_sp, opt_.switching), ge,
-                                 opt_.mesh_form));
+    sp_.push_back(&GearMesh::add(forces_, sun_, planets_[n], carrier_, law_sp, ge, opt_.mesh_form));
     GearMeshGeometry gi = ge;
     gi.internal = true;
     gi.r_b1 = geom_.r_br;
     gi.z_1 = pl.z_r;
     gi.gamma = geom_.gamma_r[n];
-    rp_.push_back(&GearMesh::add(forces_, ring_, planets_[n], carrier_,
-                                 gearMeshLaw(rp, geom_.eps_rp, c_rp, opt_.switching), gi,
-                                 opt_.mesh_form));
+    rp_.push_back(
+        &GearMesh::add(forces_, ring_, planets_[n], carrier_, law_rp, gi, opt_.mesh_form));
   }
   // Explicit parallel stages on fixed axes.
   for (const SpurStageParams& st : model_.stages) {
@@ -129,10 +140,10 @@ void DriveTrain::build() {
     g.alpha = st.alpha;
     g.c_1 = SimTK::Vec2(p1->x, p1->y);
     g.c_2 = SimTK::Vec2(p2->x, p2->y);
-    const double c = meshDamping(m, eps, p1->J, g.r_b1, p2->J, g.r_b2);
-    stage_meshes_.push_back(&GearMesh::add(forces_, b1, b2, matter_.getGround(),
-                                           gearMeshLaw(m, eps, c, opt_.switching), g,
-                                           opt_.mesh_form));
+    stage_meshes_.push_back(&GearMesh::add(
+        forces_, b1, b2, matter_.getGround(),
+        dampedMeshLaw(m, eps, stagePair(st), opt_.switching, p1->J, g.r_b1, p2->J, g.r_b2), g,
+        opt_.mesh_form));
     stage_gears_.push_back(b1);
   }
   if (opt_.switching && opt_.switch_stops) {

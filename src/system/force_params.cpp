@@ -1,5 +1,7 @@
 #include "system/force_params.h"
 
+#include <algorithm>
+
 #include "model/gear_geometry.h"
 
 namespace shearer {
@@ -72,6 +74,28 @@ GearMeshLaw gearMeshLaw(const MeshParams& m, double eps, double c, bool switchin
   law.e_a = m.e_a;
   law.e_phase = m.e_phase;
   law.backlash = m.backlash;
+  return law;
+}
+
+GearMeshLaw gearMeshLaw(const MeshParams& m, double eps, const tvms::GearPair& pair,
+                        bool switching) {
+  if (m.shape != StiffnessShape::Geometry) return gearMeshLaw(m, eps, 0.0, switching);
+  GearMeshLaw law = gearMeshLaw(m, eps, 0.0, true);
+  const tvms::PathOfContact path = tvms::pathOfContact(pair);
+  law.eps = path.contactRatio();
+  law.k_pair.clear();
+  for (int i = 0; i < kPairTableSize; ++i) {
+    const double s = law.eps * i / (kPairTableSize - 1);
+    law.k_pair.push_back(tvms::pairStiffness(pair, path.g_start + s * path.p_b).k);
+  }
+  // k_single and k_double: the least and the largest stiffness over a cycle, as the
+  // rectangular law's (the modal analysis's single- and double-contact conditions).
+  law.k_single = law.minStiffness();
+  law.k_double = law.maxStiffness();
+  if (!switching) {
+    law.k_single = law.k_double = law.meanStiffness();
+    law.k_pair.clear();
+  }
   return law;
 }
 

@@ -12,6 +12,7 @@
 #include "forces/induction_machine.h"
 #include "forces/shaft_coupling.h"
 #include "model/model.h"
+#include "model/tvms.h"
 
 namespace shearer {
 
@@ -31,6 +32,17 @@ GoktanParams goktanParams(const DrumParams& drum);
 /// The mesh law of a model mesh with contact ratio eps and damping c (N s/m); switching
 /// false puts both stiffnesses at the duty-cycle mean (N/m).
 GearMeshLaw gearMeshLaw(const MeshParams& mesh, double eps, double c, bool switching);
+/// Points of the single-pair stiffness table of a geometry mesh along its path of contact.
+/// 401 points keep the linear interpolation within 4e-6 of the mesh stiffness of the default
+/// meshes (tests/system/test_geometry_mesh.cpp; the largest curvature is near the tip).
+inline constexpr int kPairTableSize = 401;
+/// The mesh law of `mesh` with its tooth pair `pair`: for shape="geometry" the single-pair
+/// stiffness of the pair at kPairTableSize points of its path of contact (N/m) and the
+/// pair's contact ratio, otherwise gearMeshLaw(mesh, eps, 0, switching). The damping is left
+/// 0: set it from meanStiffness() (meshDamping). With `switching` off the stiffness is the
+/// constant mean stiffness.
+GearMeshLaw gearMeshLaw(const MeshParams& mesh, double eps, const tvms::GearPair& pair,
+                        bool switching);
 /// The coupling law of a model shaft (k in N m/rad, ratio); damping false sets c = 0.
 ShaftCouplingLaw shaftCouplingLaw(const ShaftParams& shaft, bool damping);
 

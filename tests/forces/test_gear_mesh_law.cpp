@@ -170,3 +170,63 @@ TEST_CASE("Mesh law parameters out of range throw naming the parameter", "[force
           {"backlash", [](GearMeshLaw& l) { l.backlash = INFINITY; }},
       });
 }
+
+namespace {
+
+/// A geometry law: a single-pair stiffness that rises linearly along the path of contact,
+/// k_pair(s) = k0 (1 + s / eps), tabulated at 11 points (exact for linear interpolation).
+GearMeshLaw tableLaw(double eps, double k0) {
+  GearMeshLaw law = meshLaw();
+  law.eps = eps;
+  law.k_pair.clear();
+  for (int i = 0; i <= 10; ++i) law.k_pair.push_back(k0 * (1.0 + 0.1 * i));
+  return law;
+}
+
+}  // namespace
+
+TEST_CASE("The geometry law sums the single-pair stiffness of the pairs in contact", "[forces]") {
+  const double k0 = 1.0e9;
+  SECTION("a flat table is the rectangular law with k_double = 2 k_single") {
+    GearMeshLaw flat = meshLaw();
+    flat.k_pair.assign(5, k0);
+    GearMeshLaw rect = meshLaw();
+    rect.k_single = k0;
+    rect.k_double = 2 * k0;
+    for (double xi : {0.0, 0.1, 0.59, 0.61, 0.99, 3.3, -0.2})
+      CHECK_THAT(flat.stiffness(xi), WithinRel(rect.stiffness(xi), kRoundOffRel));
+    CHECK_THAT(flat.meanStiffness(), WithinRel(rect.meanStiffness(), kRoundOffRel));
+  }
+  SECTION("the pair entering at u = 0 and the pair leaving at u = eps - 1") {
+    // eps = 1.6: for u < 0.6 the pair that entered one cycle ago (s = u + 1) is still in.
+    const GearMeshLaw law = tableLaw(1.6, k0);
+    auto pair = [&](double s) { return k0 * (1.0 + s / 1.6); };
+    CHECK_THAT(law.stiffness(0.25), WithinRel(pair(0.25) + pair(1.25), kRoundOffRel));
+    CHECK_THAT(law.stiffness(0.75), WithinRel(pair(0.75), kRoundOffRel));
+    // At u = eps - 1 the old pair leaves with k_pair(eps) = 2 k0: the stiffness drops by it.
+    const double before = law.stiffness(0.6 - 1e-9), after = law.stiffness(0.6 + 1e-9);
+    CHECK_THAT(before - after, WithinRel(2 * k0, 1e-6));
+    // The mean over a cycle is the integral of k_pair over the path: k0 (eps + eps / 2).
+    CHECK_THAT(law.meanStiffness(), WithinRel(k0 * 1.5 * 1.6, kRoundOffRel));
+  }
+  SECTION("a contact ratio above 2 has three pairs in contact part of the cycle") {
+    GearMeshLaw law = meshLaw();
+    law.eps = 2.4;
+    law.k_pair.assign(3, k0);
+    CHECK_THAT(law.stiffness(0.2), WithinRel(3 * k0, kRoundOffRel));
+    CHECK_THAT(law.stiffness(0.6), WithinRel(2 * k0, kRoundOffRel));
+    CHECK_NOTHROW(law.validate());
+    CHECK_THAT(law.meanStiffness(), WithinRel(2.4 * k0, kRoundOffRel));
+  }
+}
+
+TEST_CASE("Geometry law tables out of range throw naming the parameter", "[forces]") {
+  checkRejections<GearMeshLaw>(
+      tableLaw(1.6, 1e9), "gear mesh",
+      {
+          {"at least 2 points", [](GearMeshLaw& l) { l.k_pair.resize(1); }},
+          {"single-pair stiffness", [](GearMeshLaw& l) { l.k_pair[3] = 0; }},
+          {"single-pair stiffness", [](GearMeshLaw& l) { l.k_pair[0] = std::nan(""); }},
+          {"contact ratio eps", [](GearMeshLaw& l) { l.eps = 0.5; }},
+      });
+}
