@@ -39,9 +39,9 @@ AngleResampled resampleAtAngle(const std::vector<double>& t, const std::vector<d
 struct OrderSpectrumOptions {
   /// Window function: "hann" (periodic), "hamming", "blackman" or "rect".
   std::string window = "hann";
-  /// Order range kept, orders (cycles/rev): bins with min_order <= order <= max_order;
-  /// max_order above samples_per_rev / 2 is clipped to it.
+  /// Lowest order kept, orders (cycles/rev): bins with min_order <= order <= max_order.
   double min_order = 0;
+  /// Highest order kept, orders (cycles/rev); above samples_per_rev / 2 it is clipped to it.
   double max_order = std::numeric_limits<double>::infinity();
   /// Subtract the mean before windowing (the order-0 bin then shows no mean value).
   bool remove_mean = false;
@@ -77,9 +77,11 @@ struct OrderMapOptions {
   double frame_revs = 8;
   /// Fraction of a frame shared by consecutive frames, in [0, 1).
   double overlap = 0.5;
-  /// Window function and order range as in OrderSpectrumOptions.
+  /// Window function: "hann" (periodic), "hamming", "blackman" or "rect".
   std::string window = "hann";
+  /// Lowest order kept, orders (cycles/rev).
   double min_order = 0;
+  /// Highest order kept, orders (cycles/rev); above samples_per_rev / 2 it is clipped to it.
   double max_order = std::numeric_limits<double>::infinity();
   /// Subtract each frame's mean before windowing.
   bool remove_mean = false;
