@@ -225,4 +225,25 @@ int exitCodeOf(const RecordedRun& rec) {
   return rec.result.completed ? kExitCompleted : kExitStopped;
 }
 
+void addDiagnosticsFlags(CLI::App& app, RunDiagnosticsOptions& d) {
+  app.add_option("--orders", d.order_shaft,
+                 "order tracking of --order-signal at the angle of this shaft (drum or motor): "
+                 "order_spectrum.csv, order_map.csv")
+      ->check(CLI::IsMember({"drum", "motor"}));
+  app.add_option("--order-signal", d.order_signal,
+                 "column resampled at the shaft angle (a column of timeseries.csv)")
+      ->capture_default_str();
+  app.add_option("--order-samples", d.samples_per_rev,
+                 "samples per shaft revolution of the order tracking")
+      ->check(CLI::Range(4, 1 << 16))
+      ->capture_default_str();
+  app.add_option("--order-frame", d.frame_revs, "revolutions per frame of the order map")
+      ->check(finiteNumber())
+      ->check(CLI::Range(0.01, 1e6))
+      ->capture_default_str();
+  app.add_flag("--current-signature", d.current,
+               "stator-current spectrum around the supply line and its sidebands at the "
+               "planetary stage's frequencies: current_spectrum.csv");
+}
+
 }  // namespace shearer

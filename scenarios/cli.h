@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/run_diagnostics.h"
 #include "sim/run.h"
 #ifdef SHEARER_HAVE_VIZ
 #include "viz/video.h"
@@ -57,6 +58,10 @@ struct CommonOptions : RunOptions {
 /// parse-complete callback, so a scenario must not set its own.
 void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
                     double default_duration);
+
+/// Registers the diagnostics flags of a time-domain run (--orders, --order-signal,
+/// --order-samples, --order-frame, --current-signature; src/analysis/run_diagnostics.h).
+void addDiagnosticsFlags(CLI::App& app, RunDiagnosticsOptions& d);
 
 /// A CLI11 validator that accepts finite numbers only (CLI::Range lets "nan" through and
 /// calls "abc" out of range). Put it before a Range check: ->check(finiteNumber()).

@@ -1,5 +1,6 @@
 #include "scheme_common.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -129,6 +130,7 @@ void addSchemeFlags(CLI::App& app, SchemeFlags& f) {
                  "allowable filtered RMS current, A (0: the motor's rated current)")
       ->check(CLI::Range(0.0, 1e5))
       ->capture_default_str();
+  addDiagnosticsFlags(app, f.diagnostics);
   app.add_option("--stft-window", f.stft_window, "window of the 0-8000 Hz map, s")
       ->check(CLI::Range(1e-3, 1.0))
       ->capture_default_str();
@@ -221,8 +223,11 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
   for (const RampEvent& r : sc.speed) ramp_ends.push_back(r.t1 + kAfterSettleS);
   std::cout << sc.name << ": " << sc.description << " (model " << run.model.name << ", "
             << o.duration << " s)\n";
-  RecordedRun rec = runAndRecord(run, o, sc.t_settle, windows, schemeTraces(have_current),
-                                 ramp_ends, scenarioObservers(o));
+  std::vector<std::string> traces = schemeTraces(have_current);
+  for (const std::string& n : runDiagnosticsTraces(f.diagnostics))
+    if (std::find(traces.begin(), traces.end(), n) == traces.end()) traces.push_back(n);
+  RecordedRun rec =
+      runAndRecord(run, o, sc.t_settle, windows, traces, ramp_ends, scenarioObservers(o));
   // What the supervisor did, from the state the run ended in.
   std::optional<SupervisorLog> log;
   if (attached) log = attached->log(run.state);
@@ -249,6 +254,19 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
   }
 
   writeTimeFrequencyMaps(j, run.model, rec, f, o);
+  if (!f.diagnostics.order_shaft.empty()) {
+    RunDiagnosticsOptions orders = f.diagnostics;
+    orders.current = false;
+    j["diagnostics"]["orders"] =
+        writeRunDiagnostics(rec, run.model, orders, o.out, sc.t_settle)["orders"];
+  }
+  if (f.diagnostics.current) {
+    RunDiagnosticsOptions current = f.diagnostics;
+    current.order_shaft.clear();
+    const nlohmann::json c = writeRunDiagnostics(rec, run.model, current, o.out, t_after0);
+    j["diagnostics"]["current_signature"] = c["current_signature"];
+    j["diagnostics"]["current_signature"]["from_s"] = t_after0;
+  }
   writeSummary(j, o);
   if (o.figures) runFigureScript("figures.py", o.out + " --stft-scale db");
   if (metrics_out) *metrics_out = m;

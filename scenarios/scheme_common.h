@@ -21,6 +21,9 @@ struct SchemeFlags {
   double haul_low = 0;    ///< --haul-low: scheme 2 haul speed, m/min (0: 2/3 of the operating one)
   double I_allow = 0;     ///< --allowable-current: A (0: the motor's rated current)
   double stft_window = 0.02;  ///< --stft-window: s, 0-8000 Hz map
+  /// --orders (over the run from the end of the start-up), --current-signature (over the
+  /// "after" window, where the supply frequency is steady), and their settings.
+  RunDiagnosticsOptions diagnostics;
 };
 
 /// Registers the scheme flags.

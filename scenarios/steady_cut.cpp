@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "analysis/run_diagnostics.h"
 #include "forces/constants.h"
 #include "scenario_common.h"
 
@@ -16,14 +17,20 @@ int main(int argc, char** argv) {
       ->check(finiteNumber())
       ->check(CLI::Range(0.0, 600.0))
       ->capture_default_str();
+  RunDiagnosticsOptions diag;
+  addDiagnosticsFlags(app, diag);
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   return guardedMain("steady_cut", [&] {
     ScenarioRun run = prepareRun(o);
     writeResolvedModel(run, o);
-    // No traces in memory: memory stays flat however long the run.
+    // No traces in memory unless a diagnostic asks for them: memory stays flat however long
+    // the run.
+    const double stats_from = std::min(settle, 0.5 * o.duration);
     RecordedRun rec =
-        runAndRecord(run, o, std::min(settle, 0.5 * o.duration), {}, {}, {}, scenarioObservers(o));
+        runAndRecord(run, o, stats_from, {}, runDiagnosticsTraces(diag), {}, scenarioObservers(o));
     nlohmann::json j = summaryBase("steady_cut", o, run, rec);
+    if (!runDiagnosticsTraces(diag).empty())
+      j["diagnostics"] = writeRunDiagnostics(rec, run.model, diag, o.out, stats_from);
     j["operating_point"] = {{"n_m_rpm", run.model.op.w_m * 60 / (2 * kPi)},
                             {"v_q_m_min", run.model.op.v_q * 60},
                             {"seam", run.model.op.hard ? "hard" : "soft"},

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "analysis/stft.h"
 #include "forces/constants.h"
 
 namespace shearer {
@@ -21,25 +22,6 @@ constexpr double kBinEdgeSlack = 1e-9;
 constexpr std::size_t kPhasorResync = 64;
 // Half width of the search for a line around its expected bin, bins.
 constexpr long kSearchBins = 2;
-
-std::vector<double> makeWindow(const std::string& name, std::size_t n) {
-  std::vector<double> w(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double p = kTwoPi * static_cast<double>(i) / static_cast<double>(n);  // periodic
-    if (name == "hann")
-      w[i] = 0.5 - 0.5 * std::cos(p);
-    else if (name == "hamming")
-      w[i] = 0.54 - 0.46 * std::cos(p);
-    else if (name == "blackman")
-      w[i] = 0.42 - 0.5 * std::cos(p) + 0.08 * std::cos(2.0 * p);
-    else if (name == "rect")
-      w[i] = 1.0;
-    else
-      throw std::invalid_argument("currentSpectrum: unknown window '" + name +
-                                  "' (hann, hamming, blackman or rect)");
-  }
-  return w;
-}
 
 // |sum_n y_n exp(-i 2 pi k n / m)|: one bin of the DFT of y zero-padded to m samples.
 double dftMagnitude(const std::vector<double>& y, long long k, long long m) {
@@ -99,7 +81,8 @@ CurrentSpectrum currentSpectrum(const std::vector<double>& i, double fs, double 
   if (n < 2)
     throw std::invalid_argument("currentSpectrum: window_s * fs = " + std::to_string(n) +
                                 " samples, need at least 2");
-  const std::vector<double> w = makeWindow(opt.window, static_cast<std::size_t>(n));
+  const std::vector<double> w =
+      spectralWindow(opt.window, static_cast<std::size_t>(n), "currentSpectrum");
   const long long start = std::llround(opt.t_start_s * fs);
   if (static_cast<long long>(i.size()) < start + n)
     throw std::invalid_argument("currentSpectrum: signal has " + std::to_string(i.size()) +

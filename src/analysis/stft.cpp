@@ -74,25 +74,6 @@ class RealFft {
   fftw_plan plan_ = nullptr;
 };
 
-std::vector<double> makeWindow(const std::string& name, int n) {
-  std::vector<double> w(n);
-  for (int i = 0; i < n; ++i) {
-    const double p = kTwoPi * i / n;  // periodic windows: DFT-even, exact bin spacing
-    if (name == "hann")
-      w[i] = 0.5 - 0.5 * std::cos(p);
-    else if (name == "hamming")
-      w[i] = 0.54 - 0.46 * std::cos(p);
-    else if (name == "blackman")
-      w[i] = 0.42 - 0.5 * std::cos(p) + 0.08 * std::cos(2.0 * p);
-    else if (name == "rect")
-      w[i] = 1.0;
-    else
-      throw std::invalid_argument("computeStft: unknown window '" + name +
-                                  "' (hann, hamming, blackman or rect)");
-  }
-  return w;
-}
-
 bool hostIsLittleEndian() {
   const std::uint32_t one = 1;
   unsigned char b[4];
@@ -146,6 +127,27 @@ std::vector<Peak> slicePeaks(const std::vector<float>& a, const std::vector<doub
 
 }  // namespace
 
+std::vector<double> spectralWindow(const std::string& name, std::size_t n,
+                                   const std::string& owner) {
+  std::vector<double> w(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // Periodic windows: DFT-even, exact bin spacing.
+    const double p = kTwoPi * static_cast<double>(i) / static_cast<double>(n);
+    if (name == "hann")
+      w[i] = 0.5 - 0.5 * std::cos(p);
+    else if (name == "hamming")
+      w[i] = 0.54 - 0.46 * std::cos(p);
+    else if (name == "blackman")
+      w[i] = 0.42 - 0.5 * std::cos(p) + 0.08 * std::cos(2.0 * p);
+    else if (name == "rect")
+      w[i] = 1.0;
+    else
+      throw std::invalid_argument(owner + ": unknown window '" + name +
+                                  "' (hann, hamming, blackman or rect)");
+  }
+  return w;
+}
+
 Stft computeStft(const std::vector<double>& x, double fs, double t0, const StftOptions& opt) {
   if (!(fs > 0.0) || !std::isfinite(fs))
     throw std::invalid_argument("computeStft: sample rate fs must be positive, got " +
@@ -165,7 +167,8 @@ Stft computeStft(const std::vector<double>& x, double fs, double t0, const StftO
     throw std::invalid_argument("computeStft: window_s * fs = " + std::to_string(n_long) +
                                 " samples, need at least 2");
   const int n = static_cast<int>(n_long);
-  const std::vector<double> w = makeWindow(opt.window, n);
+  const std::vector<double> w =
+      spectralWindow(opt.window, static_cast<std::size_t>(n), "computeStft");
   if (x.size() < static_cast<std::size_t>(n))
     throw std::invalid_argument("computeStft: signal has " + std::to_string(x.size()) +
                                 " samples, shorter than one window of " + std::to_string(n));

@@ -39,6 +39,11 @@ struct Stft {
   std::string signal;   ///< name of the analysed signal (symbol_unit, e.g. alpha_d_rad_s2)
 };
 
+/// A periodic (DFT-even) window of n samples: "hann", "hamming", "blackman" or "rect".
+/// Throws std::invalid_argument naming `owner` for another name.
+std::vector<double> spectralWindow(const std::string& name, std::size_t n,
+                                   const std::string& owner);
+
 /// Short-time Fourier transform of samples x taken at rate fs (Hz) from time t0 (s).
 /// Frames start every hop samples; a frame is kept only when it lies wholly inside x.
 /// Throws std::invalid_argument when fs <= 0, the options are out of range, x is shorter
