@@ -29,16 +29,16 @@ namespace shearer {
 /// defaults of a model are the schema's (models/README.md, shearer:drive), and validate()
 /// rejects the zeros a field starts at.
 struct DtcParams {
-  double V_dc = 0;          ///< DC-link voltage, V, > 0
-  double T_s = 0;           ///< controller sample period, s, > 0
-  double T_speed = 0;       ///< speed-loop period, s, an integer multiple of T_s
-  double d_psi = 0;         ///< flux hysteresis half-band, Wb, > 0
-  double d_T = 0;           ///< torque hysteresis half-band, N m, > 0
-  double psi_ref = 0;       ///< stator-flux reference up to base speed, Wb, > 0
-  double w_base = 0;        ///< base speed (mechanical), rad/s, > 0
-  double Kp = 0;            ///< speed PI proportional gain, N m s/rad, >= 0
-  double Ki = 0;            ///< speed PI integral gain, N m/rad, >= 0
-  double T_max = 0;         ///< torque-reference limit, N m, > 0
+  double V_dc = 0;     ///< DC-link voltage, V, > 0
+  double T_s = 0;      ///< controller sample period, s, > 0
+  double T_speed = 0;  ///< speed-loop period, s, an integer multiple of T_s
+  double d_psi = 0;    ///< flux hysteresis half-band, Wb, > 0
+  double d_T = 0;      ///< torque hysteresis half-band, N m, > 0
+  double psi_ref = 0;  ///< stator-flux reference up to base speed, Wb, > 0
+  double w_base = 0;   ///< base speed (mechanical), rad/s, > 0
+  double Kp = 0;       ///< speed PI proportional gain, N m s/rad, >= 0
+  double Ki = 0;       ///< speed PI integral gain, N m/rad, >= 0
+  double T_max = 0;    ///< torque-reference limit, N m, > 0
   /// Speed-reference rate limit, rad/s^2, > 0.
   double ramp_max = 0;
   bool true_flux = false;  ///< use the machine's true stator flux, not the estimate
