@@ -11,9 +11,9 @@
 #include "support/test_models.h"
 
 using namespace shearer;
-using shearer::test::shearerModel;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
+using shearer::test::shearerModel;
 
 namespace {
 
