@@ -69,40 +69,35 @@ tvms::ToothGeometry gear(int z, double module, double alpha, double addendum,
   return g;
 }
 
-tvms::ToothMaterial steel(const ToothBodyParams& teeth) {
-  tvms::ToothMaterial m;
-  m.E = teeth.E;
-  m.nu = teeth.nu;
-  return m;
+tvms::GearPair pairOf(const tvms::ToothGeometry& g1, const tvms::ToothGeometry& g2,
+                      double face_width, const ToothBodyParams& teeth) {
+  tvms::GearPair pair;
+  pair.g1 = g1;
+  pair.g2 = g2;
+  pair.face_width = face_width;
+  pair.material.E = teeth.E;
+  pair.material.nu = teeth.nu;
+  return pair;
 }
 
 }  // namespace
 
 tvms::GearPair sunPlanetPair(const PlanetaryParams& p) {
-  tvms::GearPair pair;
-  pair.g1 = gear(p.z_s, p.module, p.alpha, p.addendum, p.teeth, false, p.r_bore_sun);
-  pair.g2 = gear(p.z_p, p.module, p.alpha, p.addendum, p.teeth, false, p.r_bore_planet);
-  pair.face_width = p.face_width;
-  pair.material = steel(p.teeth);
-  return pair;
+  return pairOf(gear(p.z_s, p.module, p.alpha, p.addendum, p.teeth, false, p.r_bore_sun),
+                gear(p.z_p, p.module, p.alpha, p.addendum, p.teeth, false, p.r_bore_planet),
+                p.face_width, p.teeth);
 }
 
 tvms::GearPair ringPlanetPair(const PlanetaryParams& p) {
-  tvms::GearPair pair;
-  pair.g1 = gear(p.z_p, p.module, p.alpha, p.addendum, p.teeth, false, p.r_bore_planet);
-  pair.g2 = gear(p.z_r, p.module, p.alpha, p.addendum, p.teeth, true, p.r_rim_ring);
-  pair.face_width = p.face_width;
-  pair.material = steel(p.teeth);
-  return pair;
+  return pairOf(gear(p.z_p, p.module, p.alpha, p.addendum, p.teeth, false, p.r_bore_planet),
+                gear(p.z_r, p.module, p.alpha, p.addendum, p.teeth, true, p.r_rim_ring),
+                p.face_width, p.teeth);
 }
 
 tvms::GearPair stagePair(const SpurStageParams& s) {
-  tvms::GearPair pair;
-  pair.g1 = gear(s.z_1, s.module, s.alpha, s.addendum, s.teeth, false, s.r_bore_1);
-  pair.g2 = gear(s.z_2, s.module, s.alpha, s.addendum, s.teeth, false, s.r_bore_2);
-  pair.face_width = s.face_width;
-  pair.material = steel(s.teeth);
-  return pair;
+  return pairOf(gear(s.z_1, s.module, s.alpha, s.addendum, s.teeth, false, s.r_bore_1),
+                gear(s.z_2, s.module, s.alpha, s.addendum, s.teeth, false, s.r_bore_2),
+                s.face_width, s.teeth);
 }
 
 PlanetaryGeometry planetaryGeometry(const PlanetaryParams& p) {

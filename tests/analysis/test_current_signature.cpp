@@ -9,11 +9,13 @@
 
 #include "analysis/current_signature.h"
 #include "forces/constants.h"
+#include "support/grid.h"
 
 using namespace shearer;
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
+using shearer::test::nearestIndex;
 
 namespace {
 
@@ -49,13 +51,6 @@ CurrentSpectrumOptions options(double half_band = 60) {
   return o;
 }
 
-std::size_t indexOf(const std::vector<double>& grid, double v) {
-  std::size_t best = 0;
-  for (std::size_t k = 1; k < grid.size(); ++k)
-    if (std::abs(grid[k] - v) < std::abs(grid[best] - v)) best = k;
-  return best;
-}
-
 }  // namespace
 
 TEST_CASE("Current spectrum reads the supply line and its sidebands in A and dB",
@@ -75,7 +70,7 @@ TEST_CASE("Current spectrum reads the supply line and its sidebands in A and dB"
   REQUIRE(s.db.size() == s.f.size());
   CHECK_THAT(s.supply_f, WithinAbs(kSupply, kFreqTol));
   CHECK_THAT(s.supply_amp_A, WithinRel(kI1, kLineTol));
-  CHECK_THAT(s.db[indexOf(s.f, kSupply)], WithinAbs(0.0, kDbTol));
+  CHECK_THAT(s.db[nearestIndex(s.f, kSupply)], WithinAbs(0.0, kDbTol));
 
   const std::vector<Sideband> b = sidebands(s, kSupply, kFault, 2);
   REQUIRE(b.size() == 4);

@@ -12,11 +12,13 @@
 #include "analysis/order_tracking.h"
 #include "analysis/stft.h"
 #include "forces/constants.h"
+#include "support/grid.h"
 
 using namespace shearer;
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
+using shearer::test::nearestIndex;
 
 namespace {
 
@@ -71,13 +73,6 @@ Run ramp(double sign = 1.0) {
   return r;
 }
 
-std::size_t indexOf(const std::vector<double>& grid, double v) {
-  std::size_t best = 0;
-  for (std::size_t k = 1; k < grid.size(); ++k)
-    if (std::abs(grid[k] - v) < std::abs(grid[best] - v)) best = k;
-  return best;
-}
-
 }  // namespace
 
 TEST_CASE("Angle resampling of a speed ramp equals the analytic signal at each grid angle",
@@ -124,7 +119,7 @@ TEST_CASE("The order spectrum of a speed ramp shows each order at its amplitude"
   constexpr double kOrderAmpTol = 2 * kInterpTol + 1e-6;
   REQUIRE(s.revolutions == static_cast<int>(kRevs));
   CHECK_THAT(s.d_order, WithinRel(1.0 / kRevs, 1e-15));
-  const std::size_t ik = indexOf(s.order, kK), im = indexOf(s.order, kM);
+  const std::size_t ik = nearestIndex(s.order, kK), im = nearestIndex(s.order, kM);
   CHECK_THAT(s.order[ik], WithinAbs(kK, 1e-12));
   CHECK_THAT(s.order[im], WithinAbs(kM, 1e-12));
   CHECK_THAT(s.amp[ik], WithinAbs(kA, kOrderAmpTol));
@@ -171,7 +166,7 @@ TEST_CASE("The order map's ridge stays at its order while the shaft speed double
   REQUIRE(m.speed_rev_s.size() == m.t.size());
   CHECK_THAT(m.d_order, WithinRel(0.2, 1e-15));
   CHECK_THAT(m.order.back(), WithinAbs(16, 1e-12));
-  const std::size_t ik = indexOf(m.order, kK);
+  const std::size_t ik = nearestIndex(m.order, kK);
   REQUIRE_THAT(m.order[ik], WithinAbs(kK, 1e-12));
   // As in the order spectrum: the interpolation error at a bin, plus float32 storage.
   constexpr double kOrderAmpTol = 2 * kInterpTol + 1e-6;
