@@ -29,30 +29,11 @@ struct NamedMesh {
   const MeshParams* params = nullptr;
 };
 
-tvms::ToothGeometry tooth(int z, double module, double alpha, double addendum, bool internal) {
-  return tvms::ToothGeometry{z, module, alpha, addendum, internal, {}};
-}
-
 std::vector<NamedMesh> meshesOf(const Model& model) {
   const PlanetaryParams& p = model.planetary;
-  std::vector<NamedMesh> out;
-  NamedMesh sp{"sun_planet", {}, &p.sun_planet};
-  sp.pair.g1 = tooth(p.z_s, p.module, p.alpha, p.addendum, false);
-  sp.pair.g2 = tooth(p.z_p, p.module, p.alpha, p.addendum, false);
-  sp.pair.face_width = p.face_width;
-  out.push_back(sp);
-  NamedMesh rp{"ring_planet", {}, &p.ring_planet};
-  rp.pair.g1 = tooth(p.z_p, p.module, p.alpha, p.addendum, false);
-  rp.pair.g2 = tooth(p.z_r, p.module, p.alpha, p.addendum, true);
-  rp.pair.face_width = p.face_width;
-  out.push_back(rp);
-  for (const SpurStageParams& s : model.stages) {
-    NamedMesh m{s.name, {}, &s.mesh};
-    m.pair.g1 = tooth(s.z_1, s.module, s.alpha, s.addendum, false);
-    m.pair.g2 = tooth(s.z_2, s.module, s.alpha, s.addendum, false);
-    m.pair.face_width = s.face_width;
-    out.push_back(m);
-  }
+  std::vector<NamedMesh> out = {{"sun_planet", sunPlanetPair(p), &p.sun_planet},
+                                {"ring_planet", ringPlanetPair(p), &p.ring_planet}};
+  for (const SpurStageParams& s : model.stages) out.push_back({s.name, stagePair(s), &s.mesh});
   return out;
 }
 

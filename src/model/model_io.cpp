@@ -1236,10 +1236,13 @@ ElementWriter driveElement(const DriveParams& d) {
                                   "torque_band", "flux_ref", "base_speed",   "Kp",
                                   "Ki",          "ramp_max", "flux_source"};
   const char* const dol_only[] = {"dol_voltage", "dol_frequency", "connection", "switch_on"};
-  w.number("ideal_Kp", d.ideal.Kp).number("ideal_Ki", d.ideal.Ki);
+  w.text("type", d.dtc()   ? "dtc"
+                 : d.dol() ? "dol"
+                           : "ideal")
+      .number("ideal_Kp", d.ideal.Kp)
+      .number("ideal_Ki", d.ideal.Ki);
   if (const DtcDriveParams* c = d.dtc())
-    w.text("type", "dtc")
-        .number("V_dc", c->V_dc)
+    w.number("V_dc", c->V_dc)
         .number("T_s", c->T_s)
         .number("speed_period", c->T_speed)
         .number("flux_band", c->d_psi)
@@ -1254,14 +1257,12 @@ ElementWriter driveElement(const DriveParams& d) {
   else
     for (const char* a : dtc_only) w.omit(a);
   if (const DolDriveParams* g = d.dol())
-    w.text("type", "dol")
-        .number("dol_voltage", g->V_line)
+    w.number("dol_voltage", g->V_line)
         .number("dol_frequency", g->f_grid)
         .text("connection", g->connection == Connection::Delta ? "delta" : "star")
         .number("switch_on", g->t_on);
   else
     for (const char* a : dol_only) w.omit(a);
-  if (d.type() == DriveType::Ideal) w.text("type", "ideal");
   if (!d.dtc()) w.number("torque_max", d.ideal.T_max);
   return w;
 }

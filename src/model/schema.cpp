@@ -107,17 +107,19 @@ AttributeSpec choice(std::string name, std::vector<std::string> choices, std::st
   return a;
 }
 
-// The tooth and blank attributes of the mesh stiffness from the geometry (docs/tvms.md),
+// The tooth and steel attributes of the mesh stiffness from the geometry (docs/tvms.md),
 // shared by shearer:planetary and shearer:parallel_stage.
-std::vector<AttributeSpec> toothBodyAttributes() {
-  return {
-      optional("dedendum", Quantity::Dimensionless, "1.25", dedendumRange(),
-               "dedendum coefficient h_f* (root radius r - h_f* m; ring r + h_f* m)"),
-      optional("youngs_modulus", Quantity::Stress, "206.8 GPa", positive(),
-               "Young's modulus E of the gear steel"),
-      optional("poisson_ratio", Quantity::Dimensionless, "0.3", poissonRange(),
-               "Poisson's ratio nu of the gear steel"),
-  };
+AttributeSpec dedendumAttribute() {
+  return optional("dedendum", Quantity::Dimensionless, "1.25", dedendumRange(),
+                  "dedendum coefficient h_f* (root radius r - h_f* m; ring r + h_f* m)");
+}
+AttributeSpec youngsModulusAttribute() {
+  return optional("youngs_modulus", Quantity::Stress, "206.8 GPa", positive(),
+                  "Young's modulus E of the gear steel");
+}
+AttributeSpec poissonRatioAttribute() {
+  return optional("poisson_ratio", Quantity::Dimensionless, "0.3", poissonRange(),
+                  "Poisson's ratio nu of the gear steel");
 }
 
 AttributeSpec bind(AttributeSpec a, FieldBinding f) {
@@ -331,9 +333,9 @@ std::vector<ElementSpec> buildSchema() {
              required("face_width", Quantity::Length, positive(), "face width b"),
              optional("addendum", Quantity::Dimensionless, "1", positive(),
                       "addendum coefficient h_a* (tip radius r + h_a* m)"),
-             toothBodyAttributes()[0],
-             toothBodyAttributes()[1],
-             toothBodyAttributes()[2],
+             dedendumAttribute(),
+             youngsModulusAttribute(),
+             poissonRatioAttribute(),
              derived("sun_bore_radius", Quantity::Length, "half the sun's root radius", positive(),
                      "bore (hub) radius of the sun, below its root circle"),
              derived("planet_bore_radius", Quantity::Length, "half the planet's root radius",
@@ -374,9 +376,9 @@ std::vector<ElementSpec> buildSchema() {
            required("face_width", Quantity::Length, positive(), "face width b"),
            optional("addendum", Quantity::Dimensionless, "1", positive(),
                     "addendum coefficient h_a*"),
-           toothBodyAttributes()[0],
-           toothBodyAttributes()[1],
-           toothBodyAttributes()[2],
+           dedendumAttribute(),
+           youngsModulusAttribute(),
+           poissonRatioAttribute(),
            derived("driver_bore_radius", Quantity::Length, "half the driver's root radius",
                    positive(), "bore radius of the driving gear, below its root circle"),
            derived("driven_bore_radius", Quantity::Length, "half the driven gear's root radius",

@@ -14,10 +14,11 @@ namespace {
 // section 3.2): the rectangular mean, or the mean of the tooth-geometry stiffness.
 GearMeshLaw dampedMeshLaw(const MeshParams& m, double eps, const tvms::GearPair& pair,
                           bool switching, double J1, double r_b1, double J2, double r_b2) {
-  const double k_mean = m.shape == StiffnessShape::Geometry
-                            ? gearMeshLaw(m, eps, pair, true).meanStiffness()
-                            : meanMeshStiffness(m, eps);
   GearMeshLaw law = gearMeshLaw(m, eps, pair, switching);
+  // Without switching the geometry law is the constant k_mean itself.
+  const double k_mean = m.shape != StiffnessShape::Geometry ? meanMeshStiffness(m, eps)
+                        : switching                         ? law.meanStiffness()
+                                                            : law.k_single;
   law.c = meshDamping(m.zeta, k_mean, J1, r_b1, J2, r_b2);
   return law;
 }
@@ -398,9 +399,8 @@ double DriveTrain::calcNoLoadCurrent() const {
   if (const DtcDriveParams* d = model_.drive.dtc()) {
     psi = d->psi_ref;
   } else if (const DolDriveParams* g = model_.drive.dol()) {
-    const double V_winding =
-        g->connection == Connection::Delta ? std::sqrt(3.0) * g->V_line : g->V_line;
-    psi = std::sqrt(2.0 / 3.0) * V_winding / (2 * kPi * g->f_grid);
+    const GridSupply grid = gridSupply(*g);
+    psi = grid.calcWindingVoltagePeak() / (kTwoPi * grid.f);
   } else {
     psi = std::sqrt(2.0 / 3.0) * model_.motor.V_rated / (2 * kPi * model_.motor.f_rated);
   }
