@@ -9,6 +9,7 @@ one curve per haul speed and seam) that the calibrate tool writes, and draws DIR
 the measured points as markers and the fitted curves as lines, torque in N m against drum
 speed in r/min.
 """
+import argparse
 import csv
 import os
 import sys
@@ -19,18 +20,42 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def read(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+def fail(msg):
+    print("calibration_fit.py: error: " + msg, file=sys.stderr)
+    sys.exit(2)
 
 
-def main(argv):
-    if len(argv) != 2:
-        print(__doc__.strip(), file=sys.stderr)
-        return 2
-    folder = argv[1]
-    points = read(os.path.join(folder, "fit.csv"))
-    curve = read(os.path.join(folder, "curve.csv"))
+def read(path, columns):
+    """The rows of a CSV the calibrate tool wrote; exit 2 when missing, empty or short of
+    one of `columns`."""
+    if not os.path.isfile(path):
+        fail("missing " + path + " (written by the calibrate executable)")
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except (OSError, csv.Error, UnicodeDecodeError) as e:
+        fail("cannot read %s: %s" % (path, e))
+    if not rows:
+        fail("no data rows in " + path)
+    missing = [c for c in columns if c not in rows[0]]
+    if missing:
+        fail("%s lacks the column(s) %s" % (path, ", ".join(missing)))
+    return rows
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(
+        description="Measured points and fitted curves of a calibration (DIR/fit.csv, "
+                    "DIR/curve.csv), drawn into DIR/fit.png.")
+    ap.add_argument("folder", metavar="DIR", help="the calibrate run's output folder")
+    a = ap.parse_args(argv)
+    folder = a.folder
+    points = read(os.path.join(folder, "fit.csv"),
+                  ("drum_speed_rpm", "haul_speed_m_min", "measured_Nm"))
+    curve = read(os.path.join(folder, "curve.csv"),
+                 ("drum_speed_rpm", "haul_speed_m_min", "fitted_Nm"))
+    if "sigma_t_MPa" not in curve[0] and "seam" not in curve[0]:
+        fail(os.path.join(folder, "curve.csv") + " has neither a seam nor a sigma_t_MPa column")
     seam_col = "sigma_t_MPa" if "sigma_t_MPa" in curve[0] else "seam"
 
     def key(row):
@@ -60,9 +85,14 @@ def main(argv):
     ax.legend(fontsize="small")
     ax.set_title("Calibration: measured and fitted drum torque")
     fig.tight_layout()
-    fig.savefig(os.path.join(folder, "fit.png"), dpi=120)
+    path = os.path.join(folder, "fit.png")
+    try:
+        fig.savefig(path, dpi=120)
+    except OSError as e:
+        fail("cannot write %s: %s" % (path, e))
+    print(path)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(main())

@@ -9,7 +9,9 @@ all-single- to all-double-tooth contact (the widest range over every meshing con
 the single- and double-tooth values as edges), and the crossings of the single- and
 double-tooth frequencies with the orders inside the speed range.
 """
+import argparse
 import json
+import os
 import sys
 
 import matplotlib
@@ -74,9 +76,27 @@ def draw_bands(ax, bands, n_lo, n_hi, y_max, with_labels):
                 bbox=dict(facecolor="white", alpha=0.85, lw=0, pad=1.5))
 
 
+def fail(msg):
+    print("campbell.py: error: " + msg, file=sys.stderr)
+    sys.exit(2)
+
+
+def read_modes(src):
+    """The modes.json of the modal scenario, with its "campbell" section; exit 2 otherwise."""
+    if not os.path.isfile(src):
+        fail("missing " + src + " (the modes.json a modal run writes)")
+    try:
+        with open(src) as f:
+            data = json.load(f)
+    except (OSError, ValueError) as e:
+        fail("cannot read %s: %s" % (src, e))
+    if not isinstance(data, dict) or "campbell" not in data:
+        fail(src + " has no \"campbell\" section (written by the modal executable)")
+    return data
+
+
 def main(src, dst):
-    with open(src) as f:
-        data = json.load(f)
+    data = read_modes(src)
     cb = data["campbell"]
     n_lo, n_hi = cb["drum_speed_range_rpm"]
     n_op = cb["drum_speed_operating_rpm"]
@@ -133,7 +153,23 @@ def main(src, dst):
     fig.savefig(dst)
 
 
+def cli(argv=None):
+    """Command line entry point: draws the diagram and prints the path written."""
+    ap = argparse.ArgumentParser(
+        description="Campbell diagram of a modal run: mesh-frequency orders against the "
+                    "natural frequencies (the \"campbell\" section of modes.json).")
+    ap.add_argument("modes_json", metavar="modes.json", help="the modal run's modes.json")
+    ap.add_argument("png", metavar="campbell.png", help="figure to write")
+    a = ap.parse_args(argv)
+    try:
+        main(a.modes_json, a.png)
+    except (KeyError, TypeError, ValueError) as e:
+        fail("%s: unexpected content (%s: %s)" % (a.modes_json, type(e).__name__, e))
+    except OSError as e:
+        fail("cannot write %s: %s" % (a.png, e))
+    print(a.png)
+    return 0
+
+
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit("usage: campbell.py modes.json campbell.png")
-    main(sys.argv[1], sys.argv[2])
+    sys.exit(cli())

@@ -13,6 +13,7 @@ dB; summary.json) and OUT_DIR/summary.json, and writes into OUT_DIR:
 - current_spectra.png: both current spectra overlaid (dB relative to each run's supply line)
   with the predicted fault sidebands f_s -/+ k f_fault marked.
 """
+import argparse
 import csv
 import json
 import os
@@ -33,27 +34,36 @@ DB_RANGE = 80.0
 
 
 def fail(msg):
-    print("fault_study.py: " + msg, file=sys.stderr)
+    print("fault_study.py: error: " + msg, file=sys.stderr)
     sys.exit(2)
 
 
 def read_csv(path):
     if not os.path.isfile(path):
         fail("missing " + path)
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+    except (OSError, csv.Error, UnicodeDecodeError) as e:
+        fail("cannot read %s: %s" % (path, e))
     if len(rows) < 2:
         fail("no data in " + path)
     header = rows[0]
-    data = np.array([[float(x) for x in r] for r in rows[1:] if len(r) == len(header)])
+    try:
+        data = np.array([[float(x) for x in r] for r in rows[1:] if len(r) == len(header)])
+    except ValueError as e:
+        fail("%s: a value is not a number (%s)" % (path, e))
     return header, data
 
 
 def read_json(path):
     if not os.path.isfile(path):
         fail("missing " + path)
-    with open(path) as f:
-        return json.load(f)
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        fail("cannot read %s: %s" % (path, e))
 
 
 def fault_orders(run_summary):
@@ -153,11 +163,14 @@ def current_spectra(out, summaries):
     return path
 
 
-def main(argv):
-    if len(argv) != 2 or argv[1] in ("-h", "--help"):
-        print(__doc__.strip(), file=sys.stderr)
-        return 0 if len(argv) == 2 else 2
-    out = argv[1]
+def main(argv=None):
+    ap = argparse.ArgumentParser(
+        description="Figures of a fault study: order maps, order spectra and current spectra "
+                    "of OUT_DIR/healthy and OUT_DIR/faulted, written into OUT_DIR.")
+    ap.add_argument("out", metavar="OUT_DIR", help="the fault_study run's output folder")
+    out = ap.parse_args(argv).out
+    if not os.path.isdir(out):
+        fail("missing folder " + out)
     summaries = {run: read_json(os.path.join(out, run, "summary.json")) for run in RUNS}
     paths = [order_maps(out, summaries), order_spectra(out, summaries)]
     if all(os.path.isfile(os.path.join(out, run, "current_spectrum.csv")) for run in RUNS):
@@ -168,4 +181,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(main())
