@@ -88,6 +88,7 @@ set_target_properties(shearer_forces PROPERTIES POSITION_INDEPENDENT_CODE ON
 
 # ---- src/: model loading, system assembly, simulation, analyses ---------------------------
 file(GLOB_RECURSE SHEARER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+list(FILTER SHEARER_SOURCES EXCLUDE REGEX "/runtime/startup_check\\.cpp$")
 add_library(shearer ${SHEARER_SOURCES})
 target_include_directories(shearer PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shearer PUBLIC shearer_forces Eigen3::Eigen nlohmann_json::nlohmann_json
@@ -96,6 +97,16 @@ target_compile_options(shearer PRIVATE ${SHEARER_WARNINGS})
 target_compile_definitions(shearer PUBLIC
   SHEARER_VERSION="${PROJECT_VERSION}"
   SHEARER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The Simbody library the start-up check expects (cmake/SimbodyNdebug.cmake read its marks).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/runtime/simbody_check.cpp PROPERTIES
+  COMPILE_DEFINITIONS
+  "SHEARER_SIMBODY_EXPECT_LABEL=\"${SHEARER_SIMBODY_LABEL}\";SHEARER_SIMBODY_EXPECT_LIB=\"${SHEARER_SIMBODY_LIBRARY}\"")
+target_link_libraries(shearer PRIVATE ${CMAKE_DL_LIBS})
+# Every executable links this object: before main() it refuses a Simbody library built
+# otherwise than the one the program was compiled for (exit code 2, both paths named).
+add_library(shearer_startup_check OBJECT ${PROJECT_SOURCE_DIR}/src/runtime/startup_check.cpp)
+target_link_libraries(shearer_startup_check PUBLIC shearer)
+target_compile_options(shearer_startup_check PRIVATE ${SHEARER_WARNINGS})
 
 # ---- viz/: headless rendering (OSMesa) and video export; src/ and forces/ never use it ------
 if(SHEARER_BUILD_VIZ)
@@ -117,7 +128,7 @@ endif()
 foreach(src ${SHEARER_SCENARIO_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE shearer_scenario_common)
+  target_link_libraries(${name} PRIVATE shearer_scenario_common shearer_startup_check)
   target_compile_options(${name} PRIVATE ${SHEARER_WARNINGS})
 endforeach()
 
@@ -169,8 +180,31 @@ install(FILES ${PROJECT_BINARY_DIR}/ShearerForcesConfig.cmake
   ${PROJECT_BINARY_DIR}/ShearerForcesConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ShearerForces)
 
+add_subdirectory(bench)
+
+# ---- install: the executables, their libraries and data, for every user of the machine ----
+# The programs find their libraries through a run path relative to themselves ($ORIGIN), so
+# an installed tree does not depend on the building user's home folder; a Release Simbody of
+# scripts/build-simbody.sh is installed beside the project's libraries. The models and the
+# figure scripts go to share/shearer-sim (src/runtime/data_path.h finds them there).
+set(SHEARER_PROGRAMS)
+foreach(src ${SHEARER_SCENARIO_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  list(APPEND SHEARER_PROGRAMS ${name})
+endforeach()
+list(APPEND SHEARER_PROGRAMS shearer_bench)
+set_target_properties(${SHEARER_PROGRAMS} PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS ${SHEARER_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(SHEARER_SIMBODY STREQUAL "release")
+  install(IMPORTED_RUNTIME_ARTIFACTS SimTKcommon SimTKmath SimTKsimbody
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
+install(DIRECTORY models DESTINATION ${CMAKE_INSTALL_DATADIR}/shearer-sim)
+install(DIRECTORY viz/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shearer-sim/viz
+  FILES_MATCHING PATTERN "*.py")
+
 if(SHEARER_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-add_subdirectory(bench)

@@ -53,6 +53,13 @@ if(NOT _shearer_label_ndebug STREQUAL _shearer_symbol_ndebug)
                       "headers and the library may come from different builds")
 endif()
 set(SHEARER_SIMBODY_NDEBUG ${_shearer_label_ndebug})
+# What the start-up check (src/runtime/simbody_check.h) compares the loaded library with.
+set(SHEARER_SIMBODY_LIBRARY "${_shearer_lib}")
+if(SHEARER_SIMBODY_NDEBUG)
+  set(SHEARER_SIMBODY_LABEL release)
+else()
+  set(SHEARER_SIMBODY_LABEL debug)
+endif()
 if(SHEARER_SIMBODY_NDEBUG)
   message(STATUS "Simbody ${Simbody_VERSION} in ${Simbody_DIR}: built with NDEBUG; "
                  "the project defines NDEBUG too")

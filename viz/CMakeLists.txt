@@ -39,7 +39,7 @@ target_compile_definitions(shearer_viz
 target_compile_options(shearer_viz PRIVATE ${SHEARER_WARNINGS})
 
 add_executable(render_demo render_demo.cpp)
-target_link_libraries(render_demo PRIVATE shearer_viz)
+target_link_libraries(render_demo PRIVATE shearer_viz shearer_startup_check)
 target_compile_options(render_demo PRIVATE ${SHEARER_WARNINGS})
 
 if(SHEARER_BUILD_TESTS)
@@ -48,7 +48,7 @@ if(SHEARER_BUILD_TESTS)
   file(GLOB SHEARER_VIZ_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/viz/*.cpp)
   add_executable(shearer_viz_tests ${SHEARER_VIZ_TEST_SOURCES}
     ${PROJECT_SOURCE_DIR}/tests/support/test_models.cpp)
-  target_link_libraries(shearer_viz_tests PRIVATE shearer_viz Catch2::Catch2)
+  target_link_libraries(shearer_viz_tests PRIVATE shearer_viz shearer_startup_check Catch2::Catch2)
   target_include_directories(shearer_viz_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(shearer_viz_tests PRIVATE ${SHEARER_WARNINGS})
   target_compile_definitions(shearer_viz_tests PRIVATE
