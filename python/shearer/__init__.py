@@ -13,11 +13,12 @@ executable: the data up to the stop are kept and written, and the result says
 A runtime guard that stops a run says so in ``ended`` ("guard: ...").
 """
 
-import json
-import os
-import tempfile
+# Imported under private names: the package's namespace holds only its own API.
+import json as _json
+import os as _os
+import tempfile as _tempfile
 
-import numpy as np
+import numpy as _np
 
 from . import _shearer
 from ._shearer import (  # noqa: F401  (the public API)
@@ -54,6 +55,20 @@ from ._shearer import (  # noqa: F401  (the public API)
 
 __version__ = _shearer.__version__
 
+__all__ = [
+    "BodyParams", "ChipDepthMode", "CoalParams", "Connection", "DolDriveParams",
+    "DriveParams", "DrumParams", "DrumPosition", "DtcDriveParams", "IdealDriveParams",
+    "MeshParams", "Model", "ModelError", "MotorParams", "OperatingPoint", "PlanetaryParams",
+    "RunResult", "ShaftParams", "SpurStageParams", "StiffnessShape", "SupervisorInputs",
+    "SupervisorLawParams", "SupervisorParams", "SupervisorState", "ToothBodyParams",
+    "closed_loop", "coordinated", "flags", "load_model", "load_model_string", "modal",
+    "read_csv", "ridges", "scheme1", "scheme2", "steady_cut", "stft",
+]
+
+# The file name a ModelError gives for a Model passed as an object (its line is a line of
+# model.to_string()).
+_MODEL_OBJECT_NAME = "<Model>"
+
 
 class RunResult:
     """What a run gave: the columns of timeseries.csv, summary.json, how it ended.
@@ -68,8 +83,8 @@ class RunResult:
 
     def __init__(self, raw, out):
         data = raw["data"]
-        self.columns = {name: np.ascontiguousarray(data[:, i]) for i, name in enumerate(raw["names"])}
-        self.summary = json.loads(raw["summary"])
+        self.columns = {name: _np.ascontiguousarray(data[:, i]) for i, name in enumerate(raw["names"])}
+        self.summary = _json.loads(raw["summary"])
         self.ended = self.summary["run"]["ended_by"]
         self.out = out
 
@@ -93,19 +108,55 @@ class RunResult:
         return f"RunResult(ended={self.ended!r}, t_end={self.t_end} s, rows={rows}, out={self.out!r})"
 
 
+def _check_callback(on_output, signals):
+    """TypeError or ValueError, before a run, for an on_output or signals that cannot work."""
+    if on_output is not None and not callable(on_output):
+        raise TypeError("on_output must be a callable on_output(t, values), got %s"
+                        % type(on_output).__name__)
+    if signals is None:
+        return []
+    if isinstance(signals, (str, bytes)) or not hasattr(signals, "__iter__"):
+        raise TypeError("signals must be a list of signal names (str), got %s"
+                        % type(signals).__name__)
+    signals = list(signals)
+    for s in signals:
+        if not isinstance(s, str):
+            raise TypeError("signals: %r is not a signal name (str)" % (s,))
+    if signals and on_output is None:
+        raise ValueError("signals name what on_output receives; give on_output as well")
+    return signals
+
+
 def _run(name, model, keep_columns, on_output, signals, call, flag_values):
     """Runs executable `name`; `model` is a path or a Model (written to a temporary file)."""
+    signals = _check_callback(on_output, signals)
     flag_values = dict(flag_values)
-    with tempfile.TemporaryDirectory(prefix="shearer-model-") as tmp:
+    with _tempfile.TemporaryDirectory(prefix="shearer-model-") as tmp:
+        written = None
         if isinstance(model, Model):
-            path = os.path.join(tmp, (model.name or "model") + ".urdf")
-            model.write(path)
-            flag_values["model"] = path
+            written = _os.path.join(tmp, "model.urdf")
+            model.write(written)
+            flag_values["model"] = written
         elif model is not None:
-            flag_values["model"] = os.fspath(model)
+            flag_values["model"] = _os.fspath(model)
         out = flag_values.get("out", flags(name)["out"][0])
-        raw = call(flag_values, keep_columns, on_output, list(signals or []))
-    return RunResult(raw, os.path.abspath(os.fspath(out)))
+        try:
+            raw = call(flag_values, keep_columns, on_output, signals)
+        except ModelError as e:
+            if written is None:
+                raise
+            raise _renamed(e, written) from None
+    return RunResult(raw, _os.path.abspath(_os.fspath(out)))
+
+
+def _renamed(error, path):
+    """The ModelError `error` of the temporary file `path` as one of the Model object."""
+    e = ModelError(str(error).replace(path, _MODEL_OBJECT_NAME))
+    for attr in ("line", "element", "attribute", "message", "expected"):
+        setattr(e, attr, getattr(error, attr, None))
+    e.file = _MODEL_OBJECT_NAME
+    e.message = (e.message or "").replace(path, _MODEL_OBJECT_NAME)
+    return e
 
 
 def steady_cut(model=None, *, keep_columns=True, on_output=None, signals=None, **flag_values):
@@ -173,7 +224,7 @@ def modal(model=None, stiffness="analytic", mesh_form="generalized", combination
     if model is None:
         model = flags("steady_cut")["model"][0]
     if not isinstance(model, Model):
-        model = load_model(os.fspath(model))
+        model = load_model(_os.fspath(model))
     return _shearer.modal(model, stiffness, mesh_form, combinations)
 
 
@@ -181,5 +232,5 @@ def read_csv(path):
     """timeseries.csv as {header: numpy array} (the values as written, 9 digits)."""
     with open(path) as f:
         names = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    data = _np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
     return {n: data[:, i] for i, n in enumerate(names)}

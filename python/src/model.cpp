@@ -9,6 +9,7 @@
 #include "bindings.h"
 #include "model/gear_geometry.h"
 #include "model/model_io.h"
+#include "model/schema.h"
 
 namespace py = pybind11;
 
@@ -48,6 +49,35 @@ void validate(const Model& model) {
   std::vector<std::string> warnings;
   validateModel(model, &warnings);
   warnAll(warnings);
+}
+
+/// Sets the planet count; angles that are the default layout of the old count follow the new
+/// one, so a model whose file gave no angles stays consistent.
+void setPlanetCount(PlanetaryParams& p, int N) {
+  if (p.planet_angles == equallySpacedAngles(p.N)) p.planet_angles = equallySpacedAngles(N);
+  p.N = N;
+}
+
+/// The planet angles as a tuple, rad: a tuple has no append(), so an edit in place of a copy
+/// cannot be silently lost.
+py::tuple planetAngles(const PlanetaryParams& p) {
+  return py::tuple(py::cast(p.planet_angles));
+}
+
+/// Assigns the planet angles from a sequence of numbers, rad; an empty one restores the
+/// default layout (equally spaced for the current count), as an absent attribute in a file.
+void setPlanetAngles(PlanetaryParams& p, const py::object& angles) {
+  if (py::isinstance<py::str>(angles) || !py::isinstance<py::sequence>(angles))
+    throw py::type_error("planet_angles: expected a sequence of numbers (rad), got " +
+                         std::string(py::str(angles.get_type().attr("__name__"))));
+  std::vector<double> v;
+  for (const py::handle& a : angles.cast<py::sequence>()) {
+    if (py::isinstance<py::bool_>(a) || !PyNumber_Check(a.ptr()))
+      throw py::type_error("planet_angles: " + std::string(py::repr(a)) +
+                           " is not a number (an angle in rad)");
+    v.push_back(a.cast<double>());
+  }
+  p.planet_angles = v.empty() ? equallySpacedAngles(p.N) : v;
 }
 
 const char* driveTypeName(DriveType t) {
@@ -137,7 +167,10 @@ void bindModel(py::module_& m) {
       .def_readonly("where", &ShaftParams::where);
 
   py::class_<PlanetaryParams>(m, "PlanetaryParams", "The planetary stage")
-      .def_readwrite("N", &PlanetaryParams::N, "number of planets")
+      .def_property(
+          "N", [](const PlanetaryParams& p) { return p.N; }, &setPlanetCount,
+          "number of planets; planet_angles that are the equally spaced ones (the default) "
+          "follow a new count, others are kept (validate() then checks them)")
       .def_readwrite("z_s", &PlanetaryParams::z_s, "sun teeth")
       .def_readwrite("z_p", &PlanetaryParams::z_p, "planet teeth")
       .def_readwrite("z_r", &PlanetaryParams::z_r, "ring teeth")
@@ -149,8 +182,9 @@ void bindModel(py::module_& m) {
       .def_readwrite("r_bore_sun", &PlanetaryParams::r_bore_sun, "sun bore radius, m")
       .def_readwrite("r_bore_planet", &PlanetaryParams::r_bore_planet, "planet bore radius, m")
       .def_readwrite("r_rim_ring", &PlanetaryParams::r_rim_ring, "ring rim outer radius, m")
-      .def_readwrite("planet_angles", &PlanetaryParams::planet_angles,
-                     "planet angles phi_n, rad (a list; assign a whole new list)")
+      .def_property("planet_angles", &planetAngles, &setPlanetAngles,
+                    "planet angles phi_n, rad: a tuple (read-only in place; assign a new "
+                    "sequence of numbers, or [] for the default, equally spaced for N)")
       .def_readwrite("gamma_rs", &PlanetaryParams::gamma_rs,
                      "sun/ring mesh phase offset, cycles in [0, 1)")
       .def_readwrite("sun_planet", &PlanetaryParams::sun_planet, "MeshParams, external")

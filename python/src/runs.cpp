@@ -6,6 +6,7 @@
 #include <pybind11/numpy.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "model/model_io.h"
 #include "scheme_common.h"
 #include "sim/columns.h"
+#include "sim/output_folder.h"
 #include "sim/simulation.h"
 
 namespace py = pybind11;
@@ -49,21 +51,53 @@ class SignalHandlersRestored {
   struct sigaction term_ {};
 };
 
-/// The keyword arguments as command-line arguments: name -> --name (underscores to dashes);
-/// True -> the flag alone, False or None -> left out; a float in its shortest exact form.
-std::vector<std::string> flagArgs(const py::dict& flags) {
+/// The keyword arguments as command-line arguments of `app`: name -> --name (underscores to
+/// dashes). A switch (a flag without a value) takes True (given) or False (left out); a flag
+/// with a value takes a number, a string or a path (a float in its shortest exact form);
+/// None leaves a flag out. Another type raises TypeError, "help" ValueError (it is no run
+/// flag); a name that is no flag is left for the parser, which names the nearest.
+std::vector<std::string> flagArgs(const CLI::App& app, const std::string& fn,
+                                  const py::dict& flags) {
   std::vector<std::string> args;
-  for (const auto& [key, value] : flags) {
-    std::string name = py::str(key);
+  for (const auto& [key, item] : flags) {
+    const py::object value = py::reinterpret_borrow<py::object>(item);
+    const std::string keyword = py::str(key);
+    std::string name = keyword;
     for (char& ch : name)
       if (ch == '_') ch = '-';
+    if (name == "help")
+      throw py::value_error(fn + "(): help is not a run flag; flags(\"" + fn +
+                            "\") lists the flags, help(shearer." + fn + ") the function");
     if (value.is_none()) continue;
-    if (py::isinstance<py::bool_>(value)) {
+    const CLI::Option* opt = app.get_option_no_throw("--" + name);
+    const std::string given = keyword + "=" + std::string(py::repr(value));
+    const bool is_bool = py::isinstance<py::bool_>(value);
+    if (opt && opt->get_expected_max() == 0) {
+      if (!is_bool)
+        throw py::type_error(fn + "(): " + given + ": --" + name +
+                             " is a switch; give True or False");
       if (value.cast<bool>()) args.push_back("--" + name);
       continue;
     }
+    if (is_bool)
+      throw py::type_error(fn + "(): " + given + ": --" + name +
+                           " takes a value (a number or a string), not True or False");
+    std::string text;
+    if (py::isinstance<py::str>(value)) {
+      text = value.cast<std::string>();
+    } else if (py::hasattr(value, "__fspath__")) {
+      text = py::str(py::module_::import("os").attr("fspath")(value));
+    } else if (PyIndex_Check(value.ptr())) {
+      text = py::str(py::int_(value));
+    } else if (PyNumber_Check(value.ptr()) && PyObject_HasAttrString(value.ptr(), "__float__")) {
+      text = py::repr(py::float_(value));
+    } else {
+      throw py::type_error(fn + "(): " + given + ": --" + name +
+                           " takes a number or a string, not " +
+                           std::string(py::str(value.get_type().attr("__name__"))));
+    }
     args.push_back("--" + name);
-    args.push_back(py::str(py::isinstance<py::float_>(value) ? py::repr(value) : py::str(value)));
+    args.push_back(text);
   }
   return args;
 }
@@ -78,6 +112,28 @@ void parseFlags(CLI::App& app, const std::string& fn, const std::vector<std::str
                           " (keyword arguments are the flags with underscores)");
   } catch (const CLI::ParseError& e) {
     throw py::value_error(fn + "(): " + std::string(e.what()));
+  }
+}
+
+/// Raises ValueError before a run when a name in `signals` is neither a CSV column nor an
+/// optional signal of the train that `o` builds (its model, drive and mesh form), listing the
+/// names there are.
+void checkSignals(const std::string& fn, const CommonOptions& o,
+                  const std::vector<std::string>& signals) {
+  if (signals.empty()) return;
+  const Model model = loadModel(o.model_path);  // its warnings: printed by the run
+  BuildOptions b;
+  b.use_model_drive = o.drive == "model";
+  b.mesh_form = o.mesh_form == "spatial" ? MeshForceForm::Spatial : MeshForceForm::Generalized;
+  const DriveTrain train(model, b);
+  std::vector<std::string> names;
+  for (const Column& c : standardColumns(train)) names.push_back(c.name);
+  for (const Column& c : optionalColumns(train)) names.push_back(c.name);
+  for (const std::string& n : signals) {
+    if (std::find(names.begin(), names.end(), n) != names.end()) continue;
+    std::string list;
+    for (const std::string& k : names) list += (list.empty() ? "" : ", ") + k;
+    throw py::value_error(fn + "(): signals: no signal '" + n + "'; this model has " + list);
   }
 }
 
@@ -110,7 +166,8 @@ RunOutput runExecutable(const std::string& name, double default_duration, const 
   CommonOptions o;
   addCommonFlags(app, o, name, default_duration);
   add_flags(app);
-  parseFlags(app, name, flagArgs(flags));
+  parseFlags(app, name, flagArgs(app, name, flags));
+  checkSignals(name, o, signals);
   RunOutput out;
   auto sig = std::make_shared<OutputSignals>();
   sig->requested = signals;
@@ -150,6 +207,9 @@ RunOutput runExecutable(const std::string& name, double default_duration, const 
       throw std::runtime_error("on_output raised a Python exception");
     }
   };
+  // The output folder is this run's alone until it returns (src/sim/output_folder.h): a
+  // second run into it, from another thread too, raises ValueError naming the holder.
+  const OutputFolder folder(o.out, outputSetOf(name));
   nlohmann::json summary;
   {
     SignalHandlersRestored restore;

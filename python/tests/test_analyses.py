@@ -12,8 +12,8 @@ import shearer
 
 def test_modal_frequencies_are_those_of_modes_json(build_dir, default_model, tmp_path):
     out = tmp_path / "modal"
-    subprocess.run([os.path.join(build_dir, "modal"), "--out", str(out), "--no-progress",
-                    "--no-figures"], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([os.path.join(build_dir, "modal"), "--out", str(out), "--no-figures"],
+                   check=True, stdout=subprocess.DEVNULL)
     with open(out / "modes.json") as f:
         ref = json.load(f)
     r = shearer.modal(default_model)
