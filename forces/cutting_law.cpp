@@ -58,7 +58,7 @@ double goktanPickForce(double sigma_t, double h, double alpha_a, double psi) {
   return 4.0 * kPi * sigma_t * h * h * sx * sx / std::cos(x);
 }
 
-double evansPickForce(double sigma_t, double sigma_c, double h, double theta) {
+double evansPeakPickForce(double sigma_t, double sigma_c, double h, double theta) {
   if (!(sigma_c > 0)) return 0.0;
   const double c = std::cos(0.5 * theta);
   return 16.0 * kPi * sigma_t * sigma_t * h * h / (sigma_c * c * c);
@@ -74,7 +74,7 @@ double pickForce(const CuttingLawParams& p, double sigma_t, double h) {
     case CuttingLaw::Goktan:
       return goktanPickForce(sigma_t, h, p.alpha_a, p.psi);
     case CuttingLaw::Evans:
-      return evansPickForce(sigma_t, p.sigma_c.at(sigma_t), h, p.theta_tip);
+      return evansPeakPickForce(sigma_t, p.sigma_c.at(sigma_t), h, p.theta_tip);
     case CuttingLaw::Power:
       return powerPickForce(sigma_t, h, goktanAngleFactor(p.alpha_a, p.psi), p.h_r, p.a);
   }

@@ -1,6 +1,6 @@
 // The force of one pick as a function of its cutting depth (docs/theory.md section 4): the
-// Goktan law of the paper (the default), the Evans law of conical picks, and a power law in the
-// depth. Plain functions over a parameter struct, no Simbody.
+// Goktan law of the paper (the default, a mean force), Evans's peak-force law of conical
+// picks, and a power law in the depth. Plain functions over a parameter struct, no Simbody.
 #pragma once
 
 namespace shearer {
@@ -8,8 +8,12 @@ namespace shearer {
 /// Which force law a pick follows.
 enum class CuttingLaw {
   Goktan,  ///< Z = 4 pi sigma_t h^2 sin^2(x) / cos(x)
-  Evans,   ///< F = 16 pi sigma_t^2 h^2 / (sigma_c cos^2(theta / 2))
-  Power,   ///< F = G sigma_t h_r^2 (h / h_r)^a, G = 4 pi sin^2(x) / cos(x)
+  /// Evans's peak cutting force F' = 16 pi sigma_t^2 h^2 / (sigma_c cos^2(theta / 2)): the
+  /// force at which the coal breaks out, not a mean over the chip's cycle, so a drum load
+  /// from it is the load of every pick at its peak (at the default drum 1.99 times the
+  /// Goktan mean; docs/theory.md section 4, "Pick force").
+  Evans,
+  Power,  ///< F = G sigma_t h_r^2 (h / h_r)^a, G = 4 pi sin^2(x) / cos(x)
 };
 
 /// Compressive strength of the coal as a function of its tensile strength, for the Evans law:
@@ -48,14 +52,18 @@ double goktanAngleFactor(double alpha_a, double psi);
 /// Mean cutting force of one pick Z = 4 pi sigma_t h^2 sin^2(x) / cos(x), N.
 /// sigma_t: Pa; h: cutting depth, m.
 double goktanPickForce(double sigma_t, double h, double alpha_a, double psi);
-/// Evans's force of a conical pick F = 16 pi sigma_t^2 h^2 / (sigma_c cos^2(theta/2)), N.
+/// Evans's peak cutting force of a conical (point-attack) pick,
+/// F' = 16 pi sigma_t^2 h^2 / (sigma_c cos^2(theta/2)), N (Evans, "A theory of the cutting
+/// force for point-attack picks", Int. J. Min. Eng. 2 (1984) 63-71): the force at which the
+/// coal around the tip breaks out, the peak of the force over a chip's cycle.
 /// sigma_t, sigma_c: Pa (0 for sigma_c <= 0); h: cutting depth, m; theta: cone tip angle, rad.
-double evansPickForce(double sigma_t, double sigma_c, double h, double theta);
+double evansPeakPickForce(double sigma_t, double sigma_c, double h, double theta);
 /// The power law F = G sigma_t h_r^2 (h / h_r)^a, N (0 for h <= 0); G: goktanAngleFactor,
 /// sigma_t: Pa, h and h_r: m, a: -.
 double powerPickForce(double sigma_t, double h, double G, double h_r, double a);
 /// The force of one pick at cutting depth h (m) in coal of tensile strength sigma_t (Pa) by
-/// the chosen law, N (>= 0).
+/// the chosen law, N (>= 0): a mean force for Goktan and the power law, the peak force for
+/// Evans.
 double pickForce(const CuttingLawParams& p, double sigma_t, double h);
 
 }  // namespace shearer

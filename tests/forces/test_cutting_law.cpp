@@ -57,14 +57,14 @@ TEST_CASE("Evans force of a conical pick matches the hand calculation", "[cuttin
   // h 20 mm, theta 80 deg: 16 pi 9e12 4e-4 / (3e7 cos^2 40 deg) = 1.80956e11 / (3e7 0.586824)
   // = 10278.8 N.
   const CuttingLawParams p = evansLaw();
-  CHECK_THAT(evansPickForce(3e6, 30e6, 0.02, p.theta_tip), WithinRel(10278.8, kHandCalcRel));
+  CHECK_THAT(evansPeakPickForce(3e6, 30e6, 0.02, p.theta_tip), WithinRel(10278.8, kHandCalcRel));
   CHECK_THAT(pickForce(p, 3e6, 0.02), WithinRel(10278.8, kHandCalcRel));
   // Quadratic in h and in sigma_t at a fixed sigma_c, inverse in sigma_c.
-  const double F = evansPickForce(3e6, 30e6, 0.02, p.theta_tip);
-  CHECK_THAT(evansPickForce(3e6, 30e6, 0.04, p.theta_tip) / F, WithinRel(4.0, kRoundOffRel));
-  CHECK_THAT(evansPickForce(6e6, 30e6, 0.02, p.theta_tip) / F, WithinRel(4.0, kRoundOffRel));
-  CHECK_THAT(evansPickForce(3e6, 60e6, 0.02, p.theta_tip) / F, WithinRel(0.5, kRoundOffRel));
-  CHECK(evansPickForce(3e6, 0.0, 0.02, p.theta_tip) == 0.0);
+  const double F = evansPeakPickForce(3e6, 30e6, 0.02, p.theta_tip);
+  CHECK_THAT(evansPeakPickForce(3e6, 30e6, 0.04, p.theta_tip) / F, WithinRel(4.0, kRoundOffRel));
+  CHECK_THAT(evansPeakPickForce(6e6, 30e6, 0.02, p.theta_tip) / F, WithinRel(4.0, kRoundOffRel));
+  CHECK_THAT(evansPeakPickForce(3e6, 60e6, 0.02, p.theta_tip) / F, WithinRel(0.5, kRoundOffRel));
+  CHECK(evansPeakPickForce(3e6, 0.0, 0.02, p.theta_tip) == 0.0);
 }
 
 TEST_CASE("The power law with a = 2 is the Goktan law for any reference depth", "[cutting-law]") {
