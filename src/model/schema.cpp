@@ -474,8 +474,8 @@ std::vector<ElementSpec> buildSchema() {
              optional("fluctuation_bandwidth", Quantity::Frequency, "50 Hz", positive(),
                       "bandwidth of the fluctuation process"),
              choice("cutting_law", {"goktan", "evans", "power"}, "goktan",
-                    "force law of one pick (docs/theory.md section 4): Goktan's, "
-                    "Evans's for conical picks, or a power law in the depth"),
+                    "force law of one pick (docs/theory.md section 4): Goktan's mean force, "
+                    "Evans's peak force of conical picks, or a power law in the depth"),
              optional("tip_angle", Quantity::Angle, "80 deg", openDegrees(180),
                       "cone tip angle theta of a pick (Evans law)"),
              optional("power_exponent", Quantity::Dimensionless, "2", powerExponentRange(),
