@@ -442,6 +442,49 @@ std::vector<double> parseList(const std::string& text) {
   return v;
 }
 
+/// The fixed-step methods of the loop (src/sim/simulation.h): --integrator takes these, and
+/// --study these and Simbody's (simbody-rk3, simbody-rkm, simbody-rk2, simbody-se).
+const std::vector<std::string> kLoopMethods = {"rk3", "rk4", "rkm", "rk2", "se"};
+const std::vector<std::string> kSimbodyMethods = {"simbody-rk3", "simbody-rkm", "simbody-rk2",
+                                                  "simbody-se"};
+
+/// Why list `text` (comma-separated numbers, each > 0, whole numbers when `whole`) is not
+/// one, "" when it is.
+std::string listProblem(const std::string& text, bool whole) {
+  std::stringstream ss(text);
+  int count = 0;
+  for (std::string item; std::getline(ss, item, ',');) {
+    if (item.empty()) continue;
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    const bool decimal = item.find_first_not_of("0123456789.eE+-") == std::string::npos;
+    if (!decimal || end != item.c_str() + item.size() || !(v > 0) || !std::isfinite(v) ||
+        (whole && v != std::floor(v)))
+      return "'" + item + "' is not " + (whole ? "a whole number > 0" : "a number > 0");
+    ++count;
+  }
+  return count > 0 ? "" : "no values in '" + text + "'";
+}
+
+/// Why --study `text` (METHOD:STEP,...) is not one, "" when it is.
+std::string studyProblem(const std::string& text) {
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    const auto colon = item.find(':');
+    if (colon == std::string::npos) return "'" + item + "': expected METHOD:STEP";
+    const std::string m = item.substr(0, colon);
+    if (std::find(kLoopMethods.begin(), kLoopMethods.end(), m) == kLoopMethods.end() &&
+        std::find(kSimbodyMethods.begin(), kSimbodyMethods.end(), m) == kSimbodyMethods.end())
+      return "'" + item + "': unknown method '" + m +
+             "' (rk3, rk4, rkm, rk2, se, or simbody-rk3, -rkm, -rk2, -se)";
+    const std::string step = listProblem(item.substr(colon + 1), false);
+    if (!step.empty()) return "'" + item + "': the step " + step;
+    if (std::stod(item.substr(colon + 1)) > 1e-4)
+      return "'" + item + "': the step must be at most 1e-4 s";
+  }
+  return "";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -474,7 +517,9 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration, "simulated time of the main runs, s")
       ->check(CLI::Range(0.01, 600.0))
       ->capture_default_str();
-  app.add_option("--integrator", integ.method, "integrator of the Simbody runs (simulation.h)")
+  app.add_option("--integrator", integ.method,
+                 "integrator of the Simbody runs: rk3, rk4, rkm, rk2 or se (simulation.h)")
+      ->check(CLI::IsMember(kLoopMethods))
       ->capture_default_str();
   app.add_option("--step", integ.step, "integrator step of the Simbody runs, s")
       ->check(CLI::Range(1e-7, 1e-4))
@@ -486,12 +531,15 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"operator", "realize"}))
       ->capture_default_str();
   app.add_option("--times", times_text, "simulated times of the scaling runs, s (list)")
+      ->check(CLI::Validator([](std::string& v) { return listProblem(v, false); }, "LIST"))
       ->capture_default_str();
   app.add_option("--planets", planets_text, "planet counts of the scaling runs (list)")
+      ->check(CLI::Validator([](std::string& v) { return listProblem(v, true); }, "LIST"))
       ->capture_default_str();
   app.add_option("--study", study_text,
                  "integrator study instead of the default benchmark: METHOD:STEP,... each run "
                  "at STEP and STEP/2 on --scenario for --duration")
+      ->check(CLI::Validator([](std::string& v) { return studyProblem(v); }, "METHOD:STEP,..."))
       ->capture_default_str();
   app.add_option("--threads", threads, "threads of the parallel sweep")
       ->check(CLI::Range(1, 256))
@@ -517,7 +565,12 @@ int main(int argc, char** argv) {
   app.add_flag("--mean-stiffness", mean_stiffness,
                "every mesh at its mean stiffness (no switching), to tell the switches' share of "
                "the step error");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help is CLI11's "error" 0; a bad flag is bad input, exit 2 (README.md, "Exit codes").
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   const bool print = !as_json;
   if (sweep_runs == 0) sweep_runs = 2 * threads;
 

@@ -17,6 +17,7 @@
 #include "forces/constants.h"
 #include "model/model_io.h"
 #include "scheme_common.h"
+#include "sim/output_folder.h"
 
 namespace {
 
@@ -165,7 +166,7 @@ int main(int argc, char** argv) {
   using namespace shearer;
   CLI::App app{"calibrate: fits model parameters to measured steady drum torques"};
   std::string model_path = std::string(SHEARER_SOURCE_DIR) + "/models/shearer.urdf";
-  std::string data_path, out, law;
+  std::string data_path, law, out = "results/calibrate";
   std::vector<std::string> names;
   double confidence = 0.95;
   bool figures = true;
@@ -185,10 +186,12 @@ int main(int argc, char** argv) {
       ->check(finiteNumber())
       ->check(CLI::Range(0.5, 0.9999))
       ->capture_default_str();
-  app.add_option("--out", out, "output folder (created)")->required();
+  app.add_option("--out", out, "output folder (created)")->capture_default_str();
   app.add_flag("!--no-figures", figures, "do not draw fit.png");
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   return guardedMain("calibrate", [&] {
+    // The output folder is this run's alone until it ends (src/sim/output_folder.h).
+    OutputFolder folder(out, outputSetOf("calibrate"));
     std::vector<std::string> warnings;
     Model model = loadModel(model_path, &warnings);
     for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
@@ -199,6 +202,7 @@ int main(int argc, char** argv) {
     LeastSquaresOptions opt;
     opt.confidence = confidence;
     const Calibration c = calibrateModel(model, data, names, opt);
+    folder.prepare();
     std::filesystem::create_directories(out);
     writeFile(out + "/calibrated.urdf", calibratedModelText(c));
     writeFile(out + "/fit.csv", fitCsv(c));
@@ -224,8 +228,7 @@ int main(int argc, char** argv) {
     if (!f.intervalsDefined())
       std::cout << "  an exact fit: confidence intervals undefined (0 degrees of freedom)\n";
     std::cout << "  RMS residual " << num(f.rms_residual, 4) << " N m\n";
-    if (figures && runFigureScript("calibration_fit.py", "\"" + out + "\"") != 0)
-      std::cerr << "calibrate: no figure drawn\n";
+    if (figures) runFigureScript("calibration_fit.py", {"--", out});
     std::cout << "results in " << out << "/ (calibrated.urdf, fit.csv, parameters.csv, "
               << "curve.csv, summary.json" << (figures ? ", fit.png" : "") << ")\n";
     return f.converged ? kExitCompleted : kExitStopped;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "model/model_io.h"
+#include "runtime/data_path.h"
 #include "sim/format.h"
 #ifdef SHEARER_HAVE_VIZ
 #include "viz/video_flags.h"
@@ -41,96 +42,203 @@ std::string stripDashes(const std::string& s) {
 }
 }  // namespace
 
-CLI::Validator finiteNumber() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        double v = 0;
-        std::size_t used = 0;
-        try {
-          v = std::stod(text, &used);
-        } catch (const std::out_of_range&) {
-          return "'" + text + "' is out of the range of a double";
-        } catch (const std::invalid_argument&) {
-          return "'" + text + "' is not a number";
-        }
-        if (used != text.size()) return "'" + text + "' is not a number";
-        if (!std::isfinite(v)) return "'" + text + "' is not a finite number";
-        return {};
-      },
-      "NUMBER", "finite number");
+bool isDecimalNumber(const std::string& text) {
+  std::size_t i = 0;
+  const std::size_t n = text.size();
+  auto digits = [&] {
+    const std::size_t from = i;
+    while (i < n && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+    return i - from;
+  };
+  if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+  std::size_t mantissa = digits();
+  if (i < n && text[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return false;
+  if (i < n && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == n;
 }
+
+namespace {
+/// Why `text` is not a finite decimal number, "" when it is one.
+std::string notFiniteDecimal(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  const bool whole = !text.empty() && end == text.c_str() + text.size();
+  if (!isDecimalNumber(text))
+    return whole && !std::isfinite(v) ? "'" + text + "' is not a finite number"
+                                      : "'" + text + "' is not a number (decimal digits)";
+  if (!std::isfinite(v)) return "'" + text + "' is out of the range of a double";
+  return {};
+}
+}  // namespace
+
+CLI::Validator finiteNumber() {
+  return CLI::Validator([](std::string& text) { return notFiniteDecimal(text); }, "NUMBER",
+                        "finite number");
+}
+
+namespace {
+/// Drops the leading zeros of a string of digits ("007" -> "7", "000" -> "0").
+void dropLeadingZeros(std::string& digits, std::size_t from) {
+  const std::size_t nz = digits.find_first_not_of('0', from);
+  digits.erase(from, (nz == std::string::npos ? digits.size() - 1 : nz) - from);
+}
+}  // namespace
 
 CLI::Validator wholeNumber() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
           return "'" + text + "' is not a whole number >= 0";
+        dropLeadingZeros(text, 0);
         return {};
       },
       "UINT", "whole number");
 }
 
+void requireDecimalNumbers(CLI::App& app) {
+  // Floating point: the decimal form. Integers: digits with an optional sign, so that
+  // CLI11's base-0 conversion reads them in decimal.
+  const CLI::Validator decimal(
+      [](std::string& text) -> std::string { return notFiniteDecimal(text); }, "");
+  const CLI::Validator integer(
+      [](std::string& text) -> std::string {
+        const std::size_t from = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+        if (text.size() == from || text.find_first_not_of("0123456789", from) != std::string::npos)
+          return "'" + text + "' is not a whole number (decimal digits)";
+        dropLeadingZeros(text, from);
+        return {};
+      },
+      "");
+  for (CLI::Option* opt : app.get_options()) {
+    if (opt->get_type_size() == 0) continue;  // a flag without a value
+    const std::string type = opt->get_type_name();
+    if (type.rfind("FLOAT", 0) == 0)
+      opt->check(decimal);
+    else if (type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0)
+      opt->check(integer);
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    requireDecimalNumbers(*sub);
+}
+
+namespace {
+std::vector<std::string>& failureNotes() {
+  static std::vector<std::string> notes;
+  return notes;
+}
+}  // namespace
+
+void noteOutputFailure(const std::string& what) {
+  failureNotes().push_back(what);
+}
+
+const std::vector<std::string>& outputFailures() {
+  return failureNotes();
+}
+
+unsigned commonFlagsOf(const std::string& name) {
+  if (name == "steady_cut") return kRunFlags;
+  if (name == "modal") return kModalFlags;
+  return kRunFlagsWithFigures;
+}
+
 void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
                     double default_duration) {
+  addCommonFlags(app, o, name, default_duration, commonFlagsOf(name));
+}
+
+void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
+                    double default_duration, unsigned flags) {
   o.scenario = name;
   o.model_path = std::string(SHEARER_SOURCE_DIR) + "/models/shearer.urdf";
   o.out = "results/" + name;
   o.duration = default_duration;
-  app.add_option("--model", o.model_path, "model file (URDF with shearer: extensions)")
-      ->check(CLI::ExistingFile)
-      ->capture_default_str();
-  app.add_option("--out", o.out, "output folder")->capture_default_str();
-  app.add_option("--duration", o.duration, "simulated time, s")
-      ->check(finiteNumber())
-      ->check(CLI::Range(1e-4, 600.0))
-      ->capture_default_str();
-  app.add_option("--seed", o.seed, "seed of every random process")
-      ->check(wholeNumber())
-      ->capture_default_str();
-  app.add_option("--output-rate", o.output_rate, "output rows per simulated second, Hz")
-      ->check(finiteNumber())
-      ->check(CLI::Range(1.0, 200000.0))
-      ->capture_default_str();
-  app.add_option("--step", o.step, "fixed integrator step, s")
-      ->check(finiteNumber())
-      ->check(CLI::Range(1e-7, 1e-4))
-      ->capture_default_str();
-  app.add_option("--overspeed", o.overspeed_rpm,
-                 "motor speed that stops the run, r/min (default: 1.3 x the larger of the "
-                 "operating speed and the speed reference)")
-      ->check(finiteNumber())
-      ->check(CLI::Range(1.0, 1e5));
-  app.add_option("--drum-speed", o.drum_speed_rpm,
-                 "operating drum speed, r/min (default: the model's operating point)")
-      ->check(finiteNumber())
-      ->check(CLI::Range(1.0, 200.0));
-  app.add_option("--haul-speed", o.haul_speed_m_min,
-                 "operating haul speed, m/min (default: the model's operating point)")
-      ->check(finiteNumber())
-      ->check(CLI::Range(0.01, 30.0));
-  app.add_option("--integrator", o.integrator,
-                 "rk3, rk4 (classic), rkm (Runge-Kutta-Merson) or rk2 (src/sim/simulation.h)")
-      ->check(CLI::IsMember({"rk3", "rk4", "rkm", "rk2"}))
-      ->capture_default_str();
-  app.add_option("--start", o.start, "steady: consistent steady cutting; rest: from standstill")
-      ->check(CLI::IsMember({"steady", "rest"}))
-      ->capture_default_str();
-  app.add_option("--mesh-form", o.mesh_form, "mesh force as generalized or spatial forces")
-      ->check(CLI::IsMember({"generalized", "spatial"}))
-      ->capture_default_str();
-  app.add_option("--drive", o.drive,
-                 "model: the drive the file declares; ideal: ideal speed source")
-      ->check(CLI::IsMember({"model", "ideal"}))
-      ->capture_default_str();
-  app.add_option("--rhs", o.rhs,
-                 "operator: derivatives from Simbody's operators after realize(Velocity); "
-                 "realize: from realize(Acceleration) (the same numbers, slower)")
-      ->check(CLI::IsMember({"operator", "realize"}))
-      ->capture_default_str();
-  app.add_flag("!--no-progress", o.progress, "no progress lines");
-  app.add_flag("!--no-figures", o.figures, "do not draw the PNG figures");
+  o.figures = (flags & kFlagFigures) != 0;
+  auto has = [flags](CommonFlag f) { return (flags & f) != 0; };
+  if (has(kFlagModel))
+    app.add_option("--model", o.model_path, "model file (URDF with shearer: extensions)")
+        ->check(CLI::ExistingFile)
+        ->capture_default_str();
+  if (has(kFlagOut)) app.add_option("--out", o.out, "output folder")->capture_default_str();
+  if (has(kFlagDuration))
+    app.add_option("--duration", o.duration, "simulated time, s")
+        ->check(finiteNumber())
+        ->check(CLI::Range(1e-4, 600.0))
+        ->capture_default_str();
+  if (has(kFlagSeed))
+    app.add_option("--seed", o.seed,
+                   "seed of every random process (the load fluctuation of a model with "
+                   "fluctuation > 0; without one the results do not depend on it)")
+        ->check(wholeNumber())
+        ->capture_default_str();
+  if (has(kFlagOutputRate))
+    app.add_option("--output-rate", o.output_rate, "output rows per simulated second, Hz")
+        ->check(finiteNumber())
+        ->check(CLI::Range(1.0, 200000.0))
+        ->capture_default_str();
+  if (has(kFlagStep))
+    app.add_option("--step", o.step, "fixed integrator step, s")
+        ->check(finiteNumber())
+        ->check(CLI::Range(1e-7, 1e-4))
+        ->capture_default_str();
+  if (has(kFlagOverspeed))
+    app.add_option("--overspeed", o.overspeed_rpm,
+                   "motor speed that stops the run, r/min (default: 1.3 x the larger of the "
+                   "operating speed and the speed reference)")
+        ->check(finiteNumber())
+        ->check(CLI::Range(1.0, 1e5));
+  if (has(kFlagDrumSpeed))
+    app.add_option("--drum-speed", o.drum_speed_rpm,
+                   "operating drum speed, r/min (default: the model's operating point)")
+        ->check(finiteNumber())
+        ->check(CLI::Range(1.0, 200.0));
+  if (has(kFlagHaulSpeed))
+    app.add_option("--haul-speed", o.haul_speed_m_min,
+                   "operating haul speed, m/min (default: the model's operating point)")
+        ->check(finiteNumber())
+        ->check(CLI::Range(0.01, 30.0));
+  if (has(kFlagIntegrator))
+    app.add_option("--integrator", o.integrator,
+                   "rk3, rk4 (classic), rkm (Runge-Kutta-Merson) or rk2 (src/sim/simulation.h)")
+        ->check(CLI::IsMember({"rk3", "rk4", "rkm", "rk2"}))
+        ->capture_default_str();
+  if (has(kFlagStart))
+    app.add_option("--start", o.start, "steady: consistent steady cutting; rest: from standstill")
+        ->check(CLI::IsMember({"steady", "rest"}))
+        ->capture_default_str();
+  if (has(kFlagMeshForm))
+    app.add_option("--mesh-form", o.mesh_form,
+                   flags == kModalFlags
+                       ? "mesh force as generalized or spatial forces (the finite-difference "
+                         "stiffness, --stiffness fd, is taken from them; the analytic one "
+                         "does not depend on it)"
+                       : "mesh force as generalized or spatial forces")
+        ->check(CLI::IsMember({"generalized", "spatial"}))
+        ->capture_default_str();
+  if (has(kFlagDrive))
+    app.add_option("--drive", o.drive,
+                   "model: the drive the file declares; ideal: ideal speed source")
+        ->check(CLI::IsMember({"model", "ideal"}))
+        ->capture_default_str();
+  if (has(kFlagRhs))
+    app.add_option("--rhs", o.rhs,
+                   "operator: derivatives from Simbody's operators after realize(Velocity); "
+                   "realize: from realize(Acceleration) (the same numbers, slower)")
+        ->check(CLI::IsMember({"operator", "realize"}))
+        ->capture_default_str();
+  if (has(kFlagProgress))
+    app.add_flag("!--no-progress", o.progress, "no progress lines (the results do not change)");
+  if (has(kFlagFigures)) app.add_flag("!--no-figures", o.figures, "do not draw the PNG figures");
 #ifdef SHEARER_HAVE_VIZ
-  viz::addVideoFlags(app, o.video);
+  if (has(kFlagVideo)) viz::addVideoFlags(app, o.video);
 #endif
   // Checks of the combination, once every flag has its value.
   app.parse_complete_callback([&o] {
@@ -143,6 +251,19 @@ void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
     std::error_code ec;
     if (std::filesystem::exists(o.out, ec) && !std::filesystem::is_directory(o.out, ec))
       throw CLI::ValidationError("--out", "'" + o.out + "' is a file, expected a folder");
+#ifdef SHEARER_HAVE_VIZ
+    // A video or snapshot whose folder does not exist could not be written: refuse it
+    // before anything is simulated.
+    for (const auto& [flag, path] :
+         {std::pair<const char*, const std::string*>{"--video", &o.video.file},
+          {"--snapshot", &o.video.snapshot}}) {
+      if (path->empty()) continue;
+      const std::filesystem::path dir = std::filesystem::path(*path).parent_path();
+      if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+        throw CLI::ValidationError(
+            flag, "'" + *path + "': the folder '" + dir.string() + "' does not exist");
+    }
+#endif
   });
 }
 
@@ -187,6 +308,9 @@ std::string unknownFlagMessage(const CLI::App& app, const std::vector<std::strin
 }
 
 int parseOrExplain(CLI::App& app, int argc, char** argv) {
+  requireDecimalNumbers(app);
+  bool check_only = false;
+  app.add_flag(kCheckFlagsFlag, check_only, "check the flags and run nothing")->group("");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ExtrasError&) {
@@ -197,12 +321,16 @@ int parseOrExplain(CLI::App& app, int argc, char** argv) {
     const int cli = app.exit(e);
     return cli == 0 ? kExitCompleted : kExitBadInput;
   }
-  return -1;
+  return check_only ? kExitCompleted : -1;
 }
 
 int guardedMain(const std::string& name, const std::function<int()>& body) {
   try {
-    return body();
+    const int rc = body();
+    // An output asked for and not made: the run is not what the command line asked for.
+    for (const std::string& what : outputFailures())
+      std::cerr << name << ": internal error: " << oneLine(what) << "\n";
+    return rc == kExitCompleted && !outputFailures().empty() ? kExitInternal : rc;
   } catch (const CLI::Error& e) {
     std::cerr << name << ": " << e.what() << "\n";
     return kExitBadInput;

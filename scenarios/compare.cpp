@@ -2,13 +2,16 @@
 // otherwise) the coordinated scheme on one model, prints and writes the side-by-side table:
 // adjusting time, steady i_rms before and after, peak i_rms against the allowable current,
 // drum load and mesh force before and after, and the stability verdict.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "scheme_common.h"
+#include "sim/output_folder.h"
 
 namespace {
 
@@ -104,16 +107,25 @@ int main(int argc, char** argv) {
   std::string schemes = "1,2,c";
   app.add_option("--schemes", schemes, "which schemes: a comma list of 1, 2, c")
       ->check([](const std::string& v) {
+        if (v.empty()) return std::string("no scheme given, expected a comma list of 1, 2, c");
+        std::vector<std::string> seen;
         std::stringstream ss(v);
         std::string item;
-        while (std::getline(ss, item, ','))
+        while (std::getline(ss, item, ',')) {
           if (item != "1" && item != "2" && item != "c")
-            return "unknown scheme '" + item + "' (1, 2, c)";
+            return "unknown scheme '" + item + "' in '" + v + "' (1, 2, c)";
+          if (std::find(seen.begin(), seen.end(), item) != seen.end())
+            return "scheme " + item + " is given twice in '" + v + "'";
+          seen.push_back(item);
+        }
+        if (v.back() == ',') return "'" + v + "' ends with a comma";
         return std::string();
       })
       ->capture_default_str();
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   return guardedMain("compare", [&] {
+    // The output folder is this run's alone until it ends (src/sim/output_folder.h).
+    const OutputFolder folder(o.out, outputSetOf("compare"));
     std::vector<SchemeColumn> cols;
     bool stopped = false;
     std::stringstream ss(schemes);
@@ -181,18 +193,33 @@ int main(int argc, char** argv) {
     const std::string tab = table(cols);
     std::cout << "\n" << tab << "\n";
     for (const auto& c : cols) std::cout << c.title << ": " << c.m.verdict << "\n";
-    std::ofstream(o.out + "/compare.md") << "# Scheme comparison\n\n" << tab;
+    auto writeFile = [](const std::string& path, const std::string& text) {
+      std::ofstream out(path);
+      out << text;
+      if (!out.flush()) throw std::runtime_error("cannot write " + path);
+    };
+    writeFile(o.out + "/compare.md", "# Scheme comparison\n\n" + tab);
     nlohmann::json j;
     j["software"] = {{"name", "shearer-sim"}, {"version", SHEARER_VERSION}};
     j["model"] = o.model_path;
     for (const auto& c : cols)
       j["schemes"][c.title] = {{"results", c.dir}, {"metrics", toJson(c.m)}};
-    std::ofstream(o.out + "/compare.json") << j.dump(2) << "\n";
+    writeFile(o.out + "/compare.json", j.dump(2) + "\n");
     if (o.figures && cols.size() >= 2 && !stopped) {
-      runFigureScript("compare_figures.py", cols[0].dir + " " + cols[1].dir + " " + o.out);
+      runFigureScript("compare_figures.py", {"--", cols[0].dir, cols[1].dir, o.out});
     }
     std::cout << "\ntable: " << o.out << "/compare.md, " << o.out << "/compare.json\n";
-    for (const auto& c : cols) std::cout << c.title << " figures: " << c.dir << "/fig_*.png\n";
+    // The figures each scheme's folder holds (none with --no-figures, or without matplotlib).
+    for (const auto& c : cols) {
+      std::size_t figures = 0;
+      std::error_code ec;
+      for (const auto& e : std::filesystem::directory_iterator(c.dir, ec)) {
+        const std::string f = e.path().filename().string();
+        if (f.rfind("fig_", 0) == 0 && e.path().extension() == ".png") ++figures;
+      }
+      if (figures > 0)
+        std::cout << c.title << " figures: " << c.dir << "/fig_*.png (" << figures << ")\n";
+    }
     return stopped ? kExitStopped : kExitCompleted;
   });
 }

@@ -17,6 +17,7 @@
 #include "model/tvms.h"
 #include "scenario_common.h"
 #include "scheme_common.h"
+#include "sim/output_folder.h"
 
 namespace {
 
@@ -63,23 +64,26 @@ int main(int argc, char** argv) {
   using namespace shearer;
   CLI::App app{"mesh_stiffness: the mesh stiffness of every mesh from its tooth geometry"};
   std::string model_path = std::string(SHEARER_SOURCE_DIR) + "/models/shearer.urdf";
-  std::string out;
+  std::string out = "results/mesh_stiffness";
   int samples = 1000;
   bool figures = true;
   app.add_option("--model", model_path, "model file (URDF with shearer: extensions)")
       ->capture_default_str();
-  app.add_option("--out", out, "output folder (created)")->required();
+  app.add_option("--out", out, "output folder (created)")->capture_default_str();
   app.add_option("--samples", samples, "samples per mesh cycle")
       ->check(CLI::Range(10, 100000))
       ->capture_default_str();
   app.add_flag("!--no-figures", figures, "do not draw tvms.png");
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   return guardedMain("mesh_stiffness", [&] {
+    // The output folder is this run's alone until it ends (src/sim/output_folder.h).
+    OutputFolder folder(out, outputSetOf("mesh_stiffness"));
     std::vector<std::string> warnings;
     const Model model = loadModel(model_path, &warnings);
     for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
     if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
       throw InputError("--out " + out + " is a file, expected a folder");
+    folder.prepare();
     std::filesystem::create_directories(out);
     std::ofstream csv(out + "/tvms.csv");
     csv << "mesh,xi,k_N_per_m\n";
@@ -104,9 +108,7 @@ int main(int argc, char** argv) {
     }
     csv.close();
     if (!csv) throw std::runtime_error("cannot write " + out + "/tvms.csv");
-    if (figures && runFigureScript("mesh_stiffness.py",
-                                   "\"" + out + "/tvms.csv\" \"" + out + "/tvms.png\"") != 0)
-      std::cerr << "mesh_stiffness: no figure drawn\n";
+    if (figures) runFigureScript("mesh_stiffness.py", {"--", out + "/tvms.csv", out + "/tvms.png"});
     std::cout << "results in " << out << "/ (tvms.csv" << (figures ? ", tvms.png" : "") << ")\n";
     return kExitCompleted;
   });

@@ -17,6 +17,8 @@
 #include "model/gear_geometry.h"
 #include "model/model_io.h"
 #include "scenario_common.h"
+#include "scheme_common.h"
+#include "sim/output_folder.h"
 
 namespace {
 
@@ -34,6 +36,7 @@ std::pair<double, double> parseRange(const std::string& flag, const std::string&
   try {
     if (colon == std::string::npos) throw std::invalid_argument("no colon");
     const std::string sa = text.substr(0, colon), sb = text.substr(colon + 1);
+    if (!isDecimalNumber(sa) || !isDecimalNumber(sb)) throw std::invalid_argument("not decimal");
     std::size_t used_a = 0, used_b = 0;
     const double a = std::stod(sa, &used_a);
     const double b = std::stod(sb, &used_b);
@@ -142,27 +145,32 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0))
       ->delimiter(',');
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
-#ifdef SHEARER_HAVE_VIZ
-  if (o.video.enabled()) {
-    std::cerr << "modal: --video and --snapshot need a run in time; modal solves the "
-                 "eigenproblems of the train and has none (use steady_cut or a scheme)\n";
-    return kExitBadInput;
-  }
-#endif
   return guardedMain("modal", [&] {
+    // The output folder is this run's alone until it ends (src/sim/output_folder.h).
+    OutputFolder folder(o.out, outputSetOf("modal"));
     const auto t0 = std::chrono::steady_clock::now();
     const auto [s_lo, s_hi] = parseRange("--speed-range", speed_range);
     if (s_lo <= 0) throw CLI::ValidationError("--speed-range", "LOW must be > 0");
     std::vector<std::string> warnings;
-    const Model model = loadModel(o.model_path, &warnings);
+    Model model = loadModel(o.model_path, &warnings);
     for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+    // --drum-speed moves the operating point of the Campbell diagram (the linearization does
+    // not depend on it).
+    if (o.drum_speed_rpm > 0) model.op.w_m = o.drum_speed_rpm / kRpmPerRadPerS * totalRatio(model);
 
     ModalOptions mo;
     mo.stiffness =
         stiffness == "fd" ? StiffnessMethod::FiniteDifference : StiffnessMethod::Analytic;
     mo.mesh_form = o.mesh_form == "spatial" ? MeshForceForm::Spatial : MeshForceForm::Generalized;
-    for (double tau : phases)
-      if (tau >= 1.0) throw CLI::ValidationError("--phase", "a position must be below 1 cycle");
+    for (std::size_t i = 0; i < phases.size(); ++i) {
+      if (phases[i] >= 1.0)
+        throw CLI::ValidationError(
+            "--phase", "a position must be below 1 cycle, got " + shortestDecimal(phases[i]));
+      for (std::size_t k = 0; k < i; ++k)
+        if (phases[k] == phases[i])
+          throw CLI::ValidationError("--phase",
+                                     "position " + shortestDecimal(phases[i]) + " is given twice");
+    }
     mo.phases = phases;
     const ModalResult r = analyzeModes(model, mo);
     const double wall =
@@ -244,6 +252,7 @@ int main(int argc, char** argv) {
     }
 
     // modes.json
+    folder.prepare();
     std::filesystem::create_directories(o.out);
     nlohmann::json j;
     j["software"] = {{"name", "shearer-sim"}, {"version", SHEARER_VERSION}};
@@ -314,17 +323,12 @@ int main(int argc, char** argv) {
     std::ofstream(o.out + "/modes.json") << j.dump(1) << "\n";
     std::ofstream(o.out + "/table.txt") << table;
 
-    if (o.figures) {
-      const std::string cmd = "/usr/bin/python3 \"" + std::string(SHEARER_SOURCE_DIR) +
-                              "/viz/campbell.py\" \"" + o.out + "/modes.json\" \"" + o.out +
-                              "/campbell.png\"";
-      if (std::system(cmd.c_str()) != 0) {
-        std::cerr << "modal: campbell.py failed (" << cmd << ")\n";
-        return kExitInternal;
-      }
-    }
+    // A figure that is not made is noted: the exit code is then kExitInternal.
+    const bool drawn =
+        o.figures &&
+        runFigureScript("campbell.py", {"--", o.out + "/modes.json", o.out + "/campbell.png"}).made;
     std::cout << "results in " << o.out << "/ (modes.json, table.txt"
-              << (o.figures ? ", campbell.png" : "") << ")\n";
+              << (drawn ? ", campbell.png" : "") << ")\n";
     return kExitCompleted;
   });
 }

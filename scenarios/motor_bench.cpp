@@ -22,6 +22,7 @@
 #include "model/model_io.h"
 #include "scenario_common.h"
 #include "sim/motor_bench_run.h"
+#include "sim/output_folder.h"
 
 namespace shearer {
 namespace {
@@ -54,7 +55,7 @@ struct BenchFlags {
 void addFlags(CLI::App& app, BenchFlags& f) {
   // A number flag checked against [lo, hi].
   auto num = [&app](const char* name, auto& to, const char* what, double lo, double hi) {
-    return app.add_option(name, to, what)->check(CLI::Range(lo, hi));
+    return app.add_option(name, to, what)->check(finiteNumber())->check(CLI::Range(lo, hi));
   };
   app.add_option("--model", f.run.model_path, "model file: motor and drive data are taken from it")
       ->check(CLI::ExistingFile)
@@ -98,7 +99,10 @@ void addFlags(CLI::App& app, BenchFlags& f) {
   num("--output-rate", f.run.output_rate, "output rows per simulated second, Hz", 1.0, 200000.0)
       ->capture_default_str();
   app.add_option("--out", f.run.out, "output folder")->capture_default_str();
-  app.add_option("--seed", f.run.seed, "seed (the bench has no random process; recorded only)")
+  app.add_option("--seed", f.run.seed,
+                 "seed (the bench has no random process: recorded only, the results do not "
+                 "depend on it)")
+      ->check(wholeNumber())
       ->capture_default_str();
 }
 
@@ -155,6 +159,8 @@ int main(int argc, char** argv) {
   addFlags(app, f);
   if (const int rc = shearer::parseOrExplain(app, argc, argv); rc >= 0) return rc;
   return guardedMain("motor_bench", [&] {
+    // The output folder is this run's alone until it ends (src/sim/output_folder.h).
+    OutputFolder folder(f.run.out, outputSetOf("motor_bench"));
     std::vector<std::string> warnings;
     const Model model = loadModel(f.run.model_path, &warnings);
     for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
@@ -162,9 +168,13 @@ int main(int argc, char** argv) {
     rejectForeignFlags(app, motorBenchUsesDtc(model, overrides));
     MotorBench bench(resolveMotorBench(model, overrides));
     f.run.progress = isatty(2) != 0;
+    folder.prepare();
     const MotorBenchRun run = runMotorBench(bench, f.run);
     writeMotorBenchSummary(motorBenchSummary(bench.getSpec(), f.run, run), f.run);
     std::fputs(motorBenchReport(bench.getSpec(), f.run, run).c_str(), stdout);
-    return run.result.completed ? kExitCompleted : kExitStopped;
+    if (run.result.completed) return kExitCompleted;
+    std::cerr << "motor_bench: run stopped at t = " << run.result.t_end
+              << " s: " << run.result.ended_by << "\n";
+    return kExitStopped;
   });
 }

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "forces/constants.h"
 #include "sim/format.h"
+#include "sim/output_folder.h"
 #ifdef SHEARER_HAVE_VIZ
 #include "viz/video_flags.h"
 #endif
@@ -17,7 +19,8 @@ namespace shearer {
 namespace {
 
 /// Video and snapshot: frames are taken from the output rows' states when due. A failed
-/// video costs the video only: the CSV and the summary are still written.
+/// video costs the video only: the CSV and the summary are still written, summary.json's
+/// "video" says why, and the executable's exit code is kExitInternal (noteOutputFailure()).
 class VideoObserver : public RunObserver {
  public:
   VideoObserver(const ScenarioRun& run, const CommonOptions& o) : run_(run), o_(o) {
@@ -27,13 +30,19 @@ class VideoObserver : public RunObserver {
     video_ = std::make_unique<viz::VideoRecorder>(*run.train, vo);
   }
   void row(const SimTK::State& s) override {
-    if (video_->due(s.getTime()))
+    if (!error_.empty() || !video_->due(s.getTime())) return;
+    try {
       video_->frame(
           s, viz::makeOverlay(*run_.train, s, run_.phase_at ? run_.phase_at(s.getTime()) : "",
                               run_.allowable_A));
+    } catch (const std::exception& e) {
+      // The run goes on without frames; finish() reports the failure.
+      error_ = oneLine(e.what());
+    }
   }
   nlohmann::json finish() override {
     try {
+      if (!error_.empty()) throw std::runtime_error(error_);
       video_->finish();
       const viz::VideoStats& vs = video_->stats();
       const double renders = std::max<long>(1, vs.renders);
@@ -56,8 +65,15 @@ class VideoObserver : public RunObserver {
       if (!o_.video.snapshot.empty()) std::cout << "snapshot: " << o_.video.snapshot << "\n";
       return j;
     } catch (const std::exception& e) {
-      std::cerr << "video failed: " << oneLine(e.what()) << "\n";
-      return {{"file", o_.video.file}, {"error", oneLine(e.what())}};
+      const std::string what = oneLine(e.what());
+      noteOutputFailure((o_.video.file.empty()
+                             ? "the snapshot " + o_.video.snapshot
+                             : "the video " + o_.video.file +
+                                   (o_.video.snapshot.empty()
+                                        ? std::string()
+                                        : " (and the snapshot " + o_.video.snapshot + ")")) +
+                        " was not made: " + what);
+      return {{"file", o_.video.file}, {"snapshot", o_.video.snapshot}, {"error", what}};
     }
   }
   std::string key() const override { return "video"; }
@@ -66,6 +82,7 @@ class VideoObserver : public RunObserver {
   const ScenarioRun& run_;
   const CommonOptions& o_;
   std::unique_ptr<viz::VideoRecorder> video_;
+  std::string error_;  ///< why a frame failed, "" while all is well
 };
 
 }  // namespace
@@ -94,11 +111,14 @@ void addSteadyCutFlags(CLI::App& app, SteadyCutFlags& f) {
 
 nlohmann::json runSteadyCut(const CommonOptions& o, const SteadyCutFlags& f) {
   ScenarioRun run = prepareRun(o);
-  writeResolvedModel(run, o);
   // No traces in memory unless a diagnostic asks for them: memory stays flat however long
   // the run.
   const double stats_from = std::min(f.settle, 0.5 * o.duration);
   const std::vector<std::string> traces = runDiagnosticsTraces(f.diagnostics);
+  // Every input is checked before the folder's first write.
+  checkTraceNames(*run.train, traces);
+  prepareOutputFolder(o.out);
+  writeResolvedModel(run, o);
   RecordedRun rec = runAndRecord(run, o, stats_from, {}, traces, {}, scenarioObservers(o));
   nlohmann::json j = summaryBase("steady_cut", o, run, rec);
   if (!traces.empty())

@@ -7,11 +7,15 @@
 //   sweep merge --out S S1 S2 S3 S4                                 (joins the shard tables)
 //
 // Each run is the scenario executable (next to this one) as a child process, with
-// --out S/runs/run_NNNN --no-progress --no-figures, the arguments after "--", and one
-// --NAME VALUE per grid axis. A run's record (its summary.json's metrics, or the mean and RMS
-// fluctuation of every column when the scenario has no metrics) is appended to S/runs.jsonl
-// as soon as it ends, and S/results.csv is rewritten from all records in run order. A sweep
-// started again on the same folder skips the runs recorded there.
+// --out S/runs/run_NNNN, --no-progress and --no-figures where its --help offers them, the
+// arguments after "--", and one --NAME VALUE per grid axis. Before any run starts, every
+// run's command line is checked by the scenario's own parser (--check-flags), so a grid value
+// the scenario refuses stops the sweep at once with exit 2, naming the flag and the value; a
+// run refused later (a combination only the run can see) is recorded and the sweep goes on. A run's
+// record (its summary.json's metrics, or the mean and RMS fluctuation of every column when the
+// scenario has no metrics) is appended to S/runs.jsonl as soon as it ends, and S/results.csv is
+// rewritten from all records in run order. A sweep started again on the same folder skips the runs
+// recorded there.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -26,6 +30,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -35,6 +40,8 @@
 #include <vector>
 
 #include "scenario_common.h"
+#include "sim/child_process.h"
+#include "sim/output_folder.h"
 
 extern char** environ;
 
@@ -125,7 +132,7 @@ Axis parseAxis(const std::string& text) {
   if (a.values.empty()) throw std::invalid_argument("--grid '" + text + "': no values");
   if (std::set<std::string>(a.values.begin(), a.values.end()).size() != a.values.size())
     throw std::invalid_argument("--grid '" + text + "': a value is repeated");
-  for (const char* own : {"out", "no-progress", "no-figures"})
+  for (const char* own : {"out", "no-progress", "no-figures", "check-flags"})
     if (a.name == own)
       throw std::invalid_argument("--grid: the sweep sets --" + a.name + " itself");
   return a;
@@ -257,6 +264,83 @@ fs::path scenarioExecutable(const std::string& name) {
   return exe;
 }
 
+/// The flags an executable's --help lists ("--no-figures", ...): the first word of each
+/// line that starts with a dash, split at commas, without a default ("{false}", "=...").
+std::set<std::string> offeredFlags(const fs::path& exe) {
+  const shearer::ChildResult r = shearer::runChild(
+      {exe.string(), "--help"}, {shearer::ChildStream::capture(), shearer::ChildStream::capture()});
+  if (!r.succeeded())
+    throw std::runtime_error("cannot read the flags of " + exe.string() +
+                             " (--help: " + r.describe() + ")");
+  std::set<std::string> flags;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string first;
+    if (!(words >> first) || first[0] != '-') continue;
+    std::istringstream names(first);
+    for (std::string n; std::getline(names, n, ',');)
+      if (n.rfind("--", 0) == 0) flags.insert(n.substr(0, n.find_first_of("{=")));
+  }
+  return flags;
+}
+
+/// The arguments of run `index` without the executable: --out, the sweep's own quiet flags
+/// where the scenario offers them, the arguments after "--", one --NAME VALUE per axis.
+std::vector<std::string> runArguments(const Definition& d, std::size_t index, const fs::path& dir,
+                                      const std::set<std::string>& offered) {
+  std::vector<std::string> args = {"--out", dir.string()};
+  for (const char* quiet : {"--no-progress", "--no-figures"})
+    if (offered.count(quiet)) args.push_back(quiet);
+  args.insert(args.end(), d.args.begin(), d.args.end());
+  const std::vector<std::string> values = d.valuesOf(index);
+  for (std::size_t k = 0; k < d.axes.size(); ++k) {
+    args.push_back("--" + d.axes[k].name);
+    args.push_back(values[k]);
+  }
+  return args;
+}
+
+/// The first line of a refusal on stderr that says why (CLI11 adds "Run with --help ...").
+std::string refusalLine(const std::string& err) {
+  std::istringstream in(err);
+  for (std::string line; std::getline(in, line);)
+    if (line.find_first_not_of(" \t\r") != std::string::npos &&
+        line.rfind("Run with --help", 0) != 0)
+      return line;
+  return err;
+}
+
+/// Checks the command line of every run of the grid with the scenario's own parser
+/// (kCheckFlagsFlag: nothing runs) before any run starts; throws std::invalid_argument
+/// naming the grid values and the scenario's message for the first refused runs.
+void checkGrid(const fs::path& exe, const Definition& d, const fs::path& out,
+               const std::set<std::string>& offered) {
+  constexpr std::size_t kReported = 5;  // refusals named in the message; the rest counted
+  std::string why;
+  std::size_t refused = 0;
+  for (std::size_t i = 0; i < d.runCount(); ++i) {
+    std::vector<std::string> argv = {exe.string(), shearer::kCheckFlagsFlag};
+    for (std::string& a : runArguments(d, i, out / "runs" / runName(i), offered))
+      argv.push_back(std::move(a));
+    const shearer::ChildResult r =
+        shearer::runChild(argv, {shearer::ChildStream::capture(), shearer::ChildStream::capture()});
+    if (r.succeeded()) continue;
+    if (++refused > kReported) continue;
+    std::string values;
+    const std::vector<std::string> v = d.valuesOf(i);
+    for (std::size_t k = 0; k < d.axes.size(); ++k)
+      values += (k ? " " : "") + std::string("--") + d.axes[k].name + " " + v[k];
+    why += "\n  " + runName(i) + " (" + (values.empty() ? "no grid values" : values) +
+           "): " + (r.started && r.exit_code >= 0 ? refusalLine(r.err) : r.describe());
+  }
+  if (refused > 0)
+    throw std::invalid_argument(
+        std::to_string(refused) + " of the " + std::to_string(d.runCount()) + " runs of the grid " +
+        (refused == 1 ? "is" : "are") + " refused by " + d.scenario + "; nothing was run:" + why +
+        (refused > kReported ? "\n  and " + std::to_string(refused - kReported) + " more" : ""));
+}
+
 /// A run in progress.
 struct Child {
   pid_t pid = 0;
@@ -265,20 +349,15 @@ struct Child {
   std::chrono::steady_clock::time_point start;
 };
 
-Child spawnRun(const fs::path& exe, const Definition& d, std::size_t index, const fs::path& out) {
+Child spawnRun(const fs::path& exe, const Definition& d, std::size_t index, const fs::path& out,
+               const std::set<std::string>& offered) {
   Child c;
   c.index = index;
   c.dir = out / "runs" / runName(index);
   fs::remove_all(c.dir);
   fs::create_directories(c.dir);
-  std::vector<std::string> args = {exe.string(), "--out", c.dir.string(), "--no-progress",
-                                   "--no-figures"};
-  args.insert(args.end(), d.args.begin(), d.args.end());
-  const std::vector<std::string> values = d.valuesOf(index);
-  for (std::size_t k = 0; k < d.axes.size(); ++k) {
-    args.push_back("--" + d.axes[k].name);
-    args.push_back(values[k]);
-  }
+  std::vector<std::string> args = {exe.string()};
+  for (std::string& a : runArguments(d, index, c.dir, offered)) args.push_back(std::move(a));
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -318,12 +397,19 @@ json recordOf(const Definition& d, const Child& c, int status) {
       return r;
     }
   }
-  r["ended_by"] = "no summary: " + lastLine(c.dir / "log.txt");
+  // Without a summary the run was refused (exit 2) or failed before it began: its message.
+  std::ifstream log(c.dir / "log.txt");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  r["ended_by"] =
+      (r["exit_code"].get<int>() == shearer::kExitBadInput ? "refused: " : "no summary: ") +
+      refusalLine(text.empty() ? lastLine(c.dir / "log.txt") : text);
   return r;
 }
 
 int runSweep(const Definition& d, const fs::path& out, int jobs) {
   const fs::path exe = scenarioExecutable(d.scenario);
+  const std::set<std::string> offered = offeredFlags(exe);
+  checkGrid(exe, d, out, offered);
   fs::create_directories(out);
   const fs::path def_file = out / "sweep.json";
   if (fs::exists(def_file)) {
@@ -357,7 +443,7 @@ int runSweep(const Definition& d, const fs::path& out, int jobs) {
   double simulated = 0;
   while ((next < pending.size() && !g_stop) || !running.empty()) {
     while (!g_stop && next < pending.size() && static_cast<int>(running.size()) < jobs)
-      running.push_back(spawnRun(exe, d, pending[next++], out));
+      running.push_back(spawnRun(exe, d, pending[next++], out, offered));
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, 0);
     if (pid < 0) {
@@ -372,19 +458,9 @@ int runSweep(const Definition& d, const fs::path& out, int jobs) {
     if (it == running.end()) continue;
     const Child c = *it;
     running.erase(it);
+    // A run the scenario refused (a combination its parser cannot see, checkGrid() passed
+    // every flag) is recorded like any other, and the sweep goes on.
     json r = recordOf(d, c, status);
-    // A first run that could not even start (a flag the scenario rejects, a bad model) would
-    // fail the same way in every run: stop, and leave the folder free for the corrected sweep.
-    if (records.empty() && !r["t_end_s"].is_number()) {
-      for (const Child& other : running) ::kill(other.pid, SIGTERM);
-      for (const Child& other : running) ::waitpid(other.pid, nullptr, 0);
-      log.close();
-      fs::remove(out / "runs.jsonl");
-      fs::remove(def_file);
-      throw std::invalid_argument(runName(c.index) + " of " + d.scenario + " failed to start (" +
-                                  r["ended_by"].get<std::string>() + "); log in " +
-                                  (c.dir / "log.txt").string());
-    }
     // A run the sweep's own interruption stopped is not a result: it runs again on resume.
     if (g_stop && r["ended_by"] == "interrupted") continue;
     log << r.dump() << "\n" << std::flush;
@@ -471,9 +547,14 @@ int main(int argc, char** argv) {
   mrg->add_option("shards", merge_in, "shard folders")->required();
   if (const int rc = shearer::parseOrExplain(app, argc, argv); rc >= 0) return rc;
   return shearer::guardedMain("sweep", [&] {
-    if (mrg->parsed()) return merge(merge_out, merge_in);
+    // One sweep or merge per folder at a time (src/sim/output_folder.h).
+    if (mrg->parsed()) {
+      const shearer::OutputFolder folder(merge_out, shearer::outputSetOf("sweep merge"));
+      return merge(merge_out, merge_in);
+    }
     if (d.scenario.empty()) throw std::invalid_argument("--scenario is required");
     if (out.empty()) throw std::invalid_argument("--out is required");
+    const shearer::OutputFolder folder(out, shearer::outputSetOf("sweep"));
     for (const std::string& g : grid) d.axes.push_back(parseAxis(g));
     std::set<std::string> names;
     for (const Axis& a : d.axes)

@@ -1,17 +1,38 @@
 #include "video_flags.h"
 
-#include <cstdio>
 #include <string>
 
 namespace shearer::viz {
 namespace {
 
-/// Parses "WxH" into even sizes in [16, 8192]; returns an error message or "".
+/// Smallest frame side, pixels (the overlay's text needs it).
+constexpr int kMinSide = 16;
+/// Largest frame side, pixels: 4096, the widest frame of H.264 level 5.1.
+constexpr int kMaxSide = 4096;
+/// Largest frame, pixels: 3840 x 2160 (4K UHD). A frame costs about 100 bytes per pixel in
+/// flight (the GL colour and depth buffers, the overlay, the frames queued for the encoder
+/// and ffmpeg's own), and 8192 x 8192 took 6.5 GB and 1.3 s per frame; at 8.3 Mpixel a run
+/// holds well under 1 GB, so two runs at once (a sweep on 2 cores) fit a 24 GiB machine
+/// with room for the simulation, and a frame renders in about 0.2 s on 2 cores.
+constexpr long kMaxPixels = 3840L * 2160L;
+
+/// Parses "WxH" into even sizes of at most kMaxSide and kMaxPixels; returns an error message
+/// or "".
 std::string parseSize(const std::string& s, int& w, int& h) {
-  char x = 0, extra = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
-    return "expected WxH, e.g. 1280x720";
-  if (w < 16 || h < 16 || w > 8192 || h > 8192) return "sizes must lie in [16, 8192] pixels";
+  const auto x = s.find_first_of("xX");
+  const std::string sw = s.substr(0, x), sh = x == std::string::npos ? "" : s.substr(x + 1);
+  auto digits = [](const std::string& t) {
+    return !t.empty() && t.size() <= 6 && t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (!digits(sw) || !digits(sh)) return "expected WxH in decimal pixels, e.g. 1280x720";
+  w = std::stoi(sw);
+  h = std::stoi(sh);
+  if (w < kMinSide || h < kMinSide || w > kMaxSide || h > kMaxSide)
+    return "sizes must lie in [" + std::to_string(kMinSide) + ", " + std::to_string(kMaxSide) +
+           "] pixels";
+  if (static_cast<long>(w) * h > kMaxPixels)
+    return std::to_string(w) + "x" + std::to_string(h) +
+           " is more than 3840x2160 pixels in total (memory and time per frame)";
   if (w % 2 || h % 2) return "sizes must be even (H.264 yuv420p)";
   return "";
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -373,6 +374,16 @@ std::vector<MeshCondition> meshConditions(const Model& model, bool combinations)
   return out;
 }
 
+std::string shortestDecimal(double x) {
+  // The fewest significant digits that read back as x: distinct values get distinct text.
+  char buf[40];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+    if (std::strtod(buf, nullptr) == x) break;
+  }
+  return buf;
+}
+
 MeshCondition phaseCondition(const Model& model, double tau) {
   if (!(tau >= 0.0 && tau < 1.0))
     throw std::invalid_argument("mesh-cycle position tau must be in [0, 1) cycles, got " +
@@ -382,9 +393,7 @@ MeshCondition phaseCondition(const Model& model, double tau) {
   const GearMeshLaw ls = gearMeshLaw(p.sun_planet, g.eps_sp, sunPlanetPair(p), true);
   const GearMeshLaw lr = gearMeshLaw(p.ring_planet, g.eps_rp, ringPlanetPair(p), true);
   MeshCondition c;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "tau%.4g", tau);
-  c.name = buf;
+  c.name = "tau" + shortestDecimal(tau);
   c.at_position = true;
   c.tau = tau;
   for (int n = 0; n < p.N; ++n) {

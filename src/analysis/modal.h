@@ -112,10 +112,15 @@ ModalResult analyzeModes(const Model& model, const ModalOptions& options = {});
 /// occurs is reported in "single" or "double" with its fraction, not again as a mix.
 std::vector<MeshCondition> meshConditions(const Model& model, bool combinations = true);
 
+/// `x` in the fewest significant digits (at most 17) that read back as exactly `x`
+/// ("0.2", "0.2000001", "0.9999999"): distinct values give distinct text.
+std::string shortestDecimal(double x);
+
 /// The position condition at mesh-cycle position tau (teeth passed, in [0, 1)), named
-/// "tau<value>": each planetary mesh n at xi = tau + gamma_n, the mesh-cycle coordinate
-/// setMeshCyclePosition(tau) gives it, with its stiffness there (explicit parallel-stage
-/// meshes at their mean). Throws std::invalid_argument for tau outside [0, 1).
+/// "tau<value>" with the value in shortestDecimal() (distinct positions, distinct names): each
+/// planetary mesh n at xi = tau + gamma_n, the mesh-cycle coordinate setMeshCyclePosition(tau)
+/// gives it, with its stiffness there (explicit parallel-stage meshes at their mean). Throws
+/// std::invalid_argument for tau outside [0, 1).
 MeshCondition phaseCondition(const Model& model, double tau);
 
 /// Build options of the system the modal analysis linearizes: no load, no drive, no damping,

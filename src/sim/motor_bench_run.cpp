@@ -10,6 +10,8 @@
 #include <utility>
 
 #include "forces/constants.h"
+#include "sim/format.h"
+#include "sim/guards.h"
 
 namespace shearer {
 namespace {
@@ -73,6 +75,8 @@ struct Collected {
   bool window_started = false;
   long window_samples = 0;      // DTC controller samples at the window start
   long window_transitions = 0;  // switch transitions (all legs) at the window start
+  // The last row written: what a stopped run reports as its final values.
+  double t_last = kNaN, w_last = kNaN, irms_last = kNaN;
 };
 
 long totalTransitions(const DtcState& st) {
@@ -162,6 +166,7 @@ MotorBenchFigures figuresOf(MotorBench& bench, const MotorBenchRunOptions& o, co
 }  // namespace
 
 double MotorBenchFigures::residualFraction() const {
+  if (!std::isfinite(E_in) || !std::isfinite(residual)) return kNaN;
   return E_in != 0 ? residual / std::abs(E_in) : 0.0;
 }
 
@@ -218,17 +223,38 @@ MotorBenchRun runMotorBench(MotorBench& bench, const MotorBenchRunOptions& o) {
   Collected acc;
   const double w_guard = kRunawayFactor * sc.w_max;
 
+  // The columns evaluated once more before a row is written: a row with a non-finite value
+  // (a state that is finite but that the machine's equations cannot use) is not written, and
+  // the guard stops the run there with the column named.
+  const std::vector<Column> checked = motorBenchColumns(bench);
+  std::string row_problem;
+
   RunHooks hooks;
   hooks.output_period = 1.0 / o.output_rate;
   hooks.progress = o.progress;
   hooks.output = [&](const SimTK::State& st) {
+    // A state the guard stops the run at (non-finite, a runaway) gives no row.
+    if (!row_problem.empty() || !checkFiniteState(st).empty() ||
+        std::abs(bench.getSpeed(st)) > w_guard)
+      return;
     bench.getSystem().realize(st, SimTK::Stage::Acceleration);
+    for (const Column& c : checked) {
+      const double v = c.get(st);
+      if (!std::isfinite(v)) {
+        row_problem = "non-finite " + c.name + " (" + std::to_string(v) +
+                      ") at t = " + formatFixed(st.getTime(), 6) + " s";
+        return;
+      }
+    }
     csv.write(st);
     const std::vector<double>& r = csv.lastRow();
     const double t = st.getTime();
     acc.i_peak.add(t, r[col_i_peak]);
     acc.torque.add(t, r[col_T]);
     acc.history.add(t, bench.getSpeed(st));
+    acc.t_last = t;
+    acc.w_last = bench.getSpeed(st);
+    acc.irms_last = r[col_irms];
     if (t >= t_window) {
       if (!acc.window_started && sc.dtc) {
         const DtcState& c = dtc->getDtcState(st);
@@ -242,13 +268,16 @@ MotorBenchRun runMotorBench(MotorBench& bench, const MotorBenchRunOptions& o) {
       acc.psi_w.add(t, r[col_psi]);
     }
   };
+  // The scenarios' guards (src/sim/guards.h) that apply to a motor alone: a finite state,
+  // and a speed below the runaway limit; and the row check above.
   hooks.guard = [&](const SimTK::State& st) -> std::string {
-    for (int i = 0; i < st.getNY(); ++i)
-      if (!std::isfinite(st.getY()[i]))
-        return "non-finite state at t = " + std::to_string(st.getTime()) + " s";
+    if (std::string why = checkFiniteState(st); !why.empty()) return why;
+    if (!row_problem.empty()) return row_problem;
     if (std::abs(bench.getSpeed(st)) > w_guard)
-      return "runaway: speed " + std::to_string(bench.getSpeed(st) / kRadPerSPerRpm) +
-             " r/min at t = " + std::to_string(st.getTime()) + " s";
+      return "runaway: motor speed " + shortNumber(bench.getSpeed(st) / kRadPerSPerRpm) +
+             " r/min above the limit " + shortNumber(w_guard / kRadPerSPerRpm) + " r/min (" +
+             shortNumber(kRunawayFactor) +
+             " x the largest speed of the run) at t = " + formatFixed(st.getTime(), 6) + " s";
     return {};
   };
   installStopSignalHandlers();
@@ -259,6 +288,18 @@ MotorBenchRun runMotorBench(MotorBench& bench, const MotorBenchRunOptions& o) {
   csv.flush();
   run.rows = csv.rows();
   run.figures = figuresOf(bench, o, acc, run.state);
+  if (!run.result.completed && run.result.ended_by.rfind("guard: ", 0) == 0) {
+    // The state the guard stopped at cannot be trusted: the final values are the last row's,
+    // and the energies (of that state) are not given.
+    MotorBenchFigures& k = run.figures;
+    k.w_final = acc.w_last;
+    k.i_rms_final = acc.irms_last;
+    k.t95 = std::abs(k.w_final) > kStalledSpeed
+                ? acc.history.timeAbove(kSpeedFraction * std::abs(k.w_final))
+                : kNaN;
+    k.E_in = k.E_cu = k.W_mag = k.KE = k.W_load = k.residual = kNaN;
+  }
+  run.t_last_row = acc.t_last;
   return run;
 }
 
@@ -321,15 +362,15 @@ nlohmann::json motorBenchSummary(const MotorBenchSpec& sc, const MotorBenchRunOp
       {"steps", res.steps},       {"realizations", res.realizations},
       {"rows", run.rows},         {"timeseries", "timeseries.csv"}};
   nlohmann::json r;
-  r["final_speed_rpm"] = k.w_final / kRadPerSPerRpm;
+  r["final_speed_rpm"] = nullIfNan(k.w_final / kRadPerSPerRpm);
   r["final_i_rms_A"] = nullIfNan(k.i_rms_final);
-  r["i_s_peak_max_A"] = k.i_peak.max;
-  r["i_s_peak_max_time_s"] = k.i_peak.t_max;
+  r["i_s_peak_max_A"] = nullIfNan(k.i_peak.max);
+  r["i_s_peak_max_time_s"] = nullIfNan(k.i_peak.t_max);
   r["peak_current_ratio_to_rated_peak"] = nullIfNan(k.peak_ratio);
-  r["T_e_max_Nm"] = k.torque.max;
-  r["T_e_max_time_s"] = k.torque.t_max;
-  r["T_e_min_Nm"] = k.torque.min;
-  r["T_e_min_time_s"] = k.torque.t_min;
+  r["T_e_max_Nm"] = nullIfNan(k.torque.max);
+  r["T_e_max_time_s"] = nullIfNan(k.torque.t_max);
+  r["T_e_min_Nm"] = nullIfNan(k.torque.min);
+  r["T_e_min_time_s"] = nullIfNan(k.torque.t_min);
   r["time_to_95pct_final_speed_s"] = nullIfNan(k.t95);
   r["time_to_speed_resolution_s"] = k.t95_resolution;
   r["steady_window"] = {{"from_s", k.t_window},
@@ -339,17 +380,18 @@ nlohmann::json motorBenchSummary(const MotorBenchSpec& sc, const MotorBenchRunOp
                         {"psi_s_Wb", statsJson(k.psi_window)},
                         {"torque_ripple_rms_fraction", nullIfNan(k.ripple)}};
   if (sc.dtc) {
-    r["mean_switching_frequency_Hz"] = k.f_sw_mean;
-    r["leg_switching_frequency_Hz"] = {k.f_sw_leg[0], k.f_sw_leg[1], k.f_sw_leg[2]};
+    r["mean_switching_frequency_Hz"] = nullIfNan(k.f_sw_mean);
+    r["leg_switching_frequency_Hz"] = {nullIfNan(k.f_sw_leg[0]), nullIfNan(k.f_sw_leg[1]),
+                                       nullIfNan(k.f_sw_leg[2])};
     r["steady_window"]["mean_switching_frequency_Hz"] = nullIfNan(k.f_sw_window);
   }
-  r["energy"] = {{"E_in_J", k.E_in},
-                 {"E_cu_J", k.E_cu},
-                 {"W_mag_J", k.W_mag},
-                 {"KE_J", k.KE},
-                 {"W_load_J", k.W_load},
-                 {"residual_J", k.residual},
-                 {"residual_fraction", k.residualFraction()}};
+  r["energy"] = {{"E_in_J", nullIfNan(k.E_in)},
+                 {"E_cu_J", nullIfNan(k.E_cu)},
+                 {"W_mag_J", nullIfNan(k.W_mag)},
+                 {"KE_J", nullIfNan(k.KE)},
+                 {"W_load_J", nullIfNan(k.W_load)},
+                 {"residual_J", nullIfNan(k.residual)},
+                 {"residual_fraction", nullIfNan(k.residualFraction())}};
   j["results"] = r;
   return j;
 }
@@ -362,30 +404,43 @@ std::string motorBenchReport(const MotorBenchSpec& sc, const MotorBenchRunOption
                              const MotorBenchRun& run) {
   const RunResult& res = run.result;
   const MotorBenchFigures& k = run.figures;
+  // A figure the run could not give (a non-finite state, no sample in the window) is "n/a".
+  auto num = [](double v, const char* format) {
+    if (!std::isfinite(v)) return std::string("n/a");
+    char b[64];
+    std::snprintf(b, sizeof b, format, v);
+    return std::string(b);
+  };
   std::string t;
   appendf(t, "motor_bench: %s, motor of %s, load %s", sc.dtc ? "DTC" : "DOL", sc.model_name.c_str(),
           toString(sc.load.kind).c_str());
   if (sc.load.kind != BenchLoadKind::None) appendf(t, " %.0f N m", sc.load.T_L);
   appendf(t, ", %s at t = %.4g s (wall %.2f s, CPU %.2f s)\n", res.ended_by.c_str(), res.t_end,
           res.wall_s, run.cpu_s);
-  appendf(t, "  %-30s %12.2f r/min\n", "final speed", k.w_final / kRadPerSPerRpm);
-  appendf(t, "  %-30s %12.2f A\n", "final i_rms", k.i_rms_final);
-  appendf(t, "  %-30s %12.1f A at %.4f s", "peak |i_s| (winding peak)", k.i_peak.max,
-          k.i_peak.t_max);
+  if (!res.completed)
+    appendf(t, "  the run stopped early: the figures below are those of the rows up to t = %s s\n",
+            num(run.t_last_row, "%.6g").c_str());
+  appendf(t, "  %-30s %12s r/min\n", "final speed",
+          num(k.w_final / kRadPerSPerRpm, "%.2f").c_str());
+  appendf(t, "  %-30s %12s A\n", "final i_rms", num(k.i_rms_final, "%.2f").c_str());
+  appendf(t, "  %-30s %12s A at %s s", "peak |i_s| (winding peak)",
+          num(k.i_peak.max, "%.1f").c_str(), num(k.i_peak.t_max, "%.4f").c_str());
   if (std::isfinite(k.peak_ratio)) appendf(t, " (%.2f x rated peak)", k.peak_ratio);
-  appendf(t, "\n  %-30s %12.1f N m at %.4f s\n", "peak T_e", k.torque.max, k.torque.t_max);
-  if (std::isfinite(k.t95))
-    appendf(t, "  %-30s %12.4f s\n", "time to 95 % of final speed", k.t95);
-  else
-    appendf(t, "  %-30s %12s\n", "time to 95 % of final speed", "-");
-  appendf(t, "  %-30s %12.1f N m, fluctuation %.1f N m RMS", "T_e over the last quarter",
-          k.T_window.mean, k.T_window.rms_fluct);
+  appendf(t, "\n  %-30s %12s N m at %s s\n", "T_e min", num(k.torque.min, "%.1f").c_str(),
+          num(k.torque.t_min, "%.4f").c_str());
+  appendf(t, "  %-30s %12s N m at %s s\n", "T_e max", num(k.torque.max, "%.1f").c_str(),
+          num(k.torque.t_max, "%.4f").c_str());
+  appendf(t, "  %-30s %12s s\n", "time to 95 % of final speed",
+          std::isfinite(k.t95) ? num(k.t95, "%.4f").c_str() : "-");
+  appendf(t, "  %-30s %12s N m, fluctuation %s N m RMS", "T_e over the last quarter",
+          num(k.T_window.mean, "%.1f").c_str(), num(k.T_window.rms_fluct, "%.1f").c_str());
   if (std::isfinite(k.ripple)) appendf(t, " (%.2f %%)", 100 * k.ripple);
   appendf(t, "\n");
   if (sc.dtc)
-    appendf(t, "  %-30s %12.0f Hz (last quarter %.0f Hz)\n", "mean switching frequency",
-            k.f_sw_mean, k.f_sw_window);
-  appendf(t, "  %-30s %12.3g of E_in\n", "energy balance residual", k.residualFraction());
+    appendf(t, "  %-30s %12s Hz (last quarter %s Hz)\n", "mean switching frequency",
+            num(k.f_sw_mean, "%.0f").c_str(), num(k.f_sw_window, "%.0f").c_str());
+  appendf(t, "  %-30s %12s of E_in\n", "energy balance residual",
+          num(k.residualFraction(), "%.3g").c_str());
   appendf(t, "results in %s/ (timeseries.csv, summary.json)\n", o.out.c_str());
   return t;
 }

@@ -23,6 +23,7 @@
 #include <Simbody.h>
 
 #include <array>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -75,23 +76,29 @@ struct MotorBenchFigures {
   double f_sw_mean = 0;
   std::array<double, 3> f_sw_leg{};  ///< DTC: switching frequency of each leg, Hz
   double f_sw_window = 0;            ///< DTC: mean switching frequency in the window, Hz
-  /// The energy residual over |E_in|, 1 (0 when no energy went in).
+  /// The energy residual over |E_in|, 1 (0 when no energy went in; NaN when the energies
+  /// are not given).
   double residualFraction() const;
 };
 
 /// A finished bench run.
 struct MotorBenchRun {
-  RunResult result;           ///< how the run ended
-  double cpu_s = 0;           ///< CPU time of the run loop, s
-  long rows = 0;              ///< rows written to timeseries.csv
+  RunResult result;  ///< how the run ended
+  double cpu_s = 0;  ///< CPU time of the run loop, s
+  long rows = 0;     ///< rows written to timeseries.csv
+  /// Time of the last row written, s (NaN: none). A run a guard stopped reports the final
+  /// values of this row: the state it stopped at is not trusted, and gives no row.
+  double t_last_row = std::numeric_limits<double>::quiet_NaN();
   SimTK::State state;         ///< the state the run ended in
   MotorBenchFigures figures;  ///< the key figures
 };
 
 /// Runs `bench` from its start state (MotorBench::makeState) to o.duration with the fixed
 /// RK3 step of its spec, streaming o.out/timeseries.csv (the folder is created) and
-/// collecting the key figures. Stops early on SIGINT/SIGTERM, a non-finite state or a
-/// runaway (|w_m| above twice the spec's largest speed). Writes no summary.
+/// collecting the key figures. Stops early on SIGINT/SIGTERM, or on the guards, checked every
+/// step: a non-finite state (checkFiniteState of src/sim/guards.h), a row with a non-finite
+/// value, or a runaway (|w_m| above twice the spec's largest speed). A state a guard stops at
+/// gives no row. Writes no summary.
 MotorBenchRun runMotorBench(MotorBench& bench, const MotorBenchRunOptions& o);
 
 /// The content of summary.json: "software", "scenario", "motor", "drive" (inverter or grid
