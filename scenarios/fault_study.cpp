@@ -123,7 +123,8 @@ StudyRun runOne(const CommonOptions& base, const std::string& label, const std::
     if (std::find(traces.begin(), traces.end(), n) == traces.end()) traces.push_back(n);
   std::cout << "fault_study: " << label << " run, " << sc.name << " (" << o.duration
             << " s simulated) -> " << out << "/\n";
-  RecordedRun rec = runAndRecord(run, o, sc.t_settle, windows, traces, ramp_ends, {});
+  RecordedRun rec = runAndRecord(run, o, sc.t_settle, windows, traces, ramp_ends, {},
+                                 schemeSamples(have_current));
   std::optional<SupervisorLog> log;
   if (attached) log = attached->log(run.state);
   const SchemeMetrics m = computeSchemeMetrics(sc, rec, o.duration, I_allow, have_current, log);

@@ -29,32 +29,92 @@ constexpr double kRidgeSeparationHz = 100.0;
 /// and a 3 % margin), -.
 constexpr double kTopBandMargin = 0.05;
 
+/// What the time-frequency maps of a scheme run will be, decided before the run: the
+/// options of each map, the natural frequencies the ridges are matched to, and the maps
+/// the run's output rate and length cannot support, with the reason.
+struct TimeFrequencyPlan {
+  double fs = 0;  ///< row rate, Hz
+  StftOptions s8, s6, s_top;
+  bool top_in = false;  ///< the band of the highest modes lies below the rows' Nyquist frequency
+  ModalResult modes;
+  nlohmann::json skipped = nlohmann::json::object();  ///< map -> why it is not made
+};
+
+/// Why a map with options `opt` cannot be computed from rows at fs (Hz) over `span` s of
+/// run; "" when it can. The conditions of computeStft (src/analysis/stft.h).
+std::string mapProblem(const StftOptions& opt, double fs, double span) {
+  const long n = std::lround(opt.window_s * fs);
+  if (n < 2)
+    return "one " + formatFixed(opt.window_s, 3) + " s window holds " + std::to_string(n) +
+           " rows at --output-rate " + shortNumber(fs) + " Hz; the map needs at least 2 (give " +
+           "--output-rate >= " + shortNumber(std::ceil(2 / opt.window_s)) + ")";
+  if (span < opt.window_s)
+    return "the run holds " + formatFixed(span, 3) + " s of rows; the map needs one " +
+           formatFixed(opt.window_s, 3) + " s window";
+  const double df = fs / static_cast<double>(n);
+  const double top = std::min(opt.f_max, 0.5 * fs);
+  if (std::floor(top / df) < std::ceil(opt.f_min / df) || top < opt.f_min)
+    return "no frequency bin in [" + formatFixed(opt.f_min, 0) + ", " + formatFixed(top, 0) +
+           "] Hz at --output-rate " + shortNumber(fs) + " Hz";
+  return "";
+}
+
+/// The plan of the maps for a run of `model` at o.output_rate over `span` s.
+TimeFrequencyPlan planTimeFrequencyMaps(const Model& model, const SchemeFlags& f,
+                                        const CommonOptions& o, double span) {
+  TimeFrequencyPlan p;
+  p.fs = o.output_rate;
+  p.s8.window_s = f.stft_window;
+  p.s8.f_max = std::min(8000.0, 0.5 * p.fs);
+  p.s8.remove_mean = true;
+  p.s6 = p.s8;
+  p.s6.window_s = kStft600WindowS;
+  p.s6.f_max = std::min(600.0, 0.5 * p.fs);
+  for (const auto& [name, opt] : {std::pair<std::string, const StftOptions*>{"8k", &p.s8},
+                                  std::pair<std::string, const StftOptions*>{"600", &p.s6}})
+    if (const std::string why = mapProblem(*opt, p.fs, span); !why.empty()) p.skipped[name] = why;
+  // Natural frequencies of the same model (the figures mark the uniform conditions'); the
+  // band of the highest mode over every meshing condition, widened by the match tolerance:
+  // where the paper's two ridges lie.
+  p.modes = analyzeModes(model);
+  double f_top_lo = HUGE_VAL, f_top_hi = 0;
+  for (const std::vector<ModeInfo>& ms : p.modes.modes) {
+    f_top_lo = std::min(f_top_lo, ms.back().f_hz);
+    f_top_hi = std::max(f_top_hi, ms.back().f_hz);
+  }
+  p.s_top = p.s8;
+  p.s_top.f_min = (1.0 - kTopBandMargin) * f_top_lo;
+  p.s_top.f_max = std::min(p.s8.f_max, (1.0 + kTopBandMargin) * f_top_hi);
+  p.top_in = !p.skipped.contains("8k") && p.s_top.f_max > p.s_top.f_min &&
+             mapProblem(p.s_top, p.fs, span).empty();
+  return p;
+}
+
+/// Prints a note for every map the plan skips.
+void noteSkippedMaps(const nlohmann::json& skipped) {
+  for (const auto& [name, why] : skipped.items())
+    std::cerr << "note: time-frequency map " << name << " skipped: " << why.get<std::string>()
+              << "\n";
+}
+
 /// Time-frequency maps of the drum angular acceleration (the paper's Figs. 21-22) and of
 /// the sun angular acceleration, the signal the highest modes show in most
-/// (docs/vibration.md), when the run holds at least one window of each: the .stft files in
-/// o.out, and in `j` the natural frequencies and the ridges matched to them.
-void writeTimeFrequencyMaps(nlohmann::json& j, const Model& model, const RecordedRun& rec,
-                            const SchemeFlags& f, const CommonOptions& o) {
-  const double fs = rec.t.size() > 2 ? 1.0 / (rec.t[2] - rec.t[1]) : 0.0;
-  StftOptions s8;
-  s8.window_s = f.stft_window;
-  s8.f_max = std::min(8000.0, 0.5 * fs);
-  s8.remove_mean = true;
-  StftOptions s6 = s8;
-  s6.window_s = kStft600WindowS;
-  s6.f_max = std::min(600.0, 0.5 * fs);
+/// (docs/vibration.md), as `plan` decided before the run (a run that stopped early skips
+/// the maps it no longer holds a window of): the .stft files in o.out, and in `j` the
+/// natural frequencies and the ridges matched to them.
+void writeTimeFrequencyMaps(nlohmann::json& j, TimeFrequencyPlan plan, const Model& model,
+                            const RecordedRun& rec, const CommonOptions& o) {
   const double span = rec.t.size() > 1 ? rec.t.back() - rec.t.front() : 0.0;
-  nlohmann::json skipped = nlohmann::json::object();
-  for (const auto& [name, opt] : {std::pair<std::string, const StftOptions*>{"8k", &s8},
-                                  std::pair<std::string, const StftOptions*>{"600", &s6}}) {
-    if (span >= opt->window_s && fs > 0) continue;
-    skipped[name] = "the run holds " + formatFixed(span, 3) + " s of rows; the map needs one " +
-                    formatFixed(opt->window_s, 3) + " s window";
-    std::cerr << "note: time-frequency map " << name
-              << " skipped: " << skipped[name].get<std::string>() << "\n";
-  }
-  // Natural frequencies of the same model (the figures mark the uniform conditions').
-  const ModalResult modes = analyzeModes(model);
+  nlohmann::json& skipped = plan.skipped;
+  nlohmann::json late = nlohmann::json::object();
+  for (const auto& [name, opt] : {std::pair<std::string, const StftOptions*>{"8k", &plan.s8},
+                                  std::pair<std::string, const StftOptions*>{"600", &plan.s6}})
+    if (!skipped.contains(name))
+      if (const std::string why = mapProblem(*opt, plan.fs, span); !why.empty())
+        late[name] = skipped[name] = why;
+  noteSkippedMaps(late);
+  const bool top_in = plan.top_in && !skipped.contains("8k");
+  const ModalResult& modes = plan.modes;
   j["modes_Hz"] = nlohmann::json::object();
   for (std::size_t c = 0; c < modes.conditions.size(); ++c) {
     const std::string& name = modes.conditions[c].name;
@@ -73,41 +133,42 @@ void writeTimeFrequencyMaps(nlohmann::json& j, const Model& model, const Recorde
     return toJson(matchSchemeRidges(map, count, kRidgeSeparationHz, modes, rec.t, n_m, z_r, ratio,
                                     kModeMatchRel));
   };
-  // The band of the highest mode over every meshing condition, widened by the match
-  // tolerance: where the paper's two ridges lie.
-  double f_top_lo = HUGE_VAL, f_top_hi = 0;
-  for (const std::vector<ModeInfo>& ms : modes.modes) {
-    f_top_lo = std::min(f_top_lo, ms.back().f_hz);
-    f_top_hi = std::max(f_top_hi, ms.back().f_hz);
-  }
-  StftOptions s_top = s8;
-  s_top.f_min = (1.0 - kTopBandMargin) * f_top_lo;
-  s_top.f_max = std::min(s8.f_max, (1.0 + kTopBandMargin) * f_top_hi);
-  const bool top_in = !skipped.contains("8k") && s_top.f_max > s_top.f_min;
-  if (top_in) j["stft_top_modes_band_Hz"] = {s_top.f_min, s_top.f_max};
+  if (top_in) j["stft_top_modes_band_Hz"] = {plan.s_top.f_min, plan.s_top.f_max};
   const std::pair<const char*, const std::vector<double>*> signals[] = {
       {"alpha_d", &rec.trace("alpha_d_rad_s2")}, {"alpha_s", &rec.trace("alpha_s_rad_s2")}};
   for (const auto& [sym, trace] : signals) {
     const std::string signal = std::string(sym) + "_rad_s2";
     const std::string suffix = std::string(sym) == "alpha_d" ? "" : "_" + std::string(sym);
     if (!skipped.contains("8k")) {
-      Stft map8 = computeStft(*trace, fs, rec.t.front(), s8);
+      Stft map8 = computeStft(*trace, plan.fs, rec.t.front(), plan.s8);
       map8.signal = signal;
       writeStftBinary(map8, o.out + "/stft_" + sym + "_8k.stft");
       j["stft_ridges" + suffix] = ridgesJson(map8, kRidgeCount);
     }
     if (top_in) {
-      Stft top = computeStft(*trace, fs, rec.t.front(), s_top);
+      Stft top = computeStft(*trace, plan.fs, rec.t.front(), plan.s_top);
       top.signal = signal;
       j["stft_ridges_top_modes" + suffix] = ridgesJson(top, kRidgeCount);
     }
     if (!skipped.contains("600")) {
-      Stft map6 = computeStft(*trace, fs, rec.t.front(), s6);
+      Stft map6 = computeStft(*trace, plan.fs, rec.t.front(), plan.s6);
       map6.signal = signal;
       writeStftBinary(map6, o.out + "/stft_" + sym + "_600.stft");
     }
   }
   if (!skipped.empty()) j["stft_skipped"] = skipped;
+}
+
+/// Runs one analysis of a finished run; a failure is recorded in j["analysis_failed"][key]
+/// and printed, so the summary is still written whole.
+template <class F>
+void analysis(nlohmann::json& j, const std::string& key, F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    j["analysis_failed"][key] = oneLine(e.what());
+    std::cerr << "note: " << key << " not computed: " << oneLine(e.what()) << "\n";
+  }
 }
 
 }  // namespace
@@ -226,8 +287,12 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
   std::vector<std::string> traces = schemeTraces(have_current);
   for (const std::string& n : runDiagnosticsTraces(f.diagnostics))
     if (std::find(traces.begin(), traces.end(), n) == traces.end()) traces.push_back(n);
-  RecordedRun rec =
-      runAndRecord(run, o, sc.t_settle, windows, traces, ramp_ends, scenarioObservers(o));
+  // The maps the output rate and the duration cannot support are known now: said before
+  // the run, skipped after it.
+  const TimeFrequencyPlan maps = planTimeFrequencyMaps(run.model, f, o, o.duration);
+  noteSkippedMaps(maps.skipped);
+  RecordedRun rec = runAndRecord(run, o, sc.t_settle, windows, traces, ramp_ends,
+                                 scenarioObservers(o), schemeSamples(have_current));
   // What the supervisor did, from the state the run ended in.
   std::optional<SupervisorLog> log;
   if (attached) log = attached->log(run.state);
@@ -253,20 +318,24 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
                        {"coordinated_stage", coordinatedStageKey(log->stage)}};
   }
 
-  writeTimeFrequencyMaps(j, run.model, rec, f, o);
-  if (!f.diagnostics.order_shaft.empty()) {
-    RunDiagnosticsOptions orders = f.diagnostics;
-    orders.current = false;
-    j["diagnostics"]["orders"] =
-        writeRunDiagnostics(rec, run.model, orders, o.out, sc.t_settle)["orders"];
-  }
-  if (f.diagnostics.current) {
-    RunDiagnosticsOptions current = f.diagnostics;
-    current.order_shaft.clear();
-    const nlohmann::json c = writeRunDiagnostics(rec, run.model, current, o.out, t_after0);
-    j["diagnostics"]["current_signature"] = c["current_signature"];
-    j["diagnostics"]["current_signature"]["from_s"] = t_after0;
-  }
+  // Every analysis of the finished run is recorded, and the summary written, whatever one
+  // of them meets.
+  analysis(j, "time_frequency_maps", [&] { writeTimeFrequencyMaps(j, maps, run.model, rec, o); });
+  if (!f.diagnostics.order_shaft.empty())
+    analysis(j, "orders", [&] {
+      RunDiagnosticsOptions orders = f.diagnostics;
+      orders.current = false;
+      j["diagnostics"]["orders"] =
+          writeRunDiagnostics(rec, run.model, orders, o.out, sc.t_settle)["orders"];
+    });
+  if (f.diagnostics.current)
+    analysis(j, "current_signature", [&] {
+      RunDiagnosticsOptions current = f.diagnostics;
+      current.order_shaft.clear();
+      const nlohmann::json c = writeRunDiagnostics(rec, run.model, current, o.out, t_after0);
+      j["diagnostics"]["current_signature"] = c["current_signature"];
+      j["diagnostics"]["current_signature"]["from_s"] = t_after0;
+    });
   writeSummary(j, o);
   if (o.figures) runFigureScript("figures.py", o.out + " --stft-scale db");
   if (metrics_out) *metrics_out = m;
@@ -376,7 +445,9 @@ nlohmann::json runClosedLoop(const CommonOptions& o, const SchemeFlags& f, const
   if (metrics_out) *metrics_out = m;
   if (!j["run"]["completed"].get<bool>()) return j;
   const double rpm = kRpmPerRadPerS;
-  const double n_final = j["statistics"]["n_m_rpm"]["max"].get<double>();
+  // The highest speed from the controller samples, not the rows.
+  const nlohmann::json n_final =
+      m.n_m_max.has() ? nlohmann::json(*m.n_m_max) : nlohmann::json(nullptr);
   const double n_limit = j["scenario"]["definition"]["supervisor"]["n_max_rpm"].get<double>();
   j["closed_loop"] = {
       {"scheme", custom ? std::string("custom") : c.scheme},
@@ -384,7 +455,8 @@ nlohmann::json runClosedLoop(const CommonOptions& o, const SchemeFlags& f, const
       {"n_required_rpm", w_required * rpm},
       {"n_max_reached_rpm", n_final},
       {"n_limit_rpm", n_limit},
-      {"overshoot_rpm", n_final - w_required * rpm},
+      {"overshoot_rpm",
+       m.n_m_max.has() ? nlohmann::json(*m.n_m_max - w_required * rpm) : nlohmann::json(nullptr)},
       {"objective_reached", m.objective_reached ? nlohmann::json(*m.objective_reached) : nullptr},
       {"runaway", m.speed_limit_reached},
       {"time_above_allowable_s",

@@ -20,9 +20,11 @@ int main(int argc, char** argv) {
               << r["ended_by"].get<std::string>() << ", " << r["t_end_s"].get<double>()
               << " s simulated in " << r["wall_s"].get<double>() << " s)\n";
     for (const char* k : {"n_m_rpm", "n_d_rpm", "M_d_Nm", "T_cd_Nm", "T_sun_Nm", "F_sp1_N"})
-      if (st.contains(k))
+      if (st.contains(k) && st[k]["mean"].is_number())
         std::cout << "  " << k << ": mean " << st[k]["mean"].get<double>() << ", rms fluct "
                   << st[k]["rms_fluct"].get<double>() << "\n";
+      else if (st.contains(k))
+        std::cout << "  " << k << ": no data (" << st[k]["why"].get<std::string>() << ")\n";
     std::cout << "results in " << o.out << "/ (timeseries.csv, summary.json)\n";
     return r["completed"].get<bool>() ? kExitCompleted : kExitStopped;
   });

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "forces/constants.h"
 #include "sim/format.h"
 
 namespace shearer {
@@ -64,7 +65,8 @@ nlohmann::json toJson(const SchemeMetrics& m) {
       {"n_m_before_rpm", &m.n_m_before},
       {"n_m_after_rpm", &m.n_m_after},
       {"n_d_before_rpm", &m.n_d_before},
-      {"n_d_after_rpm", &m.n_d_after}};
+      {"n_d_after_rpm", &m.n_d_after},
+      {"n_m_max_rpm", &m.n_m_max}};
   nlohmann::json j, missing = nlohmann::json::object();
   for (const auto& [key, w] : fields) {
     j[key] = jsonOf(*w);
@@ -98,6 +100,14 @@ std::vector<std::string> schemeTraces(bool have_current) {
   return names;
 }
 
+SampleRequest schemeSamples(bool have_current) {
+  SampleRequest r;
+  r.signals = {"n_m_rpm", "n_ref_rpm", "n_d_rpm", "M_d_Nm", "T_cd_Nm", "F_sp1_N", "v_q_m_min"};
+  if (have_current) r.signals.push_back("i_rms_A");
+  r.traces = {have_current ? "i_rms_A" : "n_m_rpm"};
+  return r;
+}
+
 void decideVerdict(SchemeMetrics& m, const VerdictInputs& in) {
   if (!in.result.completed)
     m.verdict = "no verdict: the run stopped at t = " + formatFixed(in.result.t_end, 3) + " s (" +
@@ -109,6 +119,8 @@ void decideVerdict(SchemeMetrics& m, const VerdictInputs& in) {
         in.drive.warning.substr(0, in.drive.warning.find('\n')) + ")";
   else if (!in.have_current)
     m.verdict = "no verdict: no stator current with the ideal drive";
+  else if (!in.why_premise.empty())
+    m.verdict = "no verdict: " + in.why_premise;
   else if (!(m.i_before.has() && m.i_after.has() && m.i_peak.has()))
     m.verdict = "no verdict: " + in.why_missing;
   else if (m.closed_loop) {
@@ -165,30 +177,82 @@ void decideVerdict(SchemeMetrics& m, const VerdictInputs& in) {
   }
 }
 
+namespace {
+
+/// The window [t0, t1] of `rec` named `name`, as text.
+std::string windowText(const RecordedRun& rec, const std::string& name) {
+  for (const StatsWindow& w : rec.windows)
+    if (w.name == name)
+      return "the " + name + " window [" + formatFixed(w.t0, 2) + ", " + formatFixed(w.t1, 2) +
+             "] s";
+  return "the " + name + " window";
+}
+
+/// Why the drum is not cutting over window `name` ("" when it is): the haul speed must stay
+/// above 0 and the mean drum load be above 0.
+std::string cuttingWhy(const RecordedRun& rec, const std::string& name) {
+  const ColumnStats& v = rec.sampledAt(name, "v_q_m_min");
+  const ColumnStats& M = rec.sampledAt(name, "M_d_Nm");
+  if (!v.has()) return v.why;
+  if (!(v.min > 0))
+    return "no cutting over " + windowText(rec, name) + ": the haul speed falls to " +
+           formatFixed(v.min, 3) + " m/min (it must stay above 0)";
+  if (!(M.mean > 0))
+    return "no cutting over " + windowText(rec, name) + ": the mean drum load is " +
+           formatFixed(M.mean, 1) + " N m (it must be above 0)";
+  return "";
+}
+
+/// Why the motor is not at the operating point of `sc` over the "before" window ("" when
+/// it is, or when the scenario names no operating speed).
+std::string operatingPointWhy(const Scenario& sc, const RecordedRun& rec) {
+  if (!(sc.w_operating > 0)) return "";
+  const ColumnStats& n = rec.sampledAt("before", "n_m_rpm");
+  if (!n.has()) return n.why;
+  const double n_op = sc.w_operating / kRadPerSPerRpm;
+  const double off = std::max(std::abs(n.min - n_op), std::abs(n.max - n_op));
+  if (off <= kOperatingPointRel * n_op) return "";
+  return "the motor is not at its operating point over " + windowText(rec, "before") +
+         ": n_m runs from " + formatFixed(n.min, 1) + " to " + formatFixed(n.max, 1) +
+         " r/min against " + formatFixed(n_op, 1) + " r/min +- " +
+         formatFixed(100 * kOperatingPointRel, 1) + " %";
+}
+
+}  // namespace
+
 SchemeMetrics computeSchemeMetrics(const Scenario& sc, const RecordedRun& rec, double duration,
                                    double I_allow, bool have_i,
                                    const std::optional<SupervisorLog>& log) {
   const RunResult& res = rec.result;
   const double t_min = minimumSchemeDuration(sc);
-  // Which windows lie inside the run.
+  // Which windows lie inside the run, and whether their premises hold.
   const bool before_in = res.completed || res.t_end >= sc.t_change;
   const bool change_in = res.completed && duration >= sc.t_change_end + kAfterSettleS;
   const bool after_in = res.completed && duration >= t_min;
-  const std::string why_before = missingWhy(res, duration, sc.t_change);
+  std::string why_before = missingWhy(res, duration, sc.t_change);
   const std::string why_change = missingWhy(res, duration, sc.t_change_end + kAfterSettleS);
   const std::string why_after = missingWhy(res, duration, t_min);
+  const std::string why_op = before_in ? operatingPointWhy(sc, rec) : "";
+  if (!why_op.empty()) why_before = why_op;
+  const bool before_ok = before_in && why_op.empty();
 
   SchemeMetrics m;
   m.I_allow = I_allow;
   m.closed_loop = sc.supervisor.kind != Supervisor::None;
   const std::string why_no_i = "no stator current with the ideal drive";
+  // A window's mean (or fluctuation) from the controller samples; a window without samples
+  // gives its statistics' reason.
+  auto fromWindow = [&](const char* window, const char* col, bool inside, const std::string& why,
+                        bool fluct) {
+    const ColumnStats& c = rec.sampledAt(window, col);
+    if (inside && !c.has()) return windowed(false, 0, c.why);
+    return windowed(inside, fluct ? c.rms_fluct : c.mean, why);
+  };
   auto before = [&](const char* col, bool fluct = false) {
-    const ColumnStats& c = rec.at("before", col);
-    return windowed(before_in && c.count > 0, fluct ? c.rms_fluct : c.mean, why_before);
+    return fromWindow("before", col, before_ok, why_before, fluct);
   };
   auto after = [&](const char* col, bool fluct = false) {
-    const ColumnStats& c = rec.at("after", col);
-    return windowed(after_in && c.count > 0, fluct ? c.rms_fluct : c.mean, why_after);
+    return fromWindow("after", col, after_in, why_after, fluct);
   };
   m.i_before = have_i ? before("i_rms_A") : windowed(false, 0, why_no_i);
   m.i_after = have_i ? after("i_rms_A") : windowed(false, 0, why_no_i);
@@ -207,27 +271,46 @@ SchemeMetrics computeSchemeMetrics(const Scenario& sc, const RecordedRun& rec, d
   m.n_m_after = n1;
   m.n_d_before = before("n_d_rpm");
   m.n_d_after = after("n_d_rpm");
+  {
+    const ColumnStats& c = rec.sampledStats("n_m_rpm");
+    m.n_m_max = windowed(c.has(), c.max, c.why);
+  }
   const WindowedValue v0 = before("v_q_m_min"), v1 = after("v_q_m_min");
-  const bool both = n0.has() && n1.has();
-  m.load_ratio = windowed(both && m.M_before.has() && *m.M_before > 0,
-                          both ? *m.M_after / *m.M_before : 0, n1.has() ? n0.why : n1.why);
+  // The load ratios need the drum cutting in both windows.
+  std::string why_cut;
+  if (before_ok) why_cut = cuttingWhy(rec, "before");
+  if (why_cut.empty() && after_in) why_cut = cuttingWhy(rec, "after");
+  const bool both = n0.has() && n1.has() && v0.has() && v1.has() && m.M_before.has() &&
+                    m.M_after.has() && why_cut.empty();
+  // The first reason in the order of the windows: the before window's own, its cutting,
+  // then the after window's.
+  const std::string why_ratio = !n0.has()           ? n0.why
+                                : !m.M_before.has() ? m.M_before.why
+                                : !why_cut.empty()  ? why_cut
+                                : !n1.has()         ? n1.why
+                                : !v0.has()         ? v0.why
+                                : !v1.has()         ? v1.why
+                                                    : m.M_after.why;
+  m.load_ratio = windowed(both, both ? *m.M_after / *m.M_before : 0, why_ratio);
   m.load_ratio_predicted =
-      windowed(both, both ? std::pow(*n0 * *v1 / (*n1 * *v0), 2) : 0, n1.has() ? n0.why : n1.why);
+      windowed(both, both ? std::pow(*n0 * *v1 / (*n1 * *v0), 2) : 0, why_ratio);
 
-  // Peak, time above allowable and settling from the recorded current (or motor speed),
+  // Peak, time above allowable and settling from the sampled current (or motor speed),
   // over the change window [t_change, end of the run].
+  const std::vector<double>& ts = rec.sampled.t;
   if (change_in) {
-    const std::vector<double>& sig = have_i ? rec.trace("i_rms_A") : rec.trace("n_m_rpm");
+    const std::vector<double>& sig =
+        have_i ? rec.sampledTrace("i_rms_A") : rec.sampledTrace("n_m_rpm");
     const double final_v = have_i ? (m.i_after.has() ? *m.i_after : NAN) : (n1.has() ? *n1 : NAN);
     double peak = -HUGE_VAL, t_peak = 0, above = 0, t_last_out = sc.t_change;
-    for (std::size_t k = 0; k < rec.t.size(); ++k) {
-      const double t = rec.t[k];
+    for (std::size_t k = 0; k < ts.size(); ++k) {
+      const double t = ts[k];
       if (t < sc.t_change) continue;
       if (sig[k] > peak) {
         peak = sig[k];
         t_peak = t;
       }
-      if (have_i && sig[k] > I_allow && k > 0) above += t - rec.t[k - 1];
+      if (have_i && sig[k] > I_allow && k > 0) above += t - ts[k - 1];
       if (std::isfinite(final_v) && std::abs(sig[k] - final_v) > kSettleBand * std::abs(final_v))
         t_last_out = t;
     }
@@ -250,11 +333,12 @@ SchemeMetrics computeSchemeMetrics(const Scenario& sc, const RecordedRun& rec, d
   vin.result = res;
   vin.drive = rec.drive;
   vin.have_current = have_i;
-  vin.why_missing = why_after;
+  vin.why_missing = !m.i_before.has() ? m.i_before.why : why_after;
+  vin.why_premise = !why_op.empty() ? why_op : why_cut;
   vin.I_allow = I_allow;
   vin.duration = duration;
-  vin.t = &rec.t;
-  vin.i_rms = have_i ? &rec.trace("i_rms_A") : nullptr;
+  vin.t = &ts;
+  vin.i_rms = have_i ? &rec.sampledTrace("i_rms_A") : nullptr;
   vin.t_arm = sc.supervisor.t_arm;
   vin.t_speed_limit = log ? log->t_limit : -1;
   decideVerdict(m, vin);

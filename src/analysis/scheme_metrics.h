@@ -30,10 +30,14 @@ struct WindowedValue {
   operator double() const { return value.value(); }
 };
 
-/// The figures of the paper's comparison, from one scheme run. Windows: "before" is
-/// [t_settle, t_change], "change" is [t_change, end of the run] and needs the run to reach
-/// the end of the change plus its settling time, "after" is the last second (or what is
-/// left after the settling time) and needs at least kMinAfterWindowS of it.
+/// The figures of the paper's comparison, from one scheme run, read from the simulation at
+/// every controller sample (RecordedRun::sampled), so they do not depend on the output
+/// rate. Windows: "before" is [t_settle, t_change] and needs the motor at its operating
+/// point (kOperatingPointRel), "change" is [t_change, end of the run] and needs the run to
+/// reach the end of the change plus its settling time, "after" is the last second (or what
+/// is left after the settling time) and needs at least kMinAfterWindowS of it. The load
+/// ratios need the drum cutting in both windows: a haul speed above 0 throughout and a mean
+/// drum load above 0.
 struct SchemeMetrics {
   WindowedValue t_adjust;               ///< adjusting time from the scheme's start, s
   WindowedValue i_before;               ///< steady filtered RMS current before the change, A
@@ -51,6 +55,7 @@ struct SchemeMetrics {
   WindowedValue load_ratio_predicted;           ///< Goktan: (w0 v1 / (w1 v0))^2, -
   WindowedValue n_m_before, n_m_after;          ///< motor speed mean, r/min
   WindowedValue n_d_before, n_d_after;          ///< drum speed mean, r/min
+  WindowedValue n_m_max;  ///< highest motor speed from the end of the start-up on, r/min
   /// Open loop (scheduled scheme): the current never rose above its start value; absent when
   /// there is no verdict, and for a closed-loop run.
   std::optional<bool> stable;
@@ -82,12 +87,23 @@ constexpr double kAfterSettleS = 0.5;
 /// time constants of the 20 Hz current filter).
 constexpr double kMinAfterWindowS = 0.2;
 
+/// The motor is at its operating point over the "before" window when every controller
+/// sample of its speed there lies within this fraction of the scheme's operating speed
+/// (Scenario::w_operating). The speed loop holds a steady speed within about 0.1 % of its
+/// reference (the torque ripple through the train's inertia); a start from rest is still
+/// running up there. 1 % is the drive-follow check's lag margin
+/// (DriveFollowParams::lag_margin_rel): beyond it the drive is not where it was asked to be.
+constexpr double kOperatingPointRel = 0.01;
+
 /// The shortest --duration (s) at which every metric of scenario `sc` is defined.
 double minimumSchemeDuration(const Scenario& sc);
 
-/// The traces a scheme run must keep for computeSchemeMetrics() and the ridge matching:
-/// row times plus these names (i_rms_A only with an induction motor).
+/// The row traces a scheme run keeps for the time-frequency maps and the ridge matching:
+/// row times plus these names.
 std::vector<std::string> schemeTraces(bool have_current);
+/// The signals computeSchemeMetrics() reads at every controller sample (runAndRecord's
+/// SampleRequest): i_rms_A only with an induction motor.
+SampleRequest schemeSamples(bool have_current);
 
 /// What the verdict is decided from.
 struct VerdictInputs {
@@ -95,9 +111,12 @@ struct VerdictInputs {
   DriveFollowReport drive;   ///< whether the drive followed its reference
   bool have_current = true;  ///< an induction motor (a stator current to judge)
   std::string why_missing;   ///< why the after-change figures are missing, if they are
-  double I_allow = 0;        ///< A
-  double duration = 0;       ///< requested end of the run, s
-  /// Closed loop: the row times (s) and filtered RMS current (A) of the run, the arming
+  /// Why a window's premise fails (the motor not at its operating point before the change,
+  /// or no cutting), if it does: then there is no verdict.
+  std::string why_premise;
+  double I_allow = 0;   ///< A
+  double duration = 0;  ///< requested end of the run, s
+  /// Closed loop: the sample times (s) and filtered RMS current (A) of the run, the arming
   /// time (s) and the first time the speed reference reached its limit (s, -1: never).
   const std::vector<double>* t = nullptr;
   const std::vector<double>* i_rms = nullptr;
@@ -108,10 +127,10 @@ struct VerdictInputs {
 /// Decides m.verdict (and m.stable, or for m.closed_loop m.objective_reached,
 /// m.t_below_from, m.speed_limit_reached, m.t_speed_limit) from the metrics already in m.
 /// No verdict (a sentence saying why) when the run stopped early, the drive did not
-/// follow, there is no current, or the figures are missing. Open loop: stable when the peak
-/// current rose at most kRiseBand above its start. Closed loop: objective reached when the
-/// current stays below (1 - kObjectiveMarginRel) I_allow over a final stretch of at least
-/// kObjectiveHoldS.
+/// follow, there is no current, the figures are missing, or a window's premise fails. Open loop:
+/// stable when the peak current rose at most kRiseBand above its start. Closed loop: objective
+/// reached when the current stays below (1 - kObjectiveMarginRel) I_allow over a final stretch of
+/// at least kObjectiveHoldS.
 void decideVerdict(SchemeMetrics& m, const VerdictInputs& in);
 
 /// i_rms within this fraction of its final value counts as settled (its DTC ripple is about
@@ -121,8 +140,8 @@ constexpr double kSettleBand = 0.01;
 /// current-watching loop would act on (the steady ripple is about 0.1 %).
 constexpr double kRiseBand = 0.005;
 
-/// The metrics of scheme `sc` from run `rec` (its windows "before" and "after", and the
-/// traces of schemeTraces()), for a run asked to last `duration` (s) against the allowable
+/// The metrics of scheme `sc` from run `rec` (the sampled signals of schemeSamples() over its
+/// windows "before" and "after"), for a run asked to last `duration` (s) against the allowable
 /// current I_allow (A); `log`: what the supervisor did (closed loop), absent for a
 /// scheduled scheme. The verdict included (decideVerdict).
 SchemeMetrics computeSchemeMetrics(const Scenario& sc, const RecordedRun& rec, double duration,

@@ -178,6 +178,7 @@ Scenario makeScheme1(const Model& m, double rise, double t0, double ramp_s, doub
   s.duration = duration;
   s.t_change = t0;
   s.t_change_end = t0 + ramp_s;
+  s.w_operating = m.op.w_m;
   s.speed.push_back({t0, t0 + ramp_s, m.op.w_m * (1.0 + rise)});
   s.phases = {{"settle", 0, s.t_settle},
               {"steady before", s.t_settle, t0},
@@ -194,6 +195,7 @@ Scenario makeScheme2(const Model& m, double rise, double haul_low_rel, double t0
   s.duration = duration;
   s.t_change = t0;
   s.t_change_end = t0 + 3 * ramp_s;
+  s.w_operating = m.op.w_m;
   s.haul.push_back({t0, t0 + ramp_s, m.op.v_q * haul_low_rel});
   s.speed.push_back({t0 + ramp_s, t0 + 2 * ramp_s, m.op.w_m * (1.0 + rise)});
   s.haul.push_back({t0 + 2 * ramp_s, t0 + 3 * ramp_s, m.op.v_q});
@@ -215,6 +217,7 @@ Scenario makeClosedLoop(const Model& m, Supervisor kind, double I_allow, double 
   s.duration = duration;
   s.t_change = t_harden;
   s.t_change_end = t_harden;
+  s.w_operating = m.op.w_m;
   s.seam.push_back({0.0, m.coal.sigma_t_soft});
   s.seam.push_back({t_harden, m.coal.sigma_t_hard});
   s.phases = {{"settle", 0, s.t_settle},
@@ -243,6 +246,7 @@ Scenario makeCoordinated(const Model& m, double I_allow, double raise_rate, doub
   s.duration = duration;
   s.t_change = t0;
   s.t_change_end = t0 + rise * m.op.w_m / raise_rate;
+  s.w_operating = m.op.w_m;
   s.phases = {{"settle", 0, s.t_settle},
               {"steady before", s.t_settle, t0},
               {"coordinated change", t0, s.t_change_end},
@@ -265,6 +269,7 @@ nlohmann::json toJson(const Scenario& s) {
   j["t_settle_s"] = s.t_settle;
   j["t_change_s"] = s.t_change;
   j["t_change_end_s"] = s.t_change_end;
+  j["n_operating_rpm"] = s.w_operating / kRadPerSPerRpm;
   for (const auto& r : s.speed)
     j["speed_ramps"].push_back(
         {{"t0_s", r.t0}, {"t1_s", r.t1}, {"target_rpm", r.target / kRadPerSPerRpm}});

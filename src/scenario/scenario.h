@@ -37,10 +37,13 @@ struct Phase {
 struct Scenario {
   std::string name;
   std::string description;
-  double duration = 6.0;         ///< s
-  double t_settle = 0.5;         ///< end of the start-up transient, s
-  double t_change = 1.0;         ///< start of the scheme, s
-  double t_change_end = 2.0;     ///< end of the scheduled change, s
+  double duration = 6.0;      ///< s
+  double t_settle = 0.5;      ///< end of the start-up transient, s
+  double t_change = 1.0;      ///< start of the scheme, s
+  double t_change_end = 2.0;  ///< end of the scheduled change, s
+  /// Motor speed of the operating point the scheme starts from (the model's), rad/s; the
+  /// "before" window needs the motor there (analysis/scheme_metrics.h). 0: not known.
+  double w_operating = 0;
   std::vector<RampEvent> speed;  ///< motor speed-reference ramps (target rad/s)
   std::vector<RampEvent> haul;   ///< haul speed ramps (target m/s)
   std::vector<SeamEvent> seam;   ///< tensile-strength changes

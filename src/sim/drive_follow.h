@@ -1,6 +1,8 @@
 // Whether the drive did what it was asked: the motor speed against its reference after each
 // speed ramp and at the end of the run, and the torque the inverter could not deliver.
-// Streaming: one add() per output row, so it costs no memory however long the run.
+// Streaming: one add() per controller sample (every T_s of a DTC drive, every step
+// otherwise), read from the simulation and not from the output rows, so the check does not
+// depend on the output rate; its memory is one window of samples however long the run.
 #pragma once
 
 #include <deque>
@@ -57,7 +59,7 @@ struct DriveFollowReport {
   std::string warning;
 };
 
-/// Accumulates the drive-follow check over the output rows of a run.
+/// Accumulates the drive-follow check over the controller samples of a run.
 class DriveFollowMonitor {
  public:
   /// `ramp_ends`: times (s) at which the speed reference has finished a ramp and the speed
@@ -67,7 +69,7 @@ class DriveFollowMonitor {
   DriveFollowMonitor(std::vector<double> ramp_ends, double d_T, double T_max,
                      DriveFollowParams params = {});
 
-  /// One output row: time (s), speed reference (r/min, NaN without one: a grid supply)
+  /// One controller sample: time (s), speed reference (r/min, NaN without one: a grid supply)
   /// and motor speed (r/min), the torque reference and the torque estimate of the DTC
   /// (N m, NaN without one).
   void add(double t, double n_ref_rpm, double n_m_rpm, double T_ref, double T_est);

@@ -61,9 +61,9 @@ GuardLimits defaultGuardLimits() {
   // static deflection at the operating load is about 0.005 m (40 um on the full-scale sun-planet
   // mesh, m = 8 mm: 74 kN on 1.8e9 N/m), and a tooth pair stressed to its bending strength (Lewis,
   // 1 GPa, Y = 0.3) deflects about 0.025 m; 0.1 m is a broken or jumped tooth, where the linear
-  // mesh law means nothing. stall 60 s and 100 x: the full model takes about 0.4 ms of CPU time per
-  // 50 us output period; an output period that takes a minute, or a hundred times the mean, is a
-  // stall.
+  // mesh law means nothing. stall 60 s and 100 x: the full model takes about 0.2 ms of CPU time per
+  // 20 us controller sample, the interval between checks; an interval that takes a minute, or a
+  // hundred times the mean, is a stall.
   return GuardLimits{};
 }
 

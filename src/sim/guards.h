@@ -1,6 +1,7 @@
-// Runtime guards: cheap checks of a running drive train, made at the output rate, that stop a
-// run whose numbers can no longer be trusted. Each check is a plain function over the train
-// and a State and returns "" when all is well, else a one-line diagnosis that names the
+// Runtime guards: cheap checks of a running drive train, made at every controller sample
+// (every T_s of a DTC drive, every step otherwise; src/sim/run.h), whatever the output rate,
+// that stop a run whose numbers can no longer be trusted. Each check is a plain function over the
+// train and a State and returns "" when all is well, else a one-line diagnosis that names the
 // quantity, its value, the limit and the simulated time.
 #pragma once
 
@@ -77,7 +78,7 @@ std::string checkMeshDeflection(const DriveTrain& train, const SimTK::State& s, 
 
 /// Watches the CPU time between successive checks (a wall-clock watchdog that does not count
 /// time the process was suspended, by Ctrl-Z or a busy machine). The integrator stalls when
-/// one output period takes longer than max(stall_cpu_min, stall_factor x mean gap so far): a
+/// one check interval takes longer than max(stall_cpu_min, stall_factor x mean gap so far): a
 /// step size collapsing by orders of magnitude, or an event loop that repeats without
 /// advancing time. Only a stall that ends can be seen from here; a hang inside one step
 /// never reaches the next check.

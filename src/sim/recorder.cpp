@@ -36,10 +36,13 @@ void RunningStats::add(double t, double x) {
   }
 }
 
-ColumnStats RunningStats::get() const {
+ColumnStats RunningStats::get(const std::string& why_empty) const {
   ColumnStats s;
   s.count = n_;
-  if (n_ == 0) return s;
+  if (n_ == 0) {
+    s.why = why_empty;
+    return s;
+  }
   s.mean = mean_;
   s.rms_fluct = std::sqrt(m2_ / n_);
   s.min = min_;

@@ -17,17 +17,28 @@ struct Column {
   std::function<double(const SimTK::State&)> get;
 };
 
-/// Mean, RMS about the mean, min and max of a column over a time window.
+/// Mean, RMS about the mean, min and max of a column over a time window. A window that
+/// holds no value has count 0 and "no data": every figure NaN (summary.json writes null and
+/// `why`), never 0.
 struct ColumnStats {
-  double mean = 0, rms_fluct = 0, min = 0, max = 0, t_min = 0, t_max = 0;
-  long count = 0;
+  static constexpr double kNoData = std::numeric_limits<double>::quiet_NaN();
+  double mean = kNoData, rms_fluct = kNoData;  ///< in the column's unit
+  double min = kNoData, max = kNoData;         ///< in the column's unit
+  double t_min = kNoData, t_max = kNoData;     ///< times of min and max, s
+  long count = 0;                              ///< values taken
+  /// Why there is no data (count 0): the window and what it missed; "" otherwise.
+  std::string why;
+  /// True when the window held at least one value.
+  bool has() const { return count > 0; }
 };
 
 /// Welford accumulator of one signal.
 class RunningStats {
  public:
+  /// One value x at time t (s).
   void add(double t, double x);
-  ColumnStats get() const;
+  /// The statistics so far; with no value yet, "no data" with the reason `why_empty`.
+  ColumnStats get(const std::string& why_empty = "no value in the window") const;
 
  private:
   long n_ = 0;

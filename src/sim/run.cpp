@@ -1,5 +1,6 @@
 #include "sim/run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -80,11 +81,65 @@ const std::vector<double>& RecordedRun::trace(const std::string& name) const {
   throw std::out_of_range("no trace of " + name + " was kept");
 }
 
+const ColumnStats& RecordedRun::sampledAt(const std::string& window,
+                                          const std::string& name) const {
+  for (std::size_t w = 0; w < windows.size() && w < sampled.window_stats.size(); ++w) {
+    if (windows[w].name != window) continue;
+    for (std::size_t i = 0; i < sampled.names.size(); ++i)
+      if (sampled.names[i] == name) return sampled.window_stats[w][i];
+  }
+  throw std::out_of_range("no sampled statistics for " + name + " in window " + window);
+}
+
+const ColumnStats& RecordedRun::sampledStats(const std::string& name) const {
+  for (std::size_t i = 0; i < sampled.names.size() && i < sampled.stats.size(); ++i)
+    if (sampled.names[i] == name) return sampled.stats[i];
+  throw std::out_of_range("no sampled statistics for " + name);
+}
+
+const std::vector<double>& RecordedRun::sampledTrace(const std::string& name) const {
+  for (std::size_t i = 0; i < sampled.trace_names.size(); ++i)
+    if (sampled.trace_names[i] == name) return sampled.traces[i];
+  throw std::out_of_range("no sampled trace of " + name + " was kept");
+}
+
+double samplePeriod(const DriveTrain& train, double step) {
+  const DtcInductionMotor* dtc = train.getDtcMotor();
+  return dtc ? dtc->getDtcParams().T_s : step;
+}
+
+nlohmann::json toJson(const ColumnStats& c) {
+  auto v = [&c](double x) { return c.has() ? nlohmann::json(x) : nlohmann::json(nullptr); };
+  nlohmann::json j = {{"mean", v(c.mean)}, {"rms_fluct", v(c.rms_fluct)}, {"min", v(c.min)},
+                      {"max", v(c.max)},   {"t_min", v(c.t_min)},         {"t_max", v(c.t_max)},
+                      {"count", c.count}};
+  if (!c.has()) j["why"] = c.why;
+  return j;
+}
+
+namespace {
+
+/// Why a window [t0, t1] (s) of a run holds no value: taken every `period` (s, "row" or
+/// "sample" in `what`) over a run that ended at t_end (s).
+std::string emptyWhy(const std::string& what, double t0, double t1, double period,
+                     const RunResult& r) {
+  const std::string span = "[" + shortNumber(t0) + ", " + shortNumber(t1) + "] s";
+  if (r.t_end < t0)
+    return "no " + what + " in " + span + ": the run " +
+           (r.completed ? "ended" : "stopped (" + r.ended_by + ")") + " at " +
+           shortNumber(r.t_end) + " s";
+  return "no " + what + " in " + span + ": one " + what + " every " + shortNumber(period) +
+         " s (at k x " + shortNumber(period) + " s)";
+}
+
+}  // namespace
+
 RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_from,
                          const std::vector<StatsWindow>& windows,
                          const std::vector<std::string>& traces,
                          const std::vector<double>& ramp_ends,
-                         const std::vector<RunObserverFactory>& observers) {
+                         const std::vector<RunObserverFactory>& observers,
+                         const SampleRequest& sample) {
   // Each trace is a CSV column (its index in the row) or an optional column (evaluated).
   const std::vector<Column> columns = standardColumns(*run.train);
   const std::vector<Column> optional = optionalColumns(*run.train);
@@ -102,6 +157,25 @@ RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_fro
     if (src.csv < 0 && !src.get)
       throw std::invalid_argument("no signal '" + name + "' to keep as a trace");
     sources.push_back(src);
+  }
+  // The sampled signals: columns that need the state at Velocity only.
+  std::vector<const Column*> sampled_cols;
+  for (const std::string& name : sample.signals) {
+    const Column* c = nullptr;
+    for (const Column& col : columns)
+      if (col.name == name) c = &col;
+    if (!c || name.rfind("alpha_", 0) == 0 || name == "time_s")
+      throw std::invalid_argument("no signal '" + name +
+                                  "' to sample at the controller's period (a column of "
+                                  "timeseries.csv other than time and the accelerations)");
+    sampled_cols.push_back(c);
+  }
+  std::vector<std::size_t> sampled_traces;
+  for (const std::string& name : sample.traces) {
+    const auto it = std::find(sample.signals.begin(), sample.signals.end(), name);
+    if (it == sample.signals.end())
+      throw std::invalid_argument("sampled trace '" + name + "' is not among the sampled signals");
+    sampled_traces.push_back(static_cast<std::size_t>(it - sample.signals.begin()));
   }
   std::filesystem::create_directories(o.out);
   RecordedRun rec;
@@ -121,17 +195,25 @@ RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_fro
   std::vector<RunningStats> acc(csv.columns().size());
   std::vector<std::vector<RunningStats>> wacc(windows.size(),
                                               std::vector<RunningStats>(csv.columns().size()));
-  const int c_nref = csv.find("n_ref_rpm"), c_nm = csv.find("n_m_rpm");
   std::vector<std::string> csv_names;
   if (o.on_row)
     for (const Column& c : csv.columns()) csv_names.push_back(c.name);
   SimTK::MultibodySystem& sys = run.train->updSystem();
-  const DtcInductionMotor* dtc = run.train->getDtcMotor();
+  const DriveTrain& train = *run.train;
+  const DtcInductionMotor* dtc = train.getDtcMotor();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   DriveFollowParams follow_params;
   follow_params.t_from = stats_from;
   DriveFollowMonitor follow(ramp_ends, dtc ? dtc->getDtcParams().d_T : nan,
                             dtc ? dtc->getDtcParams().T_max : nan, follow_params);
+  rec.sampled.period = samplePeriod(train, o.step);
+  rec.sampled.names = sample.signals;
+  rec.sampled.trace_names = sample.traces;
+  rec.sampled.traces.resize(sample.traces.size());
+  std::vector<RunningStats> sacc(sampled_cols.size());
+  std::vector<std::vector<RunningStats>> swacc(windows.size(),
+                                               std::vector<RunningStats>(sampled_cols.size()));
+  std::vector<double> values(sampled_cols.size());
   std::vector<std::unique_ptr<RunObserver>> watching;
   for (const RunObserverFactory& make : observers)
     if (auto w = make(run)) watching.push_back(std::move(w));
@@ -148,12 +230,6 @@ RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_fro
     for (std::size_t w = 0; w < windows.size(); ++w)
       if (t >= windows[w].t0 && t <= windows[w].t1)
         for (std::size_t i = 0; i < row.size(); ++i) wacc[w][i].add(t, row[i]);
-    if (dtc) {
-      const DtcState& st = dtc->getDtcState(s);
-      follow.add(t, row[c_nref], row[c_nm], st.T_ref, st.T_est);
-    } else {
-      follow.add(t, row[c_nref], row[c_nm], nan, nan);
-    }
     if (!sources.empty()) {
       rec.t.push_back(t);
       for (std::size_t k = 0; k < sources.size(); ++k)
@@ -161,6 +237,33 @@ RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_fro
     }
     for (const auto& w : watching) w->row(s);
     if (o.on_row) o.on_row(run, s, csv_names, row);
+  };
+  // At every controller sample, from the state itself: the drive-follow check and the
+  // sampled signals, whatever the output rate.
+  hooks.sample_period = rec.sampled.period;
+  hooks.sample = [&](const SimTK::State& s) {
+    sys.realize(s, SimTK::Stage::Velocity);
+    const double t = s.getTime();
+    const double n_ref = train.getSpeedReference(s) * kRpmPerRadPerS;
+    const double n_m = train.getMotorSpeed(s) * kRpmPerRadPerS;
+    if (dtc) {
+      const DtcState& st = dtc->getDtcState(s);
+      follow.add(t, n_ref, n_m, st.T_ref, st.T_est);
+    } else {
+      follow.add(t, n_ref, n_m, nan, nan);
+    }
+    if (sampled_cols.empty()) return;
+    for (std::size_t i = 0; i < sampled_cols.size(); ++i) values[i] = sampled_cols[i]->get(s);
+    if (t >= stats_from)
+      for (std::size_t i = 0; i < values.size(); ++i) sacc[i].add(t, values[i]);
+    for (std::size_t w = 0; w < windows.size(); ++w)
+      if (t >= windows[w].t0 && t <= windows[w].t1)
+        for (std::size_t i = 0; i < values.size(); ++i) swacc[w][i].add(t, values[i]);
+    if (!sampled_traces.empty()) {
+      rec.sampled.t.push_back(t);
+      for (std::size_t k = 0; k < sampled_traces.size(); ++k)
+        rec.sampled.traces[k].push_back(values[sampled_traces[k]]);
+    }
   };
   // Runtime guards (src/sim/guards.h): the first diagnosis stops the run and is kept.
   GuardLimits limits = defaultGuardLimits();
@@ -200,13 +303,27 @@ RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_fro
     for (std::string line; std::getline(lines, line);)
       std::cerr << "warning: the drive did not follow: " << line << "\n";
   }
+  const double row_period = hooks.output_period;
+  const double t_last = std::max(o.duration, rec.result.t_end);
+  const std::string why_rows = emptyWhy("output row", stats_from, t_last, row_period, rec.result);
   for (std::size_t i = 0; i < acc.size(); ++i) {
     rec.names.push_back(csv.columns()[i].name);
-    rec.stats.push_back(acc[i].get());
+    rec.stats.push_back(acc[i].get(why_rows));
   }
-  for (const auto& w : wacc) {
+  for (std::size_t w = 0; w < wacc.size(); ++w) {
+    const std::string why =
+        emptyWhy("output row", windows[w].t0, windows[w].t1, row_period, rec.result);
     rec.window_stats.emplace_back();
-    for (const auto& a : w) rec.window_stats.back().push_back(a.get());
+    for (const auto& a : wacc[w]) rec.window_stats.back().push_back(a.get(why));
+  }
+  const std::string why_samples =
+      emptyWhy("sample", stats_from, t_last, rec.sampled.period, rec.result);
+  for (const auto& a : sacc) rec.sampled.stats.push_back(a.get(why_samples));
+  for (std::size_t w = 0; w < swacc.size(); ++w) {
+    const std::string why =
+        emptyWhy("sample", windows[w].t0, windows[w].t1, rec.sampled.period, rec.result);
+    rec.sampled.window_stats.emplace_back();
+    for (const auto& a : swacc[w]) rec.sampled.window_stats.back().push_back(a.get(why));
   }
   return rec;
 }
@@ -237,12 +354,9 @@ nlohmann::json summaryBase(const std::string& scenario, const RunOptions& o, con
               {"steps", rec.result.steps},
               {"realizations", rec.result.realizations},
               {"timeseries", "timeseries.csv"}};
-  nlohmann::json st;
-  for (std::size_t i = 0; i < rec.names.size(); ++i) {
-    const ColumnStats& c = rec.stats[i];
-    st[rec.names[i]] = {{"mean", c.mean}, {"rms_fluct", c.rms_fluct}, {"min", c.min},
-                        {"max", c.max},   {"t_min", c.t_min},         {"t_max", c.t_max}};
-  }
+  // Over the output rows (what timeseries.csv holds); "no data" is null with its reason.
+  nlohmann::json st = nlohmann::json::object();
+  for (std::size_t i = 0; i < rec.names.size(); ++i) st[rec.names[i]] = toJson(rec.stats[i]);
   j["statistics"] = st;
   for (const auto& [key, value] : rec.observed.items()) j[key] = value;
   nlohmann::json checks = nlohmann::json::array();

@@ -106,8 +106,33 @@ class RunObserver {
 /// written, before the first step.
 using RunObserverFactory = std::function<std::unique_ptr<RunObserver>(const ScenarioRun&)>;
 
+/// Signals read from the simulation itself at every controller sample (every T_s of a DTC
+/// drive, every step otherwise), not from the output rows: what the metrics and verdicts
+/// use, so they do not depend on --output-rate. The states are realized to Velocity, so the
+/// accelerations are not among them (their stage costs a force evaluation per sample).
+struct SampleRequest {
+  /// Names of standardColumns() to sample (not alpha_*); their statistics are collected
+  /// over t >= stats_from and over each window.
+  std::vector<std::string> signals;
+  /// Of those, the ones kept in memory at every sample, with the sample times (8 bytes per
+  /// sample and trace: 0.4 MB per simulated second and trace at T_s = 20 us).
+  std::vector<std::string> traces;
+};
+
+/// What SampleRequest asked for, as the run gave it.
+struct SampledSignals {
+  double period = 0;                                   ///< sample period, s
+  std::vector<std::string> names;                      ///< the signals sampled
+  std::vector<ColumnStats> stats;                      ///< [signal], over t >= stats_from
+  std::vector<std::vector<ColumnStats>> window_stats;  ///< [window][signal]
+  std::vector<double> t;                               ///< sample times, s (with any trace)
+  std::vector<std::string> trace_names;                ///< the traces asked for
+  std::vector<std::vector<double>> traces;             ///< [trace][sample], column units
+};
+
 /// What a run recorded besides the CSV: statistics of every column over t >= stats_from
-/// and over each window, and the in-memory traces asked for.
+/// and over each window, and the in-memory traces asked for (all of the output rows), and
+/// the signals sampled from the simulation (SampledSignals).
 struct RecordedRun {
   RunResult result;
   std::vector<std::string> names;                      ///< the CSV columns
@@ -118,32 +143,57 @@ struct RecordedRun {
   std::vector<double> t;  ///< every output row's time, s (when any trace was asked for)
   std::vector<std::string> trace_names;     ///< the traces asked for, in that order
   std::vector<std::vector<double>> traces;  ///< [trace][row], units of the column
+  /// The signals sampled at every controller sample (runAndRecord's SampleRequest).
+  SampledSignals sampled;
   /// The observers' results by key (summary.json; e.g. "video"), an object.
   nlohmann::json observed = nlohmann::json::object();
-  /// Whether the drive followed its speed reference (summary.json "drive").
+  /// Whether the drive followed its speed reference (summary.json "drive"), from the
+  /// controller samples.
   DriveFollowReport drive;
   /// Statistics of column `name` over window `window` (throws if either is unknown).
   const ColumnStats& at(const std::string& window, const std::string& name) const;
   /// The trace of `name` at every row (throws std::out_of_range if it was not asked for).
   const std::vector<double>& trace(const std::string& name) const;
+  /// Statistics of sampled signal `name` over window `window` (throws std::out_of_range if
+  /// either is unknown).
+  const ColumnStats& sampledAt(const std::string& window, const std::string& name) const;
+  /// Statistics of sampled signal `name` over t >= stats_from (throws std::out_of_range).
+  const ColumnStats& sampledStats(const std::string& name) const;
+  /// The trace of sampled signal `name` at every sample time sampled.t (throws
+  /// std::out_of_range if it was not asked for).
+  const std::vector<double>& sampledTrace(const std::string& name) const;
 };
 
 /// Runs `run` to o.duration, streaming timeseries.csv, with the statistics over
 /// t >= stats_from and over `windows`. `traces`: names of standardColumns() or
 /// optionalColumns() whose value at every row is kept in memory, with the row times (the
-/// scheme metrics and time-frequency maps need them: 8 bytes per row and trace, 0.2 MB per
+/// time-frequency maps need them: 8 bytes per row and trace, 0.2 MB per
 /// simulated second and trace at 25 kHz); none: memory stays flat however long the run. A
-/// name that is neither throws std::invalid_argument before anything runs. summary.json
+/// name that is neither throws std::invalid_argument before anything runs, and so does a
+/// name of `sampled` that cannot be sampled. summary.json
 /// is written first as {"run": {"completed": false, "ended_by": "running"}} (a killed run
-/// leaves that); the caller replaces it at the end (writeSummary). `ramp_ends` (s): times
+/// leaves that); the caller replaces it at the end (writeSummary). The guards
+/// (src/sim/guards.h) and the drive-follow check (src/sim/drive_follow.h) read the
+/// simulation at every controller sample, whatever the output rate. `ramp_ends` (s): times
 /// at which the speed should have caught up with a ramped reference, checked by the
-/// drive-follow check (src/sim/drive_follow.h) together with the end of the run; its
-/// warning is printed. run.state ends as the state the run reached.
+/// drive-follow check together with the end of the run; its
+/// warning is printed. `sampled`: the signals the metrics read at every sample
+/// (SampledSignals). A statistic whose window holds no row (or no sample) is "no data" with
+/// the reason (ColumnStats::why). run.state ends as the state the run reached.
 RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_from,
                          const std::vector<StatsWindow>& windows = {},
                          const std::vector<std::string>& traces = {},
                          const std::vector<double>& ramp_ends = {},
-                         const std::vector<RunObserverFactory>& observers = {});
+                         const std::vector<RunObserverFactory>& observers = {},
+                         const SampleRequest& sampled = {});
+
+/// The sample period of a run of `train` with integrator step `step` (s): the DTC period
+/// T_s when the drive is a DTC inverter, else the step. s.
+double samplePeriod(const DriveTrain& train, double step);
+
+/// A statistic as summary.json writes it: mean, rms_fluct, min, max, t_min, t_max and count;
+/// without data, each figure null and "why".
+nlohmann::json toJson(const ColumnStats& c);
 
 /// summary.json skeleton: software version, model, run options, how the run ended, the
 /// statistics, the drive-follow check and the observers' results.

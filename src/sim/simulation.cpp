@@ -29,11 +29,13 @@ constexpr double kEventAccuracy = 1e-3;
 /// Scheduled times closer than this fraction of the step to the present time are taken as
 /// now. They differ by the round-off of each handler's k * period (an ulp or a few): Simbody's
 /// TimeStepper takes a step that short, at the price of a whole step's evaluations.
-constexpr double kSimultaneousRel = 1e-6;
+constexpr double kSimultaneousRel = kSameInstantRel;
 /// A step may end this much beyond a full step, or this much short of it, at a scheduled
 /// time instead of leaving a sliver for the next step (Simbody's AbstractIntegratorRep).
 constexpr double kStretchRel = 1.001;
 constexpr double kShrinkRel = 0.95;
+/// Without output and samples, stop requests and progress are checked this often, s.
+constexpr double kIdleCheckPeriod = 1e-3;
 
 enum class Method { Rk3, Rk4, Rkm, Rk2, SemiExplicitEuler };
 
@@ -149,8 +151,10 @@ class FixedStepLoop {
         last_report = t;
         continue;
       }
-      if (t >= t_end - 0.5 * h_) {
-        // The end: a report due within round-off is still made; events are not handled.
+      if (t >= t_end - tol_) {
+        // The end, reached within round-off (the last step ends on t_end, shortened if t_end
+        // is not a whole number of steps): a report due within round-off is still made;
+        // events are not handled.
         if (!(t_report <= t + tol_)) return true;
         s_.setTime(t_report);
         continue;
@@ -371,18 +375,27 @@ RunResult simulate(SimTK::MultibodySystem& system, RunMonitor& monitor, SimTK::S
   std::string reason;
   const auto start = Clock::now();
   Progress progress(t_end, start);
-  // Guards and stop requests are checked at the output period, or every 1 ms without output.
-  monitor.setPeriod(hooks.output_period > 0 ? hooks.output_period : 1e-3);
+  // Rows at the output period; the samples (monitors, guards) at their own period, every
+  // step by default; stop requests and progress at both, or every 1 ms when neither runs.
+  const bool sampling = static_cast<bool>(hooks.sample) || static_cast<bool>(hooks.guard);
+  const double output_period = hooks.output && hooks.output_period > 0 ? hooks.output_period : 0;
+  double sample_period = 0;
+  if (sampling)
+    sample_period = hooks.sample_period > 0 ? hooks.sample_period : settings.step;
+  else if (output_period == 0)
+    sample_period = kIdleCheckPeriod;
+  monitor.setPeriods(output_period, sample_period);
   double last_output = -1;
   auto output = [&](const SimTK::State& s) {
     if (!hooks.output || s.getTime() <= last_output) return;  // one row per instant
     last_output = s.getTime();
     hooks.output(s);
   };
-  monitor.setCallback([&](const SimTK::State& s) {
-    if (hooks.output_period > 0) output(s);
+  monitor.setCallback([&](const SimTK::State& s, bool output_due, bool sample_due) {
+    if (output_due) output(s);
     if (hooks.progress) progress.update(s.getTime());
-    if (hooks.guard) {
+    if (sample_due && hooks.sample) hooks.sample(s);
+    if (sample_due && hooks.guard) {
       std::string why = hooks.guard(s);
       if (!why.empty()) {
         reason = "guard: " + why;
@@ -408,7 +421,7 @@ RunResult simulate(SimTK::MultibodySystem& system, RunMonitor& monitor, SimTK::S
     constexpr double kChunk = 0.01;  // s of simulated time
     while (!monitor.stopRequested() && !g_stop) {
       const double t = ts.getState().getTime();
-      if (t >= t_end - 0.5 * settings.step) break;
+      if (t >= t_end - kSameInstantRel * settings.step) break;
       const auto status = ts.stepTo(std::min(t_end, t + kChunk));
       if (status == SimTK::Integrator::EndOfSimulation) {
         terminated = true;
@@ -429,9 +442,10 @@ RunResult simulate(SimTK::MultibodySystem& system, RunMonitor& monitor, SimTK::S
     result.realizations = loop.evaluations();
   }
   monitor.setCallback({});
+  monitor.setPeriods(0, 0);  // a later use of the system sees no reports of this run
   result.t_end = state.getTime();
-  result.completed =
-      reason.empty() && !g_stop && !terminated && result.t_end >= t_end - 0.5 * settings.step;
+  result.completed = reason.empty() && !g_stop && !terminated &&
+                     result.t_end >= t_end - kSameInstantRel * settings.step;
   // A run stopped between two output instants (a signal lands at any step) still writes
   // the row of the state it stopped at, so its last row is at its end time.
   if (!result.completed && hooks.output && hooks.output_period > 0 &&

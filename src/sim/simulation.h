@@ -60,11 +60,26 @@ struct RunHooks {
   double output_period = 0;                         ///< s; 0: no output
   std::function<void(const SimTK::State&)> output;  ///< called at t = 0 and every period
   bool progress = true;                             ///< progress lines on stderr
-  /// Checked at the output period; a non-empty return stops the run with that reason.
+  /// Period of the samples, s: `sample` and `guard` run at t = 0 and every sample period,
+  /// however often rows are written. 0: the integrator step (IntegratorSettings::step). A
+  /// run of a DTC drive gives the controller's period T_s, so the samples fall on the
+  /// controller's own instants and see what it saw.
+  double sample_period = 0;
+  /// Called at every sample with the state realized to Velocity: the monitors and figures
+  /// that must not depend on the output rate (src/sim/run.h).
+  std::function<void(const SimTK::State&)> sample;
+  /// Checked at every sample (after `sample`); a non-empty return stops the run with that
+  /// reason.
   std::function<std::string(const SimTK::State&)> guard;
 };
 
+/// Two times closer than this fraction of the step are one instant (the round-off of
+/// k * period against a sum of steps): where simulate() takes the requested end as reached.
+constexpr double kSameInstantRel = 1e-6;
+
 /// Advances `state` to t_end through `monitor` (part of the system since it was built).
+/// The last step ends exactly at t_end: a t_end that is not a whole number of steps gets a
+/// shorter last step (the controller keeps its own sampling grid, k T_s, throughout).
 /// Stops early on SIGINT/SIGTERM or a guard, keeping the state reached; a run that stops
 /// between output instants calls hooks.output once more with that state, so the last row is
 /// at the stop time. The state handed

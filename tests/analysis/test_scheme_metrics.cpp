@@ -33,7 +33,7 @@ constexpr double kTauDecay = 0.05;                 // s
 constexpr double kNBefore = 1480, kNAfter = 1628;  // motor speed, r/min
 constexpr double kMBefore = 80e3, kMAfter = 60e3;  // drum load, N m
 
-/// A scheme 1 shaped scenario: change over [1, 1.2] s, run to 3 s.
+/// A scheme 1 shaped scenario: change over [1, 1.2] s, run to 3 s, from kNBefore r/min.
 Scenario syntheticScheme() {
   Scenario sc;
   sc.name = "synthetic";
@@ -41,6 +41,7 @@ Scenario syntheticScheme() {
   sc.t_settle = 0.5;
   sc.t_change = 1.0;
   sc.t_change_end = 1.2;
+  sc.w_operating = kNBefore * kRadPerSPerRpm;
   return sc;
 }
 
@@ -52,9 +53,16 @@ double current(double t) {
   return kIFinal + (kIPeak - kIFinal) * std::exp(-(t - kTPeak) / kTauDecay);
 }
 
+/// How the synthetic run departs from a steady cut at the operating point.
+struct SyntheticCase {
+  double haul_m_min = 3.0;         ///< haul speed throughout, m/min
+  double n_before_rpm = kNBefore;  ///< motor speed before the change, r/min
+};
+
 /// A completed run of syntheticScheme() with the window statistics runAndRecord would
-/// collect and the traces of schemeTraces(true).
-RecordedRun syntheticRun(const Scenario& sc) {
+/// collect, sampled every kRowDt: the sampled signals of schemeSamples(true) and their
+/// trace, and the same as row statistics.
+RecordedRun syntheticRun(const Scenario& sc, const SyntheticCase& c = {}) {
   RecordedRun rec;
   rec.result.completed = true;
   rec.result.ended_by = "completed";
@@ -62,20 +70,22 @@ RecordedRun syntheticRun(const Scenario& sc) {
   rec.drive.followed = true;
   const double t_after0 = std::max(sc.t_change_end + kAfterSettleS, sc.duration - 1.0);
   rec.windows = {{"before", sc.t_settle, sc.t_change}, {"after", t_after0, sc.duration}};
-  rec.names = {"i_rms_A", "M_d_Nm", "T_cd_Nm", "F_sp1_N", "n_m_rpm", "n_d_rpm", "v_q_m_min"};
+  rec.names = {"i_rms_A", "M_d_Nm",  "T_cd_Nm",   "F_sp1_N",
+               "n_m_rpm", "n_d_rpm", "v_q_m_min", "n_ref_rpm"};
+  const bool cutting = c.haul_m_min > 0;
   auto row = [&](double t) {
     const bool after = t >= sc.t_change_end;
-    return std::vector<double>{current(t),
-                               after ? kMAfter : kMBefore,
-                               after ? 0.9 * kMAfter : 0.9 * kMBefore,
-                               after ? 20e3 : 25e3,
-                               after ? kNAfter : kNBefore,
-                               (after ? kNAfter : kNBefore) / 50,
-                               3.0};
+    const double n = after ? kNAfter : c.n_before_rpm;
+    const double M = cutting ? (after ? kMAfter : kMBefore) : 0.0;
+    return std::vector<double>{current(t), M,      0.9 * M,      after ? 20e3 : 25e3,
+                               n,          n / 50, c.haul_m_min, after ? kNAfter : kNBefore};
   };
   std::vector<std::vector<RunningStats>> acc(2, std::vector<RunningStats>(rec.names.size()));
-  rec.trace_names = schemeTraces(true);
-  rec.traces.resize(rec.trace_names.size());
+  std::vector<RunningStats> all(rec.names.size());
+  rec.sampled.names = rec.names;
+  rec.sampled.period = kRowDt;
+  rec.sampled.trace_names = schemeSamples(true).traces;
+  rec.sampled.traces.resize(rec.sampled.trace_names.size());
   const long n = std::lround(sc.duration / kRowDt);
   for (long k = 0; k <= n; ++k) {
     const double t = k * kRowDt;
@@ -83,16 +93,18 @@ RecordedRun syntheticRun(const Scenario& sc) {
     for (std::size_t w = 0; w < rec.windows.size(); ++w)
       if (t >= rec.windows[w].t0 && t <= rec.windows[w].t1)
         for (std::size_t i = 0; i < r.size(); ++i) acc[w][i].add(t, r[i]);
-    rec.t.push_back(t);
-    for (std::size_t j = 0; j < rec.trace_names.size(); ++j) {
-      const std::string& name = rec.trace_names[j];
-      rec.traces[j].push_back(name == "i_rms_A" ? r[0] : name == "n_m_rpm" ? r[4] : 0.0);
-    }
+    if (t >= sc.t_settle)
+      for (std::size_t i = 0; i < r.size(); ++i) all[i].add(t, r[i]);
+    rec.sampled.t.push_back(t);
+    for (std::size_t j = 0; j < rec.sampled.trace_names.size(); ++j)
+      rec.sampled.traces[j].push_back(rec.sampled.trace_names[j] == "i_rms_A" ? r[0] : r[4]);
   }
   for (const auto& w : acc) {
     rec.window_stats.emplace_back();
     for (const auto& a : w) rec.window_stats.back().push_back(a.get());
   }
+  rec.sampled.window_stats = rec.window_stats;
+  for (const auto& a : all) rec.sampled.stats.push_back(a.get());
   return rec;
 }
 
@@ -141,6 +153,53 @@ TEST_CASE("Scheme metrics from synthetic traces with known values", "[scheme_met
     log.t_trigger = 1.1;
     const SchemeMetrics s = computeSchemeMetrics(sc, rec, sc.duration, kIAllow, true, log);
     CHECK_THAT(*s.t_adjust, WithinAbs(t_settled - log.t_trigger, kRowTimeAbs));
+  }
+}
+
+TEST_CASE("Scheme metrics whose window premise fails are null with the reason, and no verdict",
+          "[scheme_metrics]") {
+  const Scenario sc = syntheticScheme();
+  SECTION("no haul speed: no cutting, so no load ratio, no Goktan prediction, no verdict") {
+    SyntheticCase c;
+    c.haul_m_min = 0;
+    const SchemeMetrics m =
+        computeSchemeMetrics(sc, syntheticRun(sc, c), sc.duration, kIAllow, true, {});
+    CHECK_FALSE(m.load_ratio.has());
+    CHECK_FALSE(m.load_ratio_predicted.has());
+    CHECK_THAT(m.load_ratio.why, Contains("no cutting over the before window [0.50, 1.00] s"));
+    CHECK_THAT(m.load_ratio.why, Contains("haul speed"));
+    CHECK_FALSE(m.stable);
+    CHECK_THAT(m.verdict, StartsWith("no verdict: no cutting"));
+    // The figures that need no cutting are still there.
+    CHECK(m.i_before.has());
+    CHECK(m.i_peak.has());
+    const nlohmann::json j = toJson(m);
+    CHECK(j["load_ratio_goktan"].is_null());
+    CHECK_THAT(j["missing"]["load_ratio_goktan"].get<std::string>(), Contains("no cutting"));
+  }
+  SECTION("the motor off its operating point before the change: no before figures") {
+    SyntheticCase c;
+    c.n_before_rpm = 0.5 * kNBefore;  // still running up
+    const SchemeMetrics m =
+        computeSchemeMetrics(sc, syntheticRun(sc, c), sc.duration, kIAllow, true, {});
+    for (const WindowedValue* w :
+         {&m.i_before, &m.M_before, &m.n_m_before, &m.load_ratio, &m.load_ratio_predicted}) {
+      CHECK_FALSE(w->has());
+      CHECK_THAT(w->why, Contains("the motor is not at its operating point over the before "
+                                  "window [0.50, 1.00] s"));
+    }
+    CHECK(m.i_after.has());
+    CHECK_FALSE(m.stable);
+    CHECK_THAT(m.verdict, StartsWith("no verdict: the motor is not at its operating point"));
+  }
+  SECTION("within kOperatingPointRel of the operating speed the premise holds") {
+    SyntheticCase c;
+    c.n_before_rpm = (1 - 0.5 * kOperatingPointRel) * kNBefore;
+    const SchemeMetrics m =
+        computeSchemeMetrics(sc, syntheticRun(sc, c), sc.duration, kIAllow, true, {});
+    CHECK(m.i_before.has());
+    CHECK(m.load_ratio.has());
+    CHECK(m.stable);
   }
 }
 
