@@ -20,6 +20,7 @@
 #include <iostream>
 
 #include "scheme_common.h"
+#include "sim/output_folder.h"
 
 int main(int argc, char** argv) {
   using namespace shearer;
@@ -32,6 +33,8 @@ int main(int argc, char** argv) {
   addClosedLoopFlags(app, c);
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   return guardedMain("closed_loop", [&] {
+    // The output folder is this run's alone until it ends (src/sim/output_folder.h).
+    const OutputFolder folder(o.out, outputSetOf("closed_loop"));
     SchemeMetrics m;
     const nlohmann::json j = runClosedLoop(o, f, c, &m);
     printMetrics("closed loop, scheme " + c.scheme, m);

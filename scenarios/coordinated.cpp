@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "scheme_common.h"
+#include "sim/output_folder.h"
 
 int main(int argc, char** argv) {
   using namespace shearer;
@@ -18,6 +19,8 @@ int main(int argc, char** argv) {
   addCoordinatedFlags(app, c);
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   return guardedMain("coordinated", [&] {
+    // The output folder is this run's alone until it ends (src/sim/output_folder.h).
+    const OutputFolder folder(o.out, outputSetOf("coordinated"));
     SchemeMetrics m;
     const nlohmann::json j = runCoordinated(o, f, c, &m);
     printMetrics("coordinated", m);

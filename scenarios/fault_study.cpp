@@ -19,6 +19,7 @@
 #include "scenario/scenario.h"
 #include "scheme_common.h"
 #include "sim/format.h"
+#include "sim/output_folder.h"
 
 namespace {
 
@@ -83,6 +84,39 @@ struct StudyRun {
   bool completed = false;
 };
 
+// The scheme of a run on `model`.
+Scenario schemeOf(const Model& model, int scheme, const SchemeFlags& f, double duration) {
+  Scenario sc = scheme == 1
+                    ? makeScheme1(model, f.rise_pct / 100, f.t_change, f.ramp_s, duration)
+                    : makeScheme2(model, f.rise_pct / 100,
+                                  f.haul_low > 0 ? f.haul_low / 60 / model.op.v_q : 2.0 / 3.0,
+                                  f.t_change, f.ramp_s, duration);
+  sc.duration = duration;
+  return sc;
+}
+
+// The start of the window of the current signature: the steady supply frequency after the
+// change, the whole run from there on (not the last second a scheme executable takes).
+// Throws InputError when --duration ends before it.
+double currentWindowStart(const Scenario& sc, double duration) {
+  const double t_after0 = sc.t_change_end + kAfterSettleS;
+  if (!(duration > t_after0))
+    throw InputError("--duration " + formatFixed(duration, 2) +
+                     " s ends before the scheme's change has settled at " +
+                     formatFixed(t_after0, 2) +
+                     " s; give more (the default 20 s resolves the "
+                     "fault orders and sidebands of the default model)");
+  return t_after0;
+}
+
+// The signals a run keeps in memory: the scheme metrics' and the diagnostics'.
+std::vector<std::string> studyTraces(bool have_current, const SchemeFlags& f) {
+  std::vector<std::string> traces = schemeTraces(have_current);
+  for (const std::string& n : runDiagnosticsTraces(f.diagnostics))
+    if (std::find(traces.begin(), traces.end(), n) == traces.end()) traces.push_back(n);
+  return traces;
+}
+
 // One run of the scheme on the model file `model_path`, its results in `out`.
 StudyRun runOne(const CommonOptions& base, const std::string& label, const std::string& model_path,
                 const std::string& out, int scheme, const SchemeFlags& f) {
@@ -94,33 +128,18 @@ StudyRun runOne(const CommonOptions& base, const std::string& label, const std::
   double I_allow = f.I_allow;
   ScenarioRun run = prepareRun(o, [&](DriveTrain& t) {
     if (I_allow <= 0) I_allow = t.getModel().motor.I_rated;
-    sc = scheme == 1
-             ? makeScheme1(t.getModel(), f.rise_pct / 100, f.t_change, f.ramp_s, o.duration)
-             : makeScheme2(t.getModel(), f.rise_pct / 100,
-                           f.haul_low > 0 ? f.haul_low / 60 / t.getModel().op.v_q : 2.0 / 3.0,
-                           f.t_change, f.ramp_s, o.duration);
-    sc.duration = o.duration;
+    sc = schemeOf(t.getModel(), scheme, f, o.duration);
     attached = attachScenario(t, sc);
   });
   const bool have_current = run.train->getInductionMotor() != nullptr;
-  // The current signature needs the steady supply frequency after the change: the whole run
-  // from there on, not the last second a scheme executable takes.
-  const double t_after0 = sc.t_change_end + kAfterSettleS;
-  if (!(o.duration > t_after0))
-    throw InputError("--duration " + formatFixed(o.duration, 2) +
-                     " s ends before the scheme's change has settled at " +
-                     formatFixed(t_after0, 2) +
-                     " s; give more (the default 20 s resolves the "
-                     "fault orders and sidebands of the default model)");
+  const double t_after0 = currentWindowStart(sc, o.duration);
   writeResolvedModel(run, o);
   run.allowable_A = I_allow;
   std::vector<StatsWindow> windows = {{"before", sc.t_settle, sc.t_change},
                                       {"after", t_after0, o.duration}};
   std::vector<double> ramp_ends;
   for (const RampEvent& r : sc.speed) ramp_ends.push_back(r.t1 + kAfterSettleS);
-  std::vector<std::string> traces = schemeTraces(have_current);
-  for (const std::string& n : runDiagnosticsTraces(f.diagnostics))
-    if (std::find(traces.begin(), traces.end(), n) == traces.end()) traces.push_back(n);
+  const std::vector<std::string> traces = studyTraces(have_current, f);
   std::cout << "fault_study: " << label << " run, " << sc.name << " (" << o.duration
             << " s simulated) -> " << out << "/\n";
   RecordedRun rec = runAndRecord(run, o, sc.t_settle, windows, traces, ramp_ends, {},
@@ -275,6 +294,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   return guardedMain("fault_study", [&] {
+    // The output folder is this run's alone until it ends (src/sim/output_folder.h).
+    OutputFolder folder(o.out, outputSetOf("fault_study"));
     const Model given = loadModel(o.model_path);
     Model faulted = given, healthy = given;
     std::string source = "model file";
@@ -295,9 +316,25 @@ int main(int argc, char** argv) {
     f.diagnostics.faults = faulted.planetary.faults;
     namespace fs = std::filesystem;
     const std::string hdir = o.out + "/healthy", fdir = o.out + "/faulted";
+    const std::pair<const Model*, std::string> inputs[] = {{&healthy, hdir}, {&faulted, fdir}};
+    // Every input is checked before the first file is written, as each run will check it:
+    // the model file it loads back, the step, the duration its windows need and the signals
+    // it keeps (on a train of the same build as prepareRun's).
+    for (const auto& [m, dir] : inputs) {
+      const Model back = loadModelFromString(writeModel(*m), dir + "/model_in.urdf");
+      if (const std::string why = stepProblem(back, o.drive, o.step); !why.empty())
+        throw InputError(why);
+      currentWindowStart(schemeOf(back, scheme, f, o.duration), o.duration);
+      BuildOptions b;
+      b.seed = o.seed;
+      b.use_model_drive = o.drive == "model";
+      b.mesh_form = o.mesh_form == "spatial" ? MeshForceForm::Spatial : MeshForceForm::Generalized;
+      const DriveTrain probe(back, b);
+      checkTraceNames(probe, studyTraces(probe.getInductionMotor() != nullptr, f));
+    }
+    folder.prepare();
     fs::create_directories(hdir);
     fs::create_directories(fdir);
-    const std::pair<const Model*, std::string> inputs[] = {{&healthy, hdir}, {&faulted, fdir}};
     for (const auto& [m, dir] : inputs) {
       std::ofstream in(dir + "/model_in.urdf");
       if (!in) throw std::runtime_error("cannot write " + dir + "/model_in.urdf");
@@ -367,11 +404,13 @@ int main(int argc, char** argv) {
     } else {
       j["verdict"] = "none: a run stopped early (see its summary.json)";
     }
-    {
+    const auto writeStudySummary = [&] {
       std::ofstream s(o.out + "/summary.json");
       if (!s) throw std::runtime_error("cannot write " + o.out + "/summary.json");
       s << j.dump(2) << "\n";
-    }
+    };
+    j["figures"] = toJson(FigureOutcome{o.figures, false, "", o.figures ? "not drawn yet" : ""});
+    writeStudySummary();
     std::cout << "fault_study: fault from the " << source << "\n";
     if (j["verdict"].is_object())
       for (const auto& [name, e] : j["verdict"].items())
@@ -387,7 +426,10 @@ int main(int argc, char** argv) {
         }
     else
       std::cout << "  no verdict: " << j["verdict"].get<std::string>() << "\n";
-    if (o.figures) runFigureScript("fault_study.py", o.out);
+    if (o.figures) {
+      j["figures"] = toJson(runFigureScript("fault_study.py", {"--", o.out}));
+      writeStudySummary();
+    }
     std::cout << "results in " << o.out << "/\n";
     return h.completed && fr.completed ? kExitCompleted : kExitStopped;
   });

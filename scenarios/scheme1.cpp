@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "scheme_common.h"
+#include "sim/output_folder.h"
 
 int main(int argc, char** argv) {
   using namespace shearer;
@@ -13,6 +14,8 @@ int main(int argc, char** argv) {
   addSchemeFlags(app, f);
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   return guardedMain("scheme1", [&] {
+    // The output folder is this run's alone until it ends (src/sim/output_folder.h).
+    const OutputFolder folder(o.out, outputSetOf("scheme1"));
     SchemeMetrics m;
     const nlohmann::json j = runScheme1(o, f, &m);
     printMetrics("scheme 1", m);

@@ -9,7 +9,9 @@
 #include "analysis/modal.h"
 #include "analysis/stft.h"
 #include "forces/constants.h"
+#include "sim/child_process.h"
 #include "sim/format.h"
+#include "sim/output_folder.h"
 
 namespace shearer {
 namespace {
@@ -197,16 +199,38 @@ void addSchemeFlags(CLI::App& app, SchemeFlags& f) {
       ->capture_default_str();
 }
 
-int runFigureScript(const std::string& script, const std::string& args) {
+nlohmann::json toJson(const FigureOutcome& f) {
+  return {{"asked", f.asked},
+          {"made", f.made},
+          {"script", f.script.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.script)},
+          {"reason", f.reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.reason)}};
+}
+
+FigureOutcome runFigureScript(const std::string& script, const std::vector<std::string>& args) {
+  FigureOutcome f;
+  f.asked = true;
+  f.script = "viz/" + script;
   const std::string py = "/usr/bin/python3";
-  if (std::system((py + " -c 'import matplotlib' 2>/dev/null").c_str()) != 0) {
-    std::cerr << "figures skipped: " << py
-              << " has no matplotlib (apt-get install python3-matplotlib)\n";
-    return 1;
+  const ChildResult probe =
+      runChild({py, "-c", "import matplotlib"}, {ChildStream::discard(), ChildStream::discard()});
+  if (!probe.started) {
+    f.reason = probe.describe();
+  } else if (!probe.succeeded()) {
+    f.reason = py + " has no matplotlib (apt-get install python3-matplotlib)";
+  } else {
+    std::vector<std::string> argv = {py, std::string(SHEARER_SOURCE_DIR) + "/viz/" + script};
+    argv.insert(argv.end(), args.begin(), args.end());
+    // The script's lines come after this process's own.
+    std::cout.flush();
+    std::fflush(stdout);
+    const ChildResult r = runChild(argv);
+    f.made = r.succeeded();
+    if (!f.made) f.reason = f.script + " failed (" + r.describe() + ")";
   }
-  const std::string cmd =
-      py + " " + std::string(SHEARER_SOURCE_DIR) + "/viz/" + script + " " + args;
-  return std::system(cmd.c_str());
+  if (!f.made)
+    noteOutputFailure("the figures were not made: " + f.reason +
+                      "; the other results are written (--no-figures runs without figures)");
+  return f;
 }
 
 void printMetrics(const std::string& title, const SchemeMetrics& m) {
@@ -270,6 +294,9 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
     std::cerr << "note: --duration " << o.duration << " s is shorter than the "
               << formatFixed(t_min, 2)
               << " s the after-change figures need; they are reported as n/a\n";
+  // Every input is checked: the folder's first write (the lock is the executable's).
+  checkTraceNames(*run.train, runDiagnosticsTraces(f.diagnostics));
+  prepareOutputFolder(o.out);
   writeResolvedModel(run, o);
   run.allowable_A = I_allow;
   run.phase_at = [&sc](double t) {
@@ -336,8 +363,12 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
       j["diagnostics"]["current_signature"] = c["current_signature"];
       j["diagnostics"]["current_signature"]["from_s"] = t_after0;
     });
+  j["figures"] = toJson(FigureOutcome{o.figures, false, "", o.figures ? "not drawn yet" : ""});
   writeSummary(j, o);
-  if (o.figures) runFigureScript("figures.py", o.out + " --stft-scale db");
+  if (o.figures) {
+    j["figures"] = toJson(runFigureScript("figures.py", {"--stft-scale", "db", "--", o.out}));
+    writeSummary(j, o);
+  }
   if (metrics_out) *metrics_out = m;
   return j;
 }

@@ -81,8 +81,22 @@ nlohmann::json runClosedLoop(const CommonOptions& o, const SchemeFlags& f, const
 /// Prints a metrics block for one scheme.
 void printMetrics(const std::string& title, const SchemeMetrics& m);
 
-/// Runs /usr/bin/python3 viz/<script> with `args`; returns its exit code (prints a note
-/// when matplotlib is missing).
-int runFigureScript(const std::string& script, const std::string& args);
+/// What became of the figures of a run (summary.json "figures").
+struct FigureOutcome {
+  bool asked = false;  ///< figures were asked for (no --no-figures)
+  bool made = false;   ///< the figure script ran and exited with status 0
+  std::string script;  ///< viz/<script>
+  std::string reason;  ///< why they were not made, "" when made or not asked for
+};
+/// {"asked", "made", "script", "reason"} (script and reason null when there are none).
+nlohmann::json toJson(const FigureOutcome& f);
+
+/// Runs /usr/bin/python3 viz/<script> with the argument vector `args`, without a shell (a
+/// path in `args` may hold any character and is passed as it is; put "--" before the paths,
+/// so that the script's argparse reads none as an option), its output passed through,
+/// and waits for it. When the figures are not made (/usr/bin/python3 cannot start or lacks
+/// matplotlib, the script fails or is killed) the failure is noted by noteOutputFailure():
+/// the executable then exits kExitInternal after a completed run (README.md, "Exit codes").
+FigureOutcome runFigureScript(const std::string& script, const std::vector<std::string>& args);
 
 }  // namespace shearer

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "scenario_common.h"
+#include "sim/output_folder.h"
 
 int main(int argc, char** argv) {
   using namespace shearer;
@@ -13,6 +14,8 @@ int main(int argc, char** argv) {
   addSteadyCutFlags(app, f);
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   return guardedMain("steady_cut", [&] {
+    // The output folder is this run's alone until it ends (src/sim/output_folder.h).
+    const OutputFolder folder(o.out, outputSetOf("steady_cut"));
     const nlohmann::json j = runSteadyCut(o, f);
     const auto& r = j["run"];
     const auto& st = j["statistics"];

@@ -12,14 +12,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "sim/child_process.h"
+
 namespace shearer::test {
 namespace {
-
-std::string quoteForShell(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 std::vector<std::string> splitFields(const std::string& line) {
   std::vector<std::string> f;
@@ -58,36 +54,27 @@ std::string executable(const std::string& name) {
   return std::string(SHEARER_BIN_DIR) + "/" + name;
 }
 
-ProcessResult runProcess(const std::string& exe, const std::vector<std::string>& args,
-                         const std::string& dir) {
-  std::string cmd = quoteForShell(exe);
-  for (const auto& a : args) cmd += " " + quoteForShell(a);
-  const std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
-  cmd += " >" + quoteForShell(out) + " 2>" + quoteForShell(err);
-  const int status = std::system(cmd.c_str());
+ProcessResult runProcess(const std::string& exe, const std::vector<std::string>& args) {
+  std::vector<std::string> argv = {exe};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const ChildResult c = runChild(argv, {ChildStream::capture(), ChildStream::capture()});
   ProcessResult r;
-  r.exit_code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = readBytes(out);
-  r.err = readBytes(err);
+  r.exit_code = c.exit_code;
+  r.out = c.out;
+  r.err = c.started ? c.err : c.start_error;
   return r;
+}
+
+ProcessResult runProcess(const std::string& exe, const std::vector<std::string>& args,
+                         const std::string&) {
+  return runProcess(exe, args);
 }
 
 int startProcess(const std::string& exe, const std::vector<std::string>& args,
                  const std::string& err_file) {
-  std::vector<std::string> storage = {exe};
-  storage.insert(storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    std::FILE* err = std::freopen(err_file.c_str(), "w", stderr);
-    std::FILE* nul = std::freopen("/dev/null", "w", stdout);
-    if (err && nul) ::execv(exe.c_str(), argv.data());
-    ::_exit(127);
-  }
-  return pid;
+  std::vector<std::string> argv = {exe};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return startChild(argv, {ChildStream::discard(), ChildStream::file(err_file)});
 }
 
 bool waitForRows(int pid, const std::string& csv_path, double timeout_s, bool* ended) {

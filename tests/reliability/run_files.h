@@ -22,13 +22,15 @@ struct ProcessResult {
   std::string err;     ///< its stderr
 };
 
-/// Runs `exe` with `args` through the shell (std::system), stdout and stderr captured into
-/// files in `dir`, and waits for it.
+/// Runs `exe` with the argument vector `args` (no shell, src/sim/child_process.h), its
+/// stdout and stderr captured, and waits for it. Creates no file.
+ProcessResult runProcess(const std::string& exe, const std::vector<std::string>& args);
+/// The same; `dir` is not used (the streams were once files in it).
 ProcessResult runProcess(const std::string& exe, const std::vector<std::string>& args,
                          const std::string& dir);
 
-/// Starts `exe` with `args` in the background (fork and exec), stdout to /dev/null and
-/// stderr to `err_file`; returns its process id.
+/// Starts `exe` with `args` in the background (no shell), stdout to /dev/null and stderr to
+/// `err_file`; returns its process id.
 int startProcess(const std::string& exe, const std::vector<std::string>& args,
                  const std::string& err_file);
 

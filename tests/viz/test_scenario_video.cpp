@@ -5,12 +5,13 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
+
+#include "sim/child_process.h"
 
 namespace {
 
@@ -22,14 +23,12 @@ std::string freshDir(const std::string& name) {
   return d.string();
 }
 
-std::string commandOutput(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[256];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  pclose(p);
-  return out;
+/// The standard output of `argv` run without a shell (its standard error discarded).
+std::string commandOutput(const std::vector<std::string>& argv) {
+  const shearer::ChildResult r =
+      shearer::runChild(argv, {shearer::ChildStream::capture(), shearer::ChildStream::discard()});
+  REQUIRE(r.started);
+  return r.out;
 }
 
 }  // namespace
@@ -38,16 +37,32 @@ TEST_CASE("steady_cut --video writes an MP4 of duration x slowdown x fps frames"
   const std::string dir = freshDir("steady");
   const std::string mp4 = dir + "/run.mp4", png = dir + "/still.png";
   // 0.04 s simulated x slowdown 25 x 30 fps = 30 frames.
-  const std::string cmd = std::string(SHEARER_BIN_DIR) +
-                          "/steady_cut --duration 0.04 --output-rate 20000 --no-progress --out " +
-                          dir + "/out --video " + mp4 +
-                          " --video-size 320x240 --video-fps 30 --video-slowdown 25 --snapshot " +
-                          png + " --snapshot-time 0.02 > " + dir + "/log.txt 2>&1";
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  const std::string frames = commandOutput(
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=codec_name,nb_read_frames -of csv=p=0 '" +
-      mp4 + "'");
+  const shearer::ChildResult run = shearer::runChild(
+      {std::string(SHEARER_BIN_DIR) + "/steady_cut",
+       "--duration",
+       "0.04",
+       "--output-rate",
+       "20000",
+       "--no-progress",
+       "--out",
+       dir + "/out",
+       "--video",
+       mp4,
+       "--video-size",
+       "320x240",
+       "--video-fps",
+       "30",
+       "--video-slowdown",
+       "25",
+       "--snapshot",
+       png,
+       "--snapshot-time",
+       "0.02"},
+      {shearer::ChildStream::file(dir + "/log.txt"), shearer::ChildStream::file(dir + "/err.txt")});
+  REQUIRE(run.exit_code == 0);
+  const std::string frames =
+      commandOutput({"/usr/bin/ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                     "-show_entries", "stream=codec_name,nb_read_frames", "-of", "csv=p=0", mp4});
   CHECK(frames.find("h264,30") == 0);
   std::ifstream in(dir + "/out/summary.json");
   REQUIRE(in);

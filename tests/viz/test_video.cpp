@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 
+#include "sim/child_process.h"
 #include "sim/simulation.h"
 #include "support/test_models.h"
 #include "viz/video.h"
@@ -29,21 +31,20 @@ std::string tempPath(const std::string& name) {
 
 /// ffprobe's key=value report on the first video stream of a file, frames counted.
 std::map<std::string, std::string> probe(const std::string& file) {
-  const std::string cmd =
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=codec_name,pix_fmt,width,height,nb_read_frames -of default=noprint_wrappers=1 '" +
-      file + "'";
+  const ChildResult r =
+      runChild({"/usr/bin/ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                "-show_entries", "stream=codec_name,pix_fmt,width,height,nb_read_frames", "-of",
+                "default=noprint_wrappers=1", file},
+               {ChildStream::capture(), ChildStream::discard()});
+  REQUIRE(r.started);
   std::map<std::string, std::string> out;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char line[256];
-  while (std::fgets(line, sizeof line, p)) {
-    std::string s(line);
-    while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+  std::istringstream lines(r.out);
+  std::string s;
+  while (std::getline(lines, s)) {
+    while (!s.empty() && s.back() == '\r') s.pop_back();
     const auto eq = s.find('=');
     if (eq != std::string::npos) out[s.substr(0, eq)] = s.substr(eq + 1);
   }
-  pclose(p);
   return out;
 }
 
