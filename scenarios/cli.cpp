@@ -230,8 +230,9 @@ void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
         ->capture_default_str();
   if (has(kFlagRhs))
     app.add_option("--rhs", o.rhs,
-                   "operator: derivatives from Simbody's operators after realize(Velocity); "
-                   "realize: from realize(Acceleration) (the same numbers, slower)")
+                   "operator: derivatives from the force elements and a constant M^-1, no "
+                   "kinematics (Simbody's operators after realize(Velocity) for --mesh-form "
+                   "spatial); realize: from realize(Acceleration) (the same numbers, slower)")
         ->check(CLI::IsMember({"operator", "realize"}))
         ->capture_default_str();
   if (has(kFlagProgress))
