@@ -17,26 +17,34 @@ double baseRadius(double module, int z, double alpha) {
   return pitchRadius(module, z) * std::cos(alpha);
 }
 
+namespace {
+
+// The tooth pair of two gears for the contact ratio (the path of contact depends on the
+// teeth, module, pressure angle and addendum only).
+tvms::GearPair toothPair(double module, int z1, int z2, double alpha, double addendum,
+                         bool internal) {
+  tvms::GearPair pair;
+  pair.g1 = tvms::ToothGeometry{z1, module, alpha, addendum, false, {}};
+  pair.g2 = tvms::ToothGeometry{z2, module, alpha, addendum, internal, {}};
+  return pair;
+}
+
+}  // namespace
+
+tvms::GearPair externalToothPair(double module, int z1, int z2, double alpha, double addendum) {
+  return toothPair(module, z1, z2, alpha, addendum, false);
+}
+
+tvms::GearPair internalToothPair(double module, int z_p, int z_r, double alpha, double addendum) {
+  return toothPair(module, z_p, z_r, alpha, addendum, true);
+}
+
 double contactRatioExternal(double module, int z1, int z2, double alpha, double addendum) {
-  const double r1 = pitchRadius(module, z1), r2 = pitchRadius(module, z2);
-  const double rb1 = r1 * std::cos(alpha), rb2 = r2 * std::cos(alpha);
-  const double ra1 = r1 + addendum * module, ra2 = r2 + addendum * module;
-  const double a = r1 + r2;
-  const double path =
-      std::sqrt(ra1 * ra1 - rb1 * rb1) + std::sqrt(ra2 * ra2 - rb2 * rb2) - a * std::sin(alpha);
-  return path / (kPi * module * std::cos(alpha));
+  return tvms::contactRatio(externalToothPair(module, z1, z2, alpha, addendum));
 }
 
 double contactRatioInternal(double module, int z_p, int z_r, double alpha, double addendum) {
-  const double rp = pitchRadius(module, z_p), rr = pitchRadius(module, z_r);
-  const double rbp = rp * std::cos(alpha), rbr = rr * std::cos(alpha);
-  const double rap = rp + addendum * module;
-  const double rar = ringTipRadius(module, z_r, addendum);
-  if (ringTipInsideBase(module, z_r, alpha, addendum)) return std::nan("");
-  const double a = rr - rp;
-  const double path =
-      std::sqrt(rap * rap - rbp * rbp) - std::sqrt(rar * rar - rbr * rbr) + a * std::sin(alpha);
-  return path / (kPi * module * std::cos(alpha));
+  return tvms::contactRatio(internalToothPair(module, z_p, z_r, alpha, addendum));
 }
 
 double ringTipRadius(double module, int z_r, double addendum) {

@@ -13,11 +13,19 @@ double pitchRadius(double module, int z);
 /// Base radius r cos(alpha), m.
 double baseRadius(double module, int z, double alpha);
 
-/// Contact ratio of an external pair from the addendum circles, -.
+/// The tooth pair of an external pair (gear 1 with z1 teeth) for its path of contact: module
+/// (m), pressure angle (rad), addendum coefficient (-); default dedendum and body.
+tvms::GearPair externalToothPair(double module, int z1, int z2, double alpha, double addendum);
+/// The same for a pinion of z_p teeth inside a ring of z_r teeth.
+tvms::GearPair internalToothPair(double module, int z_p, int z_r, double alpha, double addendum);
+
+/// Contact ratio of an external pair, -: tvms::contactRatio, the path of contact between the
+/// addendum circles cut at the tangent points of the line of action (interference), over the
+/// base pitch. The loader, the rectangular law and the tooth-geometry stiffness share it.
 double contactRatioExternal(double module, int z1, int z2, double alpha, double addendum);
-/// Contact ratio of an internal pair (pinion z_p inside ring z_r), -. NaN when the ring's
-/// tip circle lies inside its base circle (ringTipInsideBase): such a ring has no involute
-/// flank to mesh with, and no contact ratio.
+/// Contact ratio of an internal pair (pinion z_p inside ring z_r), -, the same way. NaN when
+/// the ring's tip circle lies inside its base circle (ringTipInsideBase): such a ring has no
+/// involute flank to mesh with, and no contact ratio.
 double contactRatioInternal(double module, int z_p, int z_r, double alpha, double addendum);
 /// Tip radius of a ring (internal teeth point inwards): r_r - addendum * module, m.
 double ringTipRadius(double module, int z_r, double addendum);

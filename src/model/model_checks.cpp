@@ -85,8 +85,19 @@ void checkMesh(const Checker& c, const MeshParams& m, const std::string& what) {
   }
 }
 
-void checkContactRatio(const Checker& c, const SourceRef& where, double eps,
+// The contact ratio of `pair` (tvms::contactRatio, the one the simulator and the tooth
+// geometry use): at least 1, and below 2 for the rectangular law.
+void checkContactRatio(const Checker& c, const SourceRef& where, const tvms::GearPair& pair,
                        const std::string& what) {
+  const tvms::PathOfContact path = tvms::contactPath(pair);
+  const double eps = path.contactRatio();
+  if (!(eps >= 1.0) && path.interference)
+    c.fail(where, "addendum",
+           what + " contact ratio " + num(eps, 3) +
+               " is below 1: a tip circle reaches past the line of action's tangent point "
+               "(interference), so the path of contact ends there",
+           "a contact ratio of at least 1 (more teeth on the smaller gear or a larger "
+           "pressure angle, which move the tangent point out)");
   if (!(eps >= 1.0))
     c.fail(where, "addendum", what + " contact ratio " + num(eps, 3) + " is below 1",
            "a contact ratio of at least 1 (more teeth, a smaller pressure angle or a larger "
@@ -203,8 +214,10 @@ void checkPlanetary(const Checker& c, const PlanetaryParams& p) {
                "): the ring has no involute flank",
            "a ring tip radius above its base radius (a larger pressure angle, more ring teeth "
            "or a smaller addendum)");
-  checkContactRatio(c, p.where, g.eps_sp, "sun-planet");
-  checkContactRatio(c, p.where, g.eps_rp, "ring-planet");
+  checkContactRatio(c, p.where, externalToothPair(p.module, p.z_s, p.z_p, p.alpha, p.addendum),
+                    "sun-planet");
+  checkContactRatio(c, p.where, internalToothPair(p.module, p.z_p, p.z_r, p.alpha, p.addendum),
+                    "ring-planet");
   checkMesh(c, p.sun_planet, "sun-planet mesh");
   checkMesh(c, p.ring_planet, "ring-planet mesh");
   const double h = p.teeth.dedendum;
@@ -251,8 +264,8 @@ void checkChain(const Checker& c, const Model& m) {
     expected = s.driven;
     why = "the driven link of stage '" + s.name + "'";
 
-    const double eps = contactRatioExternal(s.module, s.z_1, s.z_2, s.alpha, s.addendum);
-    checkContactRatio(c, s.where, eps, "stage '" + s.name + "'");
+    checkContactRatio(c, s.where, externalToothPair(s.module, s.z_1, s.z_2, s.alpha, s.addendum),
+                      "stage '" + s.name + "'");
     checkMesh(c, s.mesh, "stage '" + s.name + "' mesh");
     checkBody(c, s.where, "driver_bore_radius", "driver", s.r_bore_1, s.module, s.z_1,
               s.teeth.dedendum, false);

@@ -31,8 +31,17 @@ namespace {
 
 constexpr double kAxisTol = 1e-9;  // -: a joint axis counts as +z if within this of (0, 0, 1)
 // -: the triangle inequality I1 + I2 >= I3 of the principal moments may miss by this fraction
-// of I3 (a thin disc has I1 + I2 = I3 exactly; its file values carry decimal round-off).
-constexpr double kTriangleRel = 1e-9;
+// of I3. A thin disc has I1 + I2 = I3 exactly, but a file (a CAD export) writes ixx, iyy and
+// izz rounded to d significant digits, each off by up to half a unit in its last digit: the
+// sum falls short by at most 0.75 10^(1-d) of izz, 7.5e-7 for d = 7. Only izz enters the
+// dynamics, so the check only has to catch a typo, which misses by far more.
+constexpr double kTriangleRel = 1e-6;
+// kg m^2: the least polar inertia of a body, about that of a steel disc 1 mm across and 1 mm
+// thick (8e-13 kg m^2); the lightest body of the shipped models has 3e-3. A value below is
+// no body of a drive train but a typo or an underflow, and the bound keeps the moments
+// normal doubles: izz / 2 (the resolved file's ixx = iyy) is exact and nonzero, so every
+// model that loads writes out and reads back the same.
+constexpr double kMinPolarInertia = 1e-12;
 
 std::string whatText(const SourceRef& where, const std::string& attribute,
                      const std::string& problem, const std::string& expected) {
@@ -1113,6 +1122,12 @@ class Loader {
       fail(childLine(ie, "inertia"), "inertia", "izz",
            "polar inertia " + formatNumber(J) + " kg m^2 of link " + quoted(link),
            "a finite izz > 0 (kg m^2, the inertia about the rotation axis)");
+    if (!(J >= kMinPolarInertia))
+      fail(childLine(ie, "inertia"), "inertia", "izz",
+           "polar inertia " + formatNumber(J) + " kg m^2 of link " + quoted(link) +
+               " is smaller than any body's",
+           "at least " + formatNumber(kMinPolarInertia) +
+               " kg m^2 (a steel disc 1 mm across and 1 mm thick)");
 
     const urdf::JointConstSharedPtr j = l->parent_joint;
     const tinyxml2::XMLElement* je =

@@ -288,7 +288,7 @@ ToothCompliance toothCompliance(const ToothGeometry& g, const ToothMaterial& mat
   return c;
 }
 
-PathOfContact pathOfContact(const GearPair& pair) {
+PathOfContact contactPath(const GearPair& pair) {
   const ToothGeometry& a = pair.g1;
   const ToothGeometry& b = pair.g2;
   if (a.internal) throw std::invalid_argument("tvms: gear 1 of a pair must be external");
@@ -303,13 +303,28 @@ PathOfContact pathOfContact(const GearPair& pair) {
   p.p_b = kPi * a.module * std::cos(a.alpha);
   const double t1t2 = (b.internal ? B.r - A.r : A.r + B.r) * std::sin(a.alpha);
   const double tip2 = std::sqrt(B.r_a * B.r_a - B.r_b * B.r_b);
-  p.g_end = std::sqrt(A.r_a * A.r_a - A.r_b * A.r_b);
-  // Contact cannot start below gear 1's base circle.
-  p.g_start = std::max(0.0, b.internal ? tip2 - t1t2 : t1t2 - tip2);
+  const double tip1 = std::sqrt(A.r_a * A.r_a - A.r_b * A.r_b);
+  const double start = b.internal ? tip2 - t1t2 : t1t2 - tip2;
+  // Contact cannot start below gear 1's base circle (before T1), nor, for an external pair,
+  // end below gear 2's (past T2). A ring's base circle lies outside the line's stretch.
+  p.g_start = std::max(0.0, start);
+  p.g_end = b.internal ? tip1 : std::min(tip1, t1t2);
+  p.interference = start < 0.0 || (!b.internal && tip1 > t1t2);
+  return p;
+}
+
+PathOfContact pathOfContact(const GearPair& pair) {
+  const PathOfContact p = contactPath(pair);
   if (p.contactRatio() < 1.0)
     throw std::invalid_argument("tvms: contact ratio " + std::to_string(p.contactRatio()) +
                                 " is below 1");
   return p;
+}
+
+double contactRatio(const GearPair& pair) {
+  const ToothRadii B = toothRadii(pair.g2);
+  if (pair.g2.internal && !(B.r_a > B.r_b)) return std::nan("");
+  return contactPath(pair).contactRatio();
 }
 
 ContactRadii contactRadii(const GearPair& pair, double g) {

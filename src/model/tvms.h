@@ -146,19 +146,31 @@ struct GearPair {
 };
 
 /// The path of contact on the line of action, measured from gear 1's tangent point T1 in the
-/// direction the contact moves when gear 1 drives, m.
+/// direction the contact moves when gear 1 drives, m. It runs between the addendum circles,
+/// but never past a tangent point of the line of action: there the mating tip would reach
+/// below a gear's base circle, where the gear has no involute (interference).
 struct PathOfContact {
-  double g_start = 0;  ///< where a pair enters contact, m
-  double g_end = 0;    ///< where it leaves, m
-  double p_b = 0;      ///< base pitch pi m cos(alpha), m
+  double g_start = 0;         ///< where a pair enters contact, m
+  double g_end = 0;           ///< where it leaves, m
+  double p_b = 0;             ///< base pitch pi m cos(alpha), m
+  bool interference = false;  ///< a tip circle reaches past a tangent point: the path is cut there
   /// Contact ratio (g_end - g_start) / p_b, -.
   double contactRatio() const { return (g_end - g_start) / p_b; }
 };
 
-/// The path of contact of `pair`. Throws std::invalid_argument for a pair whose teeth do
-/// not mesh (different modules or pressure angles, a ring tip inside its base circle, a
-/// contact ratio below 1).
+/// The path of contact of `pair` as the tooth geometry gives it, of any length (a contact
+/// ratio below 1 included). Throws std::invalid_argument for a pair whose teeth cannot mesh
+/// (gear 1 internal, different modules or pressure angles, a ring tip inside its base circle).
+PathOfContact contactPath(const GearPair& pair);
+
+/// The path of contact of a pair that meshes: contactPath, and std::invalid_argument also for
+/// a contact ratio below 1.
 PathOfContact pathOfContact(const GearPair& pair);
+
+/// Contact ratio of `pair`, -: contactPath(pair).contactRatio(), NaN for a ring whose tip
+/// circle lies inside its base circle. The one contact ratio of the model: the loader's
+/// checks, the rectangular stiffness law and the stiffness from the tooth geometry all use it.
+double contactRatio(const GearPair& pair);
 
 /// Contact radii (m) on gear 1 and gear 2 at position g (m) on the line of action.
 struct ContactRadii {

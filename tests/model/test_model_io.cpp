@@ -462,6 +462,8 @@ const InvalidCase kInvalidCases[] = {
      "expected one of ideal, dtc, dol (nearest: dtc)"},
     {"contact_ratio_below_one", 159, "<shearer:planetary>", "addendum",
      "expected a contact ratio of at least 1"},
+    {"contact_ratio_interference", 160, "<shearer:planetary>", "addendum",
+     "expected a contact ratio of at least 1 (more teeth on the smaller gear"},
     {"decimal_comma", 158, "<shearer:planetary>", "face_width",
      "expected a decimal point, e.g. '50.5'"},
     {"drum_backwards", 160, "<shearer:parallel_stage>", "", "expected a positive total ratio"},

@@ -28,6 +28,7 @@ const Regression kRegressions[] = {
     {"libfuzzer_crash_63d7fc9c.urdf", "link name 'motor&&&"},
     {"libfuzzer_crash_ef5084ec.urdf",
      "rated_voltage: '4.9e-324' is below the smallest normal double (2.2e-308)"},
+    {"izz_smallest_double.urdf", "of link 'shaft2' is smaller than any body's"},
     {"link_name_ampersand.urdf", "link name 'motor&&' is empty or has other characters"},
     {"planets_1e9.urdf",
      "planets: '1000000000' is out of range, expected a whole number in [1, 32]"},
