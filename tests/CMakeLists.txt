@@ -40,6 +40,19 @@ set_tests_properties(sweep_grid_resume_shards PROPERTIES TIMEOUT 600)
 # Every document the tree cites exists, with the theory sections and pitfall numbers cited.
 add_test(NAME doc_references COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_references.py ${PROJECT_SOURCE_DIR})
 
+# The README's shell blocks run as written (the quick ones; the long ones are marked in the
+# README and get their flags checked against --help), so the README cannot drift.
+add_test(NAME readme_blocks
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_readme_blocks.py
+    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_blocks)
+set_tests_properties(readme_blocks PROPERTIES LABELS docs TIMEOUT 300)
+# What viz/README.md promises of every figure script: --help, exit 2 and a message on a
+# missing input, the paths written printed.
+add_test(NAME viz_scripts_contract
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_viz_scripts.py
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viz_scripts)
+set_tests_properties(viz_scripts_contract PROPERTIES LABELS docs TIMEOUT 300)
+
 # The configure-time NDEBUG pairing: reported, and a mismatch refused with a message.
 add_test(NAME simbody_ndebug_pairing
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
