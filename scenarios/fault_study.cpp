@@ -325,6 +325,10 @@ int main(int argc, char** argv) {
       if (const std::string why = stepProblem(back, o.drive, o.step); !why.empty())
         throw InputError(why);
       currentWindowStart(schemeOf(back, scheme, f, o.duration), o.duration);
+      if (const std::string why =
+              runDiagnosticsProblem(f.diagnostics, back, o.output_rate, 1 + f.rise_pct / 100);
+          !why.empty())
+        throw InputError(why);
       BuildOptions b;
       b.seed = o.seed;
       b.use_model_drive = o.drive == "model";

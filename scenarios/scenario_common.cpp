@@ -116,6 +116,9 @@ nlohmann::json runSteadyCut(const CommonOptions& o, const SteadyCutFlags& f) {
   const double stats_from = std::min(f.settle, 0.5 * o.duration);
   const std::vector<std::string> traces = runDiagnosticsTraces(f.diagnostics);
   // Every input is checked before the folder's first write.
+  if (const std::string why = runDiagnosticsProblem(f.diagnostics, run.model, o.output_rate, 1.0);
+      !why.empty())
+    throw InputError(why);
   checkTraceNames(*run.train, traces);
   prepareOutputFolder(o.out);
   writeResolvedModel(run, o);

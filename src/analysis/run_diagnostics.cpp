@@ -9,6 +9,7 @@
 #include "analysis/order_tracking.h"
 #include "forces/constants.h"
 #include "model/gear_geometry.h"
+#include "sim/format.h"
 
 namespace shearer {
 namespace {
@@ -287,6 +288,34 @@ void validateRunDiagnostics(const RunDiagnosticsOptions& o) {
     throw std::invalid_argument("order tracking: the order map's frame must be > 0 rev");
   if (!(o.current_half_band_hz > 0))
     throw std::invalid_argument("current signature: the half band must be > 0 Hz");
+}
+
+std::string runDiagnosticsProblem(const RunDiagnosticsOptions& o, const Model& model,
+                                  double output_rate_hz, double max_speed_factor) {
+  validateRunDiagnostics(o);
+  const double n_motor_rev_s = max_speed_factor * model.op.w_m / (2 * kPi);
+  if (!o.order_shaft.empty()) {
+    const double f_rev =
+        o.order_shaft == "motor" ? n_motor_rev_s : n_motor_rev_s / totalRatio(model);
+    const double needed = o.samples_per_rev * f_rev;
+    if (output_rate_hz < needed)
+      return "--orders " + o.order_shaft + " with " + std::to_string(o.samples_per_rev) +
+             " samples per revolution analyses orders up to " +
+             shortNumber(0.5 * o.samples_per_rev) + ", " + shortNumber(0.5 * needed) +
+             " Hz at the shaft's highest speed of " + shortNumber(60 * f_rev) +
+             " r/min: that needs --output-rate of at least " + shortNumber(std::ceil(needed)) +
+             " Hz (given " + shortNumber(output_rate_hz) +
+             " Hz), or fewer samples per revolution (--order-samples)";
+  }
+  if (o.current) {
+    const double f_top = model.motor.p * n_motor_rev_s + o.current_half_band_hz;
+    if (output_rate_hz <= 2 * f_top)
+      return "--current-signature analyses the stator current up to " + shortNumber(f_top) +
+             " Hz (the supply frequency at the highest motor speed plus the half band of " +
+             shortNumber(o.current_half_band_hz) + " Hz): that needs --output-rate above " +
+             shortNumber(2 * f_top) + " Hz (given " + shortNumber(output_rate_hz) + " Hz)";
+  }
+  return "";
 }
 
 nlohmann::json writeRunDiagnostics(const RecordedRun& rec, const Model& model,

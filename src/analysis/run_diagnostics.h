@@ -75,6 +75,17 @@ std::vector<std::string> runDiagnosticsTraces(const RunDiagnosticsOptions& optio
 /// signal that is not a column is refused by runAndRecord before the run starts.)
 void validateRunDiagnostics(const RunDiagnosticsOptions& options);
 
+/// Why the diagnostics `options` cannot be computed from a run of `model` written at
+/// `output_rate_hz` rows per second, in which the motor runs at most `max_speed_factor` times
+/// its operating speed (1 for a steady cut; 1 + the rise for a scheme); "" when they can. An
+/// order spectrum up to order samples_per_rev / 2 of a shaft turning at f_rev rev/s needs rows
+/// at no less than samples_per_rev * f_rev Hz (below that its top orders are aliased), and the
+/// current signature's band up to f_s + half band needs rows at more than twice that, with the
+/// stator frequency f_s = p n_m / 60 (slip neglected: it lowers f_s). Checked before the run,
+/// so that a diagnostic the rows cannot carry is refused instead of computed wrong.
+std::string runDiagnosticsProblem(const RunDiagnosticsOptions& options, const Model& model,
+                                  double output_rate_hz, double max_speed_factor);
+
 /// Computes the diagnostics over the rows with t >= t_from (s) and writes them next to the
 /// run's results: DIR/order_spectrum.csv (order, amplitude in the signal's unit),
 /// DIR/order_map.csv (frame time s, shaft speed rev/s, order, amplitude) and

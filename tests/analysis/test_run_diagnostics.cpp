@@ -8,6 +8,7 @@
 
 #include "analysis/run_diagnostics.h"
 #include "forces/constants.h"
+#include "model/gear_geometry.h"
 #include "support/test_models.h"
 
 using namespace shearer;
@@ -150,4 +151,36 @@ TEST_CASE("A run too short for a diagnostic says why and gives no numbers",
   RunDiagnosticsOptions bad;
   bad.order_shaft = "sun";
   CHECK_THROWS_WITH(validateRunDiagnostics(bad), Catch::Matchers::Contains("drum or motor"));
+}
+
+TEST_CASE("A diagnostic the output rate cannot carry is refused before the run, at its bound",
+          "[analysis][order_tracking]") {
+  const Model& m = shearerModel();
+  // The default model: motor 1350 r/min (22.5 rev/s), drum 30 r/min (0.5 rev/s), p pole pairs.
+  const double n_motor = m.op.w_m / kTwoPi, n_drum = n_motor / totalRatio(m);
+  RunDiagnosticsOptions o;
+  o.order_shaft = "drum";
+  o.samples_per_rev = 512;
+  // Orders up to 256 of the drum need rows at 512 x f_rev: just enough passes, below is refused.
+  const double drum_bound = 512 * n_drum;
+  CHECK(runDiagnosticsProblem(o, m, drum_bound, 1.0).empty());
+  const std::string why = runDiagnosticsProblem(o, m, 0.99 * drum_bound, 1.0);
+  CHECK_THAT(why, Catch::Matchers::Contains("--output-rate of at least"));
+  // A scheme that raises the speed by 10 % needs 10 % more.
+  CHECK_FALSE(runDiagnosticsProblem(o, m, drum_bound, 1.1).empty());
+  CHECK(runDiagnosticsProblem(o, m, 1.1 * drum_bound, 1.1).empty());
+  // The motor shaft turns the total ratio faster: the bound scales with it.
+  o.order_shaft = "motor";
+  CHECK_FALSE(runDiagnosticsProblem(o, m, drum_bound * 2, 1.0).empty());
+  CHECK(runDiagnosticsProblem(o, m, 512 * n_motor, 1.0).empty());
+  // The current signature: rows at more than twice the top of its band, f_s + half band.
+  RunDiagnosticsOptions c;
+  c.current = true;
+  c.current_half_band_hz = 60;
+  const double f_top = m.motor.p * n_motor + 60;
+  CHECK_THAT(runDiagnosticsProblem(c, m, 2 * f_top, 1.0),
+             Catch::Matchers::Contains("--current-signature"));
+  CHECK(runDiagnosticsProblem(c, m, 2.01 * f_top, 1.0).empty());
+  // Nothing asked: nothing to refuse, whatever the rate.
+  CHECK(runDiagnosticsProblem(RunDiagnosticsOptions{}, m, 1.0, 1.0).empty());
 }
