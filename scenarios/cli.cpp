@@ -354,6 +354,11 @@ int exitCodeOf(const RecordedRun& rec) {
   return rec.result.completed ? kExitCompleted : kExitStopped;
 }
 
+void removeFlags(CLI::App& app, const std::vector<std::string>& flags) {
+  for (const std::string& f : flags)
+    if (CLI::Option* opt = app.get_option_no_throw(f)) app.remove_option(opt);
+}
+
 void addDiagnosticsFlags(CLI::App& app, RunDiagnosticsOptions& d) {
   app.add_option("--orders", d.order_shaft,
                  "order tracking of --order-signal at the angle of this shaft (drum or motor): "

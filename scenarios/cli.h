@@ -103,6 +103,10 @@ void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
 void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
                     double default_duration);
 
+/// Removes the named flags ("--haul-low") from `app` where registered: for an executable that
+/// takes a shared flag group (addSchemeFlags) but not every flag of it.
+void removeFlags(CLI::App& app, const std::vector<std::string>& flags);
+
 /// Registers the diagnostics flags of a time-domain run (--orders, --order-signal,
 /// --order-samples, --order-frame, --current-signature; src/analysis/run_diagnostics.h).
 void addDiagnosticsFlags(CLI::App& app, RunDiagnosticsOptions& d);

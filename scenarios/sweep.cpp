@@ -397,12 +397,18 @@ json recordOf(const Definition& d, const Child& c, int status) {
       return r;
     }
   }
-  // Without a summary the run was refused (exit 2) or failed before it began: its message.
-  std::ifstream log(c.dir / "log.txt");
-  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
-  r["ended_by"] =
-      (r["exit_code"].get<int>() == shearer::kExitBadInput ? "refused: " : "no summary: ") +
-      refusalLine(text.empty() ? lastLine(c.dir / "log.txt") : text);
+  // Without a summary: a scenario that writes none (modal) completed, or the run was refused
+  // (exit 2: its message) or failed before it began (its last line).
+  const int code = r["exit_code"].get<int>();
+  if (code == 0) {
+    r["ended_by"] = "completed";
+  } else if (code == shearer::kExitBadInput) {
+    std::ifstream log(c.dir / "log.txt");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    r["ended_by"] = "refused: " + refusalLine(text);
+  } else {
+    r["ended_by"] = "no summary: " + lastLine(c.dir / "log.txt");
+  }
   return r;
 }
 

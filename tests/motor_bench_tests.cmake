@@ -20,3 +20,16 @@ shearer_add_scenario_test(motor_bench_rejects_bad_motor_data motor_bench
   --Lm 0 --duration 0.01 --out ${CMAKE_CURRENT_BINARY_DIR}/smoke/motor_bench_bad)
 set_tests_properties(motor_bench_rejects_bad_motor_data PROPERTIES
   PASS_REGULAR_EXPRESSION "L_m must be > 0 H, got 0")
+
+# Issue 24, item 8: a stator resistance the fixed step cannot follow diverges; the guard stops
+# the run with its reason (exit 3) and no non-finite row is written.
+shearer_add_scenario_test(motor_bench_guard_stops_divergence motor_bench
+  --Rs 1000 --duration 0.05 --output-rate 2000 --out ${CMAKE_CURRENT_BINARY_DIR}/smoke/motor_bench_rs)
+set_tests_properties(motor_bench_guard_stops_divergence PROPERTIES
+  PASS_REGULAR_EXPRESSION "motor_bench: run stopped at t = [0-9.e-]+ s: guard: runaway")
+# A reversal reports the torque's minimum as well as its maximum.
+shearer_add_scenario_test(motor_bench_torque_min_max motor_bench
+  --speed-ref -1000 --ramp 100000 --duration 0.1 --output-rate 2000
+  --out ${CMAKE_CURRENT_BINARY_DIR}/smoke/motor_bench_reversal)
+set_tests_properties(motor_bench_torque_min_max PROPERTIES
+  PASS_REGULAR_EXPRESSION "T_e min +-[0-9]+\\.[0-9] N m at [0-9.]+ s\n  T_e max ")
