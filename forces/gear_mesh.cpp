@@ -212,31 +212,45 @@ const GearMesh& GearMesh::add(SimTK::GeneralForceSubsystem& forces,
 GearMesh::GearMesh(const SimTK::MobilizedBody& gear1, const SimTK::MobilizedBody& gear2,
                    const SimTK::MobilizedBody& frame, const GearMeshLaw& law,
                    const GearMeshGeometry& geometry, MeshForceForm form)
-    : gear1_(gear1), gear2_(gear2), frame_(frame), law_(law), geom_(geometry), form_(form) {
+    : gear1_(gear1),
+      gear2_(gear2),
+      frame_(frame),
+      c1_(gear1),
+      c2_(gear2),
+      cf_(frame),
+      law_(law),
+      geom_(geometry),
+      form_(form) {
   law_.validate();
   checks::requirePositive(kOwner, "base radius r_b1", "m", geom_.r_b1);
   checks::requirePositive(kOwner, "base radius r_b2", "m", geom_.r_b2);
   if (geom_.z_1 < 1) checks::reject(kOwner, "teeth z_1 must be >= 1", geom_.z_1);
 }
 
-// A MobilizedBody accessor finds the mobilizer through the matter subsystem (several
-// dynamic_casts in Debian's Simbody build) and costs more than the mesh law itself: each
-// coordinate is read once per call, and the frame is told from Ground by its index.
+void GearMesh::realizeModel(SimTK::State& s) const {
+  c1_.realizeModel(s);
+  c2_.realizeModel(s);
+  cf_.realizeModel(s);
+}
+
+// A MobilizedBody accessor finds the mobilizer through the matter subsystem and costs more
+// than the mesh law itself: the coordinates are read from their places in the State
+// (PinCoordinate), each once per call, and the frame is told from Ground by its index.
 double GearMesh::rel1(const SimTK::State& s) const {
-  const double q = gear1_.getOneQ(s, 0);
-  return geom_.gear1_absolute && !isGroundBody(frame_) ? q - frame_.getOneQ(s, 0) : q;
+  const double q = c1_.getQ(s);
+  return geom_.gear1_absolute && !isGroundBody(frame_) ? q - cf_.getQ(s) : q;
 }
 double GearMesh::rel2(const SimTK::State& s) const {
-  const double q = gear2_.getOneQ(s, 0);
-  return geom_.gear2_absolute && !isGroundBody(frame_) ? q - frame_.getOneQ(s, 0) : q;
+  const double q = c2_.getQ(s);
+  return geom_.gear2_absolute && !isGroundBody(frame_) ? q - cf_.getQ(s) : q;
 }
 double GearMesh::rel1Dot(const SimTK::State& s) const {
-  const double u = gear1_.getOneU(s, 0);
-  return geom_.gear1_absolute && !isGroundBody(frame_) ? u - frame_.getOneU(s, 0) : u;
+  const double u = c1_.getU(s);
+  return geom_.gear1_absolute && !isGroundBody(frame_) ? u - cf_.getU(s) : u;
 }
 double GearMesh::rel2Dot(const SimTK::State& s) const {
-  const double u = gear2_.getOneU(s, 0);
-  return geom_.gear2_absolute && !isGroundBody(frame_) ? u - frame_.getOneU(s, 0) : u;
+  const double u = c2_.getU(s);
+  return geom_.gear2_absolute && !isGroundBody(frame_) ? u - cf_.getU(s) : u;
 }
 
 double GearMesh::calcMeshCycle(const SimTK::State& s) const {
@@ -273,13 +287,13 @@ void GearMesh::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec
   const double F = calcMeshForce(s);
   if (form_ == MeshForceForm::Generalized) {
     // -dV/dq of the deflection's linear form.
-    gear1_.applyOneMobilityForce(s, 0, -F * geom_.r_b1, mobilityForces);
-    gear2_.applyOneMobilityForce(s, 0, -F * sign2() * geom_.r_b2, mobilityForces);
+    c1_.applyMobilityForce(s, -F * geom_.r_b1, mobilityForces);
+    c2_.applyMobilityForce(s, -F * sign2() * geom_.r_b2, mobilityForces);
     if (!isGroundBody(frame_)) {
       double on_frame = 0;
       if (geom_.gear1_absolute) on_frame += F * geom_.r_b1;
       if (geom_.gear2_absolute) on_frame += F * sign2() * geom_.r_b2;
-      frame_.applyOneMobilityForce(s, 0, on_frame, mobilityForces);
+      cf_.applyMobilityForce(s, on_frame, mobilityForces);
     }
     return;
   }
@@ -291,7 +305,7 @@ void GearMesh::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec
   const SimTK::Vec2 t1 = geom_.c_1 + geom_.r_b1 * n;
   const SimTK::Vec2 t2 = geom_.internal ? geom_.c_2 + geom_.r_b2 * n : geom_.c_2 - geom_.r_b2 * n;
   const SimTK::Vec2 dir = unit(a - 0.5 * kPi);
-  const double qf = isGroundBody(frame_) ? 0.0 : frame_.getOneQ(s, 0);
+  const double qf = isGroundBody(frame_) ? 0.0 : cf_.getQ(s);
   const SimTK::Rotation R_GF(qf, SimTK::ZAxis);
   const SimTK::Vec3 p1_G = R_GF * SimTK::Vec3(t1[0], t1[1], 0);
   const SimTK::Vec3 p2_G = R_GF * SimTK::Vec3(t2[0], t2[1], 0);

@@ -6,6 +6,8 @@
 
 #include <vector>
 
+#include "forces/pin_coordinate.h"
+
 namespace shearer {
 
 /// The rectangular law alternates one and two tooth pairs in contact, so it holds for
@@ -148,6 +150,8 @@ class GearMesh : public SimTK::Force::Custom::Implementation {
                  SimTK::Vector& mobilityForces) const override;
   /// Stored energy 0.5 k(xi) d^2, J.
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
+  /// Finds the places of its bodies' q and u in the State (PinCoordinate).
+  void realizeModel(SimTK::State& s) const override;
 
  private:
   double rel1(const SimTK::State& s) const;
@@ -158,6 +162,7 @@ class GearMesh : public SimTK::Force::Custom::Implementation {
   bool hasFrame() const { return !frame_.isGround(); }
 
   SimTK::MobilizedBody gear1_, gear2_, frame_;
+  mutable PinCoordinate c1_, c2_, cf_;  ///< q and u of gear1_, gear2_, frame_
   GearMeshLaw law_;
   GearMeshGeometry geom_;
   MeshForceForm form_;

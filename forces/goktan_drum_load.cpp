@@ -116,6 +116,7 @@ DrumLoad::DrumLoad(const char* owner, const SimTK::GeneralForceSubsystem& forces
                    const Options& options)
     : forces_(&forces),
       drum_(drum),
+      drum_pin_(drum),
       p_(params),
       opt_(options),
       noise_(options.seed, options.bandwidth) {
@@ -207,7 +208,7 @@ void DrumLoad::setHaulRamp(SimTK::State& s, double t0, double t1, double v1) con
 
 void DrumLoad::sample(SimTK::State& s) const {
   const double t = s.getTime();
-  const double theta = drum_.getOneQ(s, 0);
+  const double theta = drum_pin_.getQ(s);
   const double X = ramp(s).advance(t);
   // In place: the samples are not copied.
   std::deque<Sample>& h = updHistory(s).samples;
@@ -220,10 +221,10 @@ void DrumLoad::sample(SimTK::State& s) const {
 
 double DrumLoad::calcAdvance(const SimTK::State& s) const {
   const double t = s.getTime();
-  const double theta = drum_.getOneQ(s, 0);
+  const double theta = drum_pin_.getQ(s);
   const HaulRamp& r = ramp(s);
   if (opt_.form == ChipDepthForm::QuasiStatic)
-    return quasiStaticAdvance(r.speed(t), drum_.getOneU(s, 0), p_.m_l);
+    return quasiStaticAdvance(r.speed(t), drum_pin_.getU(s), p_.m_l);
   const double X = r.advance(t);
   const double target = theta - kTwoPi / p_.m_l;
   const History& hist = history(s);
@@ -258,7 +259,7 @@ double DrumLoad::calcChipDepth(const SimTK::State& s) const {
 }
 
 double DrumLoad::applyFadeAndFluctuation(const SimTK::State& s, double M) const {
-  if (opt_.fade_speed > 0) M *= std::clamp(drum_.getOneU(s, 0) / opt_.fade_speed, 0.0, 1.0);
+  if (opt_.fade_speed > 0) M *= std::clamp(drum_pin_.getU(s) / opt_.fade_speed, 0.0, 1.0);
   if (opt_.kappa <= 0) return M;
   return std::max(0.0, M * (1.0 + opt_.kappa * noise_(s.getTime())));
 }
@@ -269,12 +270,16 @@ double GoktanDrumLoad::calcCuttingTorque(const SimTK::State& s) const {
 }
 
 double DrumLoad::calcCuttingPower(const SimTK::State& s) const {
-  return calcCuttingTorque(s) * drum_.getOneU(s, 0);
+  return calcCuttingTorque(s) * drum_pin_.getU(s);
 }
 
 void DrumLoad::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                          SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const {
-  drum_.applyOneMobilityForce(s, 0, -calcCuttingTorque(s), mobilityForces);
+  drum_pin_.applyMobilityForce(s, -calcCuttingTorque(s), mobilityForces);
+}
+
+void DrumLoad::realizeModel(SimTK::State& s) const {
+  drum_pin_.realizeModel(s);
 }
 
 }  // namespace shearer

@@ -13,6 +13,7 @@
 
 #include "forces/cutting_law.h"
 #include "forces/linear_ramp.h"
+#include "forces/pin_coordinate.h"
 
 namespace shearer {
 
@@ -151,6 +152,8 @@ class DrumLoad : public SimTK::Force::Custom::Implementation {
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
   /// Allocates the discrete state: sigma_t, the haul ramp and the history.
   void realizeTopology(SimTK::State& s) const override;
+  /// Finds the places of the body's q and u in the State (PinCoordinate).
+  void realizeModel(SimTK::State& s) const override;
 
  protected:
   /// The load on `drum`'s Pin coordinate; throws std::invalid_argument naming a parameter
@@ -186,6 +189,7 @@ class DrumLoad : public SimTK::Force::Custom::Implementation {
 
   const SimTK::GeneralForceSubsystem* forces_;
   SimTK::MobilizedBody drum_;
+  mutable PinCoordinate drum_pin_;  ///< q and u of drum_
   GoktanParams p_;
   Options opt_;
   double phi_u_;

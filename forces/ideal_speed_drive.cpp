@@ -42,7 +42,7 @@ IdealSpeedDrive& IdealSpeedDrive::add(SimTK::GeneralForceSubsystem& forces,
 IdealSpeedDrive::IdealSpeedDrive(const SimTK::GeneralForceSubsystem& forces,
                                  const SimTK::MobilizedBody& motor, const IdealDriveLaw& law,
                                  double w_ref)
-    : forces_(&forces), motor_(motor), law_(law), w_ref0_(w_ref) {
+    : forces_(&forces), motor_(motor), motor_pin_(motor), law_(law), w_ref0_(w_ref) {
   law_.validate();
 }
 
@@ -77,27 +77,31 @@ void IdealSpeedDrive::setIntegral(SimTK::State& s, double I) const {
 }
 
 double IdealSpeedDrive::calcTorque(const SimTK::State& s) const {
-  return law_.torque(getSpeedReference(s) - motor_.getOneU(s, 0), getIntegral(s));
+  return law_.torque(getSpeedReference(s) - motor_pin_.getU(s), getIntegral(s));
 }
 
 double IdealSpeedDrive::calcPower(const SimTK::State& s) const {
-  return calcTorque(s) * motor_.getOneU(s, 0);
+  return calcTorque(s) * motor_pin_.getU(s);
 }
 
 void IdealSpeedDrive::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const {
-  motor_.applyOneMobilityForce(s, 0, calcTorque(s), mobilityForces);
+  motor_pin_.applyMobilityForce(s, calcTorque(s), mobilityForces);
 }
 
 void IdealSpeedDrive::realizeDynamics(const SimTK::State& s) const {
-  const double e = getSpeedReference(s) - motor_.getOneU(s, 0);
+  const double e = getSpeedReference(s) - motor_pin_.getU(s);
   forces_->updZDot(s)[z_index_] = law_.integralRate(e, getIntegral(s));
 }
 
 void IdealSpeedDrive::calcZDot(const SimTK::State& s, double* zdot) const {
-  const double e = getSpeedReference(s) - motor_.getOneU(s, 0);
+  const double e = getSpeedReference(s) - motor_pin_.getU(s);
   zdot[s.getZStart(forces_->getMySubsystemIndex()) + z_index_] =
       law_.integralRate(e, getIntegral(s));
+}
+
+void IdealSpeedDrive::realizeModel(SimTK::State& s) const {
+  motor_pin_.realizeModel(s);
 }
 
 }  // namespace shearer

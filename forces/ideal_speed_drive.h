@@ -5,6 +5,7 @@
 #include <Simbody.h>
 
 #include "forces/linear_ramp.h"
+#include "forces/pin_coordinate.h"
 #include "forces/z_derivatives.h"
 
 namespace shearer {
@@ -66,6 +67,8 @@ class IdealSpeedDrive : public SimTK::Force::Custom::Implementation, public ZDer
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
   /// Allocates the integral z and the reference ramp.
   void realizeTopology(SimTK::State& s) const override;
+  /// Finds the places of the body's q and u in the State (PinCoordinate).
+  void realizeModel(SimTK::State& s) const override;
   /// Writes d(integral)/dt, rad/s.
   void realizeDynamics(const SimTK::State& s) const override;
   /// d(integral)/dt (ZDerivatives).
@@ -74,6 +77,7 @@ class IdealSpeedDrive : public SimTK::Force::Custom::Implementation, public ZDer
  private:
   const SimTK::GeneralForceSubsystem* forces_;
   SimTK::MobilizedBody motor_;
+  mutable PinCoordinate motor_pin_;  ///< q and u of motor_
   IdealDriveLaw law_;
   double w_ref0_;
   mutable SimTK::ZIndex z_index_;

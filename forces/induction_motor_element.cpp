@@ -15,7 +15,10 @@ constexpr int kEnergyCu = 5;
 InductionMotorElement::InductionMotorElement(const SimTK::GeneralForceSubsystem& forces,
                                              const SimTK::MobilizedBody& motor,
                                              const InductionMachineParams& machine)
-    : forces_index_(forces.getMySubsystemIndex()), motor_(motor), machine_(machine) {
+    : forces_index_(forces.getMySubsystemIndex()),
+      motor_(motor),
+      motor_pin_(motor),
+      machine_(machine) {
   machine_.validate();
 }
 
@@ -38,7 +41,7 @@ void InductionMotorElement::realizeTopology(SimTK::State& s) const {
 // ---- helpers -----------------------------------------------------------------------------
 
 double InductionMotorElement::getSpeed(const SimTK::State& s) const {
-  return motor_.getOneU(s, SimTK::MobilizerUIndex(0));
+  return motor_pin_.getU(s);
 }
 
 RmsMeter& InductionMotorElement::updMeter(SimTK::State& s) const {
@@ -146,7 +149,7 @@ void InductionMotorElement::calcForce(const SimTK::State& s, SimTK::Vector_<SimT
                                       SimTK::Vector_<SimTK::Vec3>&,
                                       SimTK::Vector& mobilityForces) const {
   // T_e depends on z only; computed here from the state (no Dynamics cache, docs/pitfalls.md #2).
-  motor_.applyOneMobilityForce(s, 0, calcTorque(s), mobilityForces);
+  motor_pin_.applyMobilityForce(s, calcTorque(s), mobilityForces);
 }
 
 std::array<double, InductionMotorElement::kZCount> InductionMotorElement::calcZRates(
@@ -175,6 +178,10 @@ void InductionMotorElement::realizeAcceleration(const SimTK::State& s) const {
   const std::array<double, kNumZ> r = calcZRates(s);
   SimTK::Vector& zdot = s.updZDot(forces_index_);
   for (int k = 0; k < kNumZ; ++k) zdot[z_index_ + k] = r[k];
+}
+
+void InductionMotorElement::realizeModel(SimTK::State& s) const {
+  motor_pin_.realizeModel(s);
 }
 
 }  // namespace shearer

@@ -8,6 +8,7 @@
 #include <array>
 
 #include "forces/induction_machine.h"
+#include "forces/pin_coordinate.h"
 #include "forces/rms_meter.h"
 #include "forces/z_derivatives.h"
 
@@ -91,6 +92,8 @@ class InductionMotorElement : public SimTK::Force::Custom::Implementation, publi
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
   /// Allocates z, the supply's discrete state (allocateSupplyState) and the meter.
   void realizeTopology(SimTK::State& s) const override;
+  /// Finds the places of the body's q and u in the State (PinCoordinate).
+  void realizeModel(SimTK::State& s) const override;
   void realizeAcceleration(const SimTK::State& s) const override;
   /// dz/dt of the four fluxes and the two energies (ZDerivatives).
   void calcZDot(const SimTK::State& s, double* zdot) const override;
@@ -125,6 +128,7 @@ class InductionMotorElement : public SimTK::Force::Custom::Implementation, publi
 
   SimTK::SubsystemIndex forces_index_;
   SimTK::MobilizedBody motor_;
+  mutable PinCoordinate motor_pin_;  ///< q and u of motor_
   InductionMachineParams machine_;
   bool has_meter_ = false;
   RmsMeterParams meter_params_;

@@ -28,20 +28,24 @@ RingSupport::RingSupport(const SimTK::MobilizedBody& body, double k, double c)
 }
 
 double RingSupport::calcTorque(const SimTK::State& s) const {
-  return law_.torque(body_.getOneQ(s, 0), body_.getOneU(s, 0));
+  return law_.torque(body_.getQ(s), body_.getU(s));
 }
 
 double RingSupport::calcDissipatedPower(const SimTK::State& s) const {
-  return law_.dissipatedPower(body_.getOneU(s, 0));
+  return law_.dissipatedPower(body_.getU(s));
 }
 
 void RingSupport::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                             SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const {
-  body_.applyOneMobilityForce(s, 0, calcTorque(s), mobilityForces);
+  body_.applyMobilityForce(s, calcTorque(s), mobilityForces);
 }
 
 SimTK::Real RingSupport::calcPotentialEnergy(const SimTK::State& s) const {
-  return law_.energy(body_.getOneQ(s, 0));
+  return law_.energy(body_.getQ(s));
+}
+
+void RingSupport::realizeModel(SimTK::State& s) const {
+  body_.realizeModel(s);
 }
 
 }  // namespace shearer

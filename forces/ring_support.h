@@ -3,6 +3,8 @@
 
 #include <Simbody.h>
 
+#include "forces/pin_coordinate.h"
+
 namespace shearer {
 
 /// Law of the ring support: the ring, or any body, held to the housing by a torsional
@@ -47,9 +49,11 @@ class RingSupport : public SimTK::Force::Custom::Implementation {
                  SimTK::Vector& mobilityForces) const override;
   /// Stored energy 0.5 k theta^2, J.
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
+  /// Finds the places of its body's q and u in the State (PinCoordinate).
+  void realizeModel(SimTK::State& s) const override;
 
  private:
-  SimTK::MobilizedBody body_;
+  mutable PinCoordinate body_;  ///< the body's q and u
   RingSupportLaw law_;
 };
 

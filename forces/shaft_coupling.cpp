@@ -33,11 +33,11 @@ ShaftCoupling::ShaftCoupling(const SimTK::MobilizedBody& from, const SimTK::Mobi
 }
 
 double ShaftCoupling::calcTwist(const SimTK::State& s) const {
-  return law_.twist(from_.getOneQ(s, 0), to_.getOneQ(s, 0));
+  return law_.twist(from_.getQ(s), to_.getQ(s));
 }
 
 double ShaftCoupling::calcTwistRate(const SimTK::State& s) const {
-  return law_.twistRate(from_.getOneU(s, 0), to_.getOneU(s, 0));
+  return law_.twistRate(from_.getU(s), to_.getU(s));
 }
 
 double ShaftCoupling::calcTorque(const SimTK::State& s) const {
@@ -51,12 +51,17 @@ double ShaftCoupling::calcDissipatedPower(const SimTK::State& s) const {
 void ShaftCoupling::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                               SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const {
   const double T = calcTorque(s);
-  from_.applyOneMobilityForce(s, 0, law_.torqueOnFrom(T), mobilityForces);
-  to_.applyOneMobilityForce(s, 0, law_.torqueOnTo(T), mobilityForces);
+  from_.applyMobilityForce(s, law_.torqueOnFrom(T), mobilityForces);
+  to_.applyMobilityForce(s, law_.torqueOnTo(T), mobilityForces);
 }
 
 SimTK::Real ShaftCoupling::calcPotentialEnergy(const SimTK::State& s) const {
   return law_.energy(calcTwist(s));
+}
+
+void ShaftCoupling::realizeModel(SimTK::State& s) const {
+  from_.realizeModel(s);
+  to_.realizeModel(s);
 }
 
 }  // namespace shearer

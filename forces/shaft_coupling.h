@@ -3,6 +3,8 @@
 
 #include <Simbody.h>
 
+#include "forces/pin_coordinate.h"
+
 namespace shearer {
 
 /// Law of a torsional coupling with ratio:
@@ -63,9 +65,11 @@ class ShaftCoupling : public SimTK::Force::Custom::Implementation {
                  SimTK::Vector& mobilityForces) const override;
   /// Stored energy 0.5 k e^2, J.
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
+  /// Finds the places of its bodies' q and u in the State (PinCoordinate).
+  void realizeModel(SimTK::State& s) const override;
 
  private:
-  SimTK::MobilizedBody from_, to_;
+  mutable PinCoordinate from_, to_;  ///< the bodies' q and u
   ShaftCouplingLaw law_;
 };
 

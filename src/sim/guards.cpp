@@ -36,14 +36,16 @@ double meshModule(const GearMesh& mesh) {
   return 2.0 * g.r_b1 / (g.z_1 * std::cos(g.alpha));
 }
 
+// The mesh's name ("sun-planet 1") is made only for a diagnosis: the check runs at every
+// controller sample.
 std::string checkOneMesh(const GearMesh& mesh, const SimTK::State& s, double fraction,
-                         const std::string& name) {
+                         const char* kind, std::size_t number) {
   const double delta = mesh.calcDeflection(s);
   const double elastic = std::fabs(delta) - 0.5 * mesh.getLaw().backlash;
   const double module = meshModule(mesh);
   const double limit = fraction * module;
   if (!(elastic <= limit))
-    return name + " mesh deflection " +
+    return kind + std::to_string(number) + " mesh deflection " +
            fmt("%.4g um beyond +-%.4g um (%.2g of the module %.4g mm, plus half the backlash)",
                delta * 1e6, limit * 1e6, fraction, module * 1e3) +
            fmt(" at t = %.6g s", s.getTime());
@@ -134,15 +136,14 @@ std::string checkStatorFlux(const DriveTrain& train, const SimTK::State& s, doub
 
 std::string checkMeshDeflection(const DriveTrain& train, const SimTK::State& s, double fraction) {
   for (int n = 0; n < train.getNumPlanets(); ++n) {
-    const std::string k = std::to_string(n + 1);
-    std::string why = checkOneMesh(train.getSunPlanetMesh(n), s, fraction, "sun-planet " + k);
-    if (why.empty())
-      why = checkOneMesh(train.getRingPlanetMesh(n), s, fraction, "ring-planet " + k);
+    const auto k = static_cast<std::size_t>(n + 1);
+    std::string why = checkOneMesh(train.getSunPlanetMesh(n), s, fraction, "sun-planet ", k);
+    if (why.empty()) why = checkOneMesh(train.getRingPlanetMesh(n), s, fraction, "ring-planet ", k);
     if (!why.empty()) return why;
   }
   const auto& stages = train.getStageMeshes();
   for (std::size_t j = 0; j < stages.size(); ++j) {
-    std::string why = checkOneMesh(*stages[j], s, fraction, "stage " + std::to_string(j + 1));
+    std::string why = checkOneMesh(*stages[j], s, fraction, "stage ", j + 1);
     if (!why.empty()) return why;
   }
   return {};
@@ -181,7 +182,6 @@ RunGuards::RunGuards(const DriveTrain& train, const GuardLimits& limits)
 
 std::string RunGuards::check(const SimTK::State& s) {
   if (!reason_.empty()) return reason_;
-  const double cpu = threadCpuTime();
   std::string why = checkFiniteState(s);
   if (why.empty()) {
     const double limit = limits_.overspeed > 0 ? limits_.overspeed : defaultOverspeed(train_, s);
@@ -199,7 +199,11 @@ std::string RunGuards::check(const SimTK::State& s) {
     if (flux_armed_) why = checkStatorFlux(train_, s, limits_.flux_low, limits_.flux_high);
   }
   if (why.empty()) why = checkMeshDeflection(train_, s, limits_.mesh_deflection);
-  if (why.empty()) why = watchdog_.check(s.getTime(), cpu);
+  // The thread's CPU clock is a system call (about 2 us, more than the other guards
+  // together): the watchdog reads it at every kWatchdogEvery-th check only.
+  if (why.empty() && checks_ % kWatchdogEvery == 0)
+    why = watchdog_.check(s.getTime(), threadCpuTime());
+  ++checks_;
   first_ = false;
   reason_ = why;
   return reason_;

@@ -25,8 +25,8 @@ struct GuardLimits {
   double flux_high = 1.5;
   /// Largest elastic mesh deflection, as a fraction of the module, - (> 0).
   double mesh_deflection = 0.1;
-  /// Shortest gap of the run thread's CPU time between two checks that counts as a stall,
-  /// s (> 0).
+  /// Shortest gap of the run thread's CPU time between two readings of the progress
+  /// watchdog (every RunGuards::kWatchdogEvery-th check) that counts as a stall, s (> 0).
   double stall_cpu_min = 60;
   /// A gap longer than this many times the mean gap so far also counts, - (> 1).
   double stall_factor = 100;
@@ -98,10 +98,14 @@ class ProgressWatchdog {
 };
 
 /// All the guards of one run, in order: finite state, overspeed, stator flux (armed after
-/// start-up), mesh deflection, progress (the calling thread's CPU time). The first diagnosis is
-/// kept: check() returns it from then on, so the reason names the first instant the run went wrong.
+/// start-up), mesh deflection, progress (the calling thread's CPU time, at every
+/// kWatchdogEvery-th check). The first diagnosis is kept: check() returns it from then on, so
+/// the reason names the first instant the run went wrong.
 class RunGuards {
  public:
+  /// The progress watchdog reads the CPU clock at the first check and then at every this
+  /// many: 1 ms of simulated time at T_s = 20 us, against the 60 s a stall takes by default.
+  static constexpr long kWatchdogEvery = 50;
   RunGuards(const DriveTrain& train, const GuardLimits& limits);
   /// Runs the checks at state `s` (realized to Velocity at least); "" while all is well.
   std::string check(const SimTK::State& s);
@@ -114,6 +118,7 @@ class RunGuards {
   double flux_armed_at_;
   bool flux_armed_ = false;
   bool first_ = true;
+  long checks_ = 0;  ///< checks made so far
   ProgressWatchdog watchdog_;
   std::string reason_;
 };
