@@ -30,7 +30,7 @@ set_tests_properties(sweep_refuses_bad_grid_value PROPERTIES
 shearer_add_scenario_test(modal_phase_labels modal --phase 0.2000001,0.2000004,0.9999999
   --no-figures --out ${_out}/modal_phase)
 set_tests_properties(modal_phase_labels PROPERTIES
-  PASS_REGULAR_EXPRESSION "tau0\\.2000004[^\n]*\n(.*\n)*.*tau0\\.9999999")
+  PASS_REGULAR_EXPRESSION "tau0\\.2000001.*tau0\\.2000004.*tau0\\.9999999")
 shearer_add_scenario_test(modal_phase_repeated modal --phase 0.2,0.20 --no-figures
   --out ${_out}/modal_phase_repeated)
 set_tests_properties(modal_phase_repeated PROPERTIES
