@@ -218,6 +218,7 @@ GearMesh::GearMesh(const SimTK::MobilizedBody& gear1, const SimTK::MobilizedBody
       c1_(gear1),
       c2_(gear2),
       cf_(frame),
+      frame_is_ground_(isGroundBody(frame)),
       law_(law),
       geom_(geometry),
       form_(form) {
@@ -235,22 +236,23 @@ void GearMesh::realizeModel(SimTK::State& s) const {
 
 // A MobilizedBody accessor finds the mobilizer through the matter subsystem and costs more
 // than the mesh law itself: the coordinates are read from their places in the State
-// (PinCoordinate), each once per call, and the frame is told from Ground by its index.
+// (PinCoordinate), each once per call, and whether the frame is Ground is known from the
+// construction.
 double GearMesh::rel1(const SimTK::State& s) const {
   const double q = c1_.getQ(s);
-  return geom_.gear1_absolute && !isGroundBody(frame_) ? q - cf_.getQ(s) : q;
+  return geom_.gear1_absolute && !frame_is_ground_ ? q - cf_.getQ(s) : q;
 }
 double GearMesh::rel2(const SimTK::State& s) const {
   const double q = c2_.getQ(s);
-  return geom_.gear2_absolute && !isGroundBody(frame_) ? q - cf_.getQ(s) : q;
+  return geom_.gear2_absolute && !frame_is_ground_ ? q - cf_.getQ(s) : q;
 }
 double GearMesh::rel1Dot(const SimTK::State& s) const {
   const double u = c1_.getU(s);
-  return geom_.gear1_absolute && !isGroundBody(frame_) ? u - cf_.getU(s) : u;
+  return geom_.gear1_absolute && !frame_is_ground_ ? u - cf_.getU(s) : u;
 }
 double GearMesh::rel2Dot(const SimTK::State& s) const {
   const double u = c2_.getU(s);
-  return geom_.gear2_absolute && !isGroundBody(frame_) ? u - cf_.getU(s) : u;
+  return geom_.gear2_absolute && !frame_is_ground_ ? u - cf_.getU(s) : u;
 }
 
 double GearMesh::calcMeshCycle(const SimTK::State& s) const {
@@ -289,7 +291,7 @@ void GearMesh::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec
     // -dV/dq of the deflection's linear form.
     c1_.applyMobilityForce(s, -F * geom_.r_b1, mobilityForces);
     c2_.applyMobilityForce(s, -F * sign2() * geom_.r_b2, mobilityForces);
-    if (!isGroundBody(frame_)) {
+    if (!frame_is_ground_) {
       double on_frame = 0;
       if (geom_.gear1_absolute) on_frame += F * geom_.r_b1;
       if (geom_.gear2_absolute) on_frame += F * sign2() * geom_.r_b2;
@@ -305,7 +307,7 @@ void GearMesh::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec
   const SimTK::Vec2 t1 = geom_.c_1 + geom_.r_b1 * n;
   const SimTK::Vec2 t2 = geom_.internal ? geom_.c_2 + geom_.r_b2 * n : geom_.c_2 - geom_.r_b2 * n;
   const SimTK::Vec2 dir = unit(a - 0.5 * kPi);
-  const double qf = isGroundBody(frame_) ? 0.0 : cf_.getQ(s);
+  const double qf = frame_is_ground_ ? 0.0 : cf_.getQ(s);
   const SimTK::Rotation R_GF(qf, SimTK::ZAxis);
   const SimTK::Vec3 p1_G = R_GF * SimTK::Vec3(t1[0], t1[1], 0);
   const SimTK::Vec3 p2_G = R_GF * SimTK::Vec3(t2[0], t2[1], 0);

@@ -163,6 +163,7 @@ class GearMesh : public SimTK::Force::Custom::Implementation {
 
   SimTK::MobilizedBody gear1_, gear2_, frame_;
   mutable PinCoordinate c1_, c2_, cf_;  ///< q and u of gear1_, gear2_, frame_
+  bool frame_is_ground_;                ///< fixed axes: frame_ is Ground
   GearMeshLaw law_;
   GearMeshGeometry geom_;
   MeshForceForm form_;

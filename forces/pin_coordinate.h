@@ -7,6 +7,8 @@
 // Stage::Model (the matter subsystem realizes Model before the force subsystems), and reads
 // q and u directly after that: the same numbers, bit for bit. q and u are state variables, so
 // no stage needs to be realized to read them (docs/pitfalls.md #16 concerns cache entries).
+// The State's q and u are contiguous (views into its Y): they are read through the data
+// pointer, not Vector::operator[] (an out-of-line call and a virtual one).
 #pragma once
 
 #include <Simbody.h>
@@ -32,11 +34,11 @@ class PinCoordinate {
 
   /// The body's coordinate, rad.
   double getQ(const SimTK::State& s) const {
-    return q_.isValid() ? s.getQ(subsystem_)[q_] : body_.getOneQ(s, 0);
+    return q_.isValid() ? s.getQ(subsystem_).getContiguousScalarData()[q_] : body_.getOneQ(s, 0);
   }
   /// The body's speed, rad/s.
   double getU(const SimTK::State& s) const {
-    return u_.isValid() ? s.getU(subsystem_)[u_] : body_.getOneU(s, 0);
+    return u_.isValid() ? s.getU(subsystem_).getContiguousScalarData()[u_] : body_.getOneU(s, 0);
   }
   /// Adds the generalized force `f` (N m) on the body's mobility to `mobility_forces` (the
   /// matter subsystem's, indexed by u), as MobilizedBody::applyOneMobilityForce does.
