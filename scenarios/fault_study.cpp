@@ -258,8 +258,18 @@ int main(int argc, char** argv) {
   int scheme = 1;
   // 20 s: about 10 drum revolutions at the default model's 30 r/min, so the order spectrum
   // resolves 0.1 order and the current window after the change (from 2.5 s) 0.06 Hz.
-  addCommonFlags(app, o, "fault_study", 20.0);
+  // Not offered: --drive (the study compares the stator current's sidebands, so it runs the
+  // drive the model declares), the video flags (it attaches no video), --current-signature
+  // (always computed) and --stft-window (it writes no time-frequency map).
+  addCommonFlags(app, o, "fault_study", 20.0, kRunFlagsWithFigures & ~(kFlagDrive | kFlagVideo));
+  f.diagnostics.order_shaft = "drum";
   addSchemeFlags(app, f);
+  removeFlags(app, {"--current-signature", "--stft-window"});
+  app.get_option("--orders")
+      ->description(
+          "shaft whose angle the order tracking of --order-signal follows: drum or "
+          "motor (order_spectrum.csv, order_map.csv)")
+      ->capture_default_str();
   app.add_option("--scheme", scheme, "which scheme runs: 1 (speed rise) or 2 (haul down, speed up)")
       ->check(CLI::IsMember({1, 2}))
       ->capture_default_str();
@@ -292,6 +302,21 @@ int main(int argc, char** argv) {
       ->check(finiteNumber())
       ->check(CLI::Range(0.1, 100.0))
       ->capture_default_str();
+  // A flag the study does not offer is refused with the reason, not a near name.
+  const std::pair<const char*, const char*> not_offered[] = {
+      {"--drive",
+       "fault_study compares the stator current's sidebands: it runs the drive the model "
+       "file declares"},
+      {"--current-signature", "fault_study always computes the current signature"},
+      {"--stft-window", "fault_study writes no time-frequency map"}};
+  for (int i = 1; i < argc; ++i)
+    for (const auto& [flag, why] : not_offered) {
+      const std::string a = argv[i], n = flag;
+      if (a == n || a.rfind(n + "=", 0) == 0) {
+        std::cerr << "fault_study: " << n << " is not offered: " << why << "\n";
+        return kExitBadInput;
+      }
+    }
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   return guardedMain("fault_study", [&] {
     // The output folder is this run's alone until it ends (src/sim/output_folder.h).
@@ -309,9 +334,8 @@ int main(int argc, char** argv) {
       validateModel(faulted);
     }
     healthy.planetary.faults.clear();
-    // Order tracking at the drum over the run, the current signature after the change, with
-    // the fault's orders and sidebands looked for in both runs.
-    if (f.diagnostics.order_shaft.empty()) f.diagnostics.order_shaft = "drum";
+    // Order tracking at the --orders shaft over the run, the current signature after the
+    // change, with the fault's orders and sidebands looked for in both runs.
     f.diagnostics.current = true;
     f.diagnostics.faults = faulted.planetary.faults;
     namespace fs = std::filesystem;
@@ -334,6 +358,9 @@ int main(int argc, char** argv) {
       b.use_model_drive = o.drive == "model";
       b.mesh_form = o.mesh_form == "spatial" ? MeshForceForm::Spatial : MeshForceForm::Generalized;
       const DriveTrain probe(back, b);
+      if (probe.getInductionMotor() == nullptr)
+        throw InputError("fault_study compares the stator current's sidebands: the drive of " +
+                         o.model_path + " has no induction motor");
       checkTraceNames(probe, studyTraces(probe.getInductionMotor() != nullptr, f));
     }
     folder.prepare();

@@ -12,6 +12,11 @@ dB; summary.json) and OUT_DIR/summary.json, and writes into OUT_DIR:
 - order_spectra.png: both order spectra overlaid, the fault orders marked;
 - current_spectra.png: both current spectra overlaid (dB relative to each run's supply line)
   with the predicted fault sidebands f_s -/+ k f_fault marked.
+
+A figure whose data a run could not compute (its summary.json gives the reason: under one
+shaft revolution for the order spectrum, too few frames for the order map, too short a
+current window) is skipped with a note naming the run and the reason; the others are drawn,
+and the script exits 0. A data file missing without such a reason is an error (exit 2).
 """
 import argparse
 import csv
@@ -78,6 +83,27 @@ def fault_sidebands(run_summary):
         if name.startswith("fault_"):
             out[name] = [s["f_expected_Hz"] for s in v["sidebands"]]
     return out
+
+
+def skip_reason(summary, part, keys):
+    """Why summary.json's diagnostics part `part` has no data for a figure ("" when it has):
+    the first of `keys` it gives a reason under."""
+    d = summary.get("diagnostics", {}).get(part)
+    if not isinstance(d, dict):
+        return ""
+    for k in keys:
+        if isinstance(d.get(k), str) and d[k]:
+            return d[k]
+    return ""
+
+
+# Each figure: its file, the data file each run must hold, and where summary.json says that
+# a run could not compute it.
+FIGURES = (
+    ("order_maps.png", "order_map.csv", "orders", ("skipped", "order_map_skipped")),
+    ("order_spectra.png", "order_spectrum.csv", "orders", ("skipped",)),
+    ("current_spectra.png", "current_spectrum.csv", "current_signature", ("skipped",)),
+)
 
 
 def order_maps(out, summaries):
@@ -172,11 +198,15 @@ def main(argv=None):
     if not os.path.isdir(out):
         fail("missing folder " + out)
     summaries = {run: read_json(os.path.join(out, run, "summary.json")) for run in RUNS}
-    paths = [order_maps(out, summaries), order_spectra(out, summaries)]
-    if all(os.path.isfile(os.path.join(out, run, "current_spectrum.csv")) for run in RUNS):
-        paths.append(current_spectra(out, summaries))
-    for p in paths:
-        print(p)
+    draw = {"order_maps.png": order_maps, "order_spectra.png": order_spectra,
+            "current_spectra.png": current_spectra}
+    for figure, data, part, keys in FIGURES:
+        why = ["%s run: %s" % (run, skip_reason(summaries[run], part, keys)) for run in RUNS
+               if skip_reason(summaries[run], part, keys)]
+        if why:
+            print("fault_study.py: skipped %s (no %s): %s" % (figure, data, "; ".join(why)))
+            continue
+        print(draw[figure](out, summaries))
     return 0
 
 

@@ -29,7 +29,7 @@ MODELS = os.path.join(SOURCE, "models")
 RIG = os.path.join(MODELS, "test_rig.urdf")
 RIG_DATA = os.path.join(MODELS, "data", "rig_3m_min.csv")
 
-CHANGE, SAME, META, SHARED, KNOWN = "change", "same", "meta", "shared", "known"
+CHANGE, SAME, META, SHARED = "change", "same", "meta", "shared"
 
 
 def change(args, extra=()):
@@ -50,12 +50,6 @@ def meta(reason):
 def shared(reason):
     """Not run here: the same code as a flag tested on another executable (`reason`)."""
     return (SHARED, [], [], reason)
-
-
-def known(reason):
-    """Not run: a flag known to be offered and not honoured yet (`reason`), reported on
-    every run of this test until the executable honours it or stops offering it."""
-    return (KNOWN, [], [], reason)
 
 
 REMOVE = "<remove>"  # change(["--no-figures", REMOVE]): the base without the flag
@@ -149,21 +143,13 @@ def scheme_flags(haul_low=True, schedule=True, video=True):
     return t
 
 
-# fault_study (scenarios/fault_study.cpp) offers these and does not honour them yet (issue 24,
-# item 10; found by this test): it always tracks orders and the current signature, draws no
-# video, takes no --stft-window map, refuses --drive ideal with "no signal 'i_a_A' to keep as
-# a trace", and its figure script fails on a run this short (missing order_map.csv).
-FAULT_STUDY_KNOWN = dict(
-    {f: known("fault_study attaches no video or snapshot") for f in video_flags()},
-    **{
-        "--orders": known("fault_study always tracks the orders"),
-        "--order-frame": known("fault_study's order map does not take it"),
-        "--current-signature": known("fault_study always computes the current signature"),
-        "--stft-window": known("fault_study writes no time-frequency map"),
-        "--drive": known("--drive ideal is refused: no signal 'i_a_A' to keep as a trace"),
-        "--no-figures": known("its figure script fails on a short run (missing "
-                              "order_map.csv)"),
-    })
+# fault_study (scenarios/fault_study.cpp) takes the scheme flags but for these, which it does
+# not offer: --drive (it compares the stator current's sidebands, so it runs the model's
+# drive), --current-signature (always computed), --stft-window (it writes no time-frequency
+# map) and the video flags (it attaches no video).
+FAULT_STUDY_NOT_OFFERED = ["--drive", "--current-signature", "--stft-window"] + list(video_flags())
+FAULT_STUDY_SCHEME_FLAGS = {f: v for f, v in scheme_flags(haul_low=False).items()
+                            if f not in FAULT_STUDY_NOT_OFFERED}
 
 # compare hands a copy of its run options to runScheme, as scheme1 does: those flags are
 # tested on scheme1. Tested here: what compare handles itself (--schemes, the schedule its
@@ -206,7 +192,7 @@ TABLE = {
     })),
     "fault_study": (["--duration", "1.1", "--t-change", "0.52", "--ramp-time", "0.02",
                      "--output-rate", "500", "--no-figures"],
-                    dict(scheme_flags(haul_low=False), **FAULT_STUDY_KNOWN, **{
+                    dict(FAULT_STUDY_SCHEME_FLAGS, **{
                         "--duration": change(["--duration", "1.12"]),
                         "--scheme": change(["--scheme", "2"]),
                         "--haul-low": change(["--haul-low", "1.5"], ["--scheme", "2"]),
@@ -448,9 +434,7 @@ def main():
             if flag not in listed:
                 failures.append(f"{exe} {flag}: in the contract table but not offered by --help")
         for flag, (kind, args, extra, reason) in table.items():
-            if kind == KNOWN and flag in listed:
-                print(f"KNOWN: {exe} {flag}: {reason}")
-            if kind in (META, SHARED, KNOWN) or flag not in listed:
+            if kind in (META, SHARED) or flag not in listed:
                 continue
             keys = []
             for a in ([], args):
