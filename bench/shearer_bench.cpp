@@ -37,6 +37,7 @@
 #include "model/gear_geometry.h"
 #include "model/model_io.h"
 #include "reference/reference_model.h"
+#include "runtime/data_path.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
 #include "sim/simulation.h"
@@ -491,7 +492,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "shearer_bench: cost of the Simbody drive train against the reference integrator, "
       "scaling, accuracy, sweep throughput and memory (bench/README.md)"};
-  std::string model_path = std::string(SHEARER_SOURCE_DIR) + "/models/shearer.urdf";
+  std::string model_path = dataFile("models/shearer.urdf");
   std::string scenario = "steady";
   double duration = 1.0;
   IntegratorSettings integ;  // the scenarios' defaults

@@ -16,6 +16,7 @@
 #include "calibration/calibration.h"
 #include "forces/constants.h"
 #include "model/model_io.h"
+#include "runtime/data_path.h"
 #include "scheme_common.h"
 #include "sim/output_folder.h"
 
@@ -165,7 +166,7 @@ nlohmann::json summaryJson(const Calibration& c, const std::string& model_path,
 int main(int argc, char** argv) {
   using namespace shearer;
   CLI::App app{"calibrate: fits model parameters to measured steady drum torques"};
-  std::string model_path = std::string(SHEARER_SOURCE_DIR) + "/models/shearer.urdf";
+  std::string model_path = dataFile("models/shearer.urdf");
   std::string data_path, law, out = "results/calibrate";
   std::vector<std::string> names;
   double confidence = 0.95;

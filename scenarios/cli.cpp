@@ -158,7 +158,7 @@ void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
 void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
                     double default_duration, unsigned flags) {
   o.scenario = name;
-  o.model_path = std::string(SHEARER_SOURCE_DIR) + "/models/shearer.urdf";
+  o.model_path = dataFile("models/shearer.urdf");
   o.out = "results/" + name;
   o.duration = default_duration;
   o.figures = (flags & kFlagFigures) != 0;

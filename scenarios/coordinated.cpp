@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   SchemeFlags f;
   addCommonFlags(app, o, "coordinated", 6.0);
   addSchemeFlags(app, f);
+  removeFlags(app, {"--haul-low"});  // scheme 2's reduced haul speed
   CoordinatedFlags c;
   addCoordinatedFlags(app, c);
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;

@@ -15,6 +15,7 @@
 #include "model/gear_geometry.h"
 #include "model/model_io.h"
 #include "model/tvms.h"
+#include "runtime/data_path.h"
 #include "scenario_common.h"
 #include "scheme_common.h"
 #include "sim/output_folder.h"
@@ -63,7 +64,7 @@ std::string sci(double v) {
 int main(int argc, char** argv) {
   using namespace shearer;
   CLI::App app{"mesh_stiffness: the mesh stiffness of every mesh from its tooth geometry"};
-  std::string model_path = std::string(SHEARER_SOURCE_DIR) + "/models/shearer.urdf";
+  std::string model_path = dataFile("models/shearer.urdf");
   std::string out = "results/mesh_stiffness";
   int samples = 1000;
   bool figures = true;

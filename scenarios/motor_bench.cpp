@@ -20,6 +20,7 @@
 
 #include "forces/constants.h"
 #include "model/model_io.h"
+#include "runtime/data_path.h"
 #include "scenario_common.h"
 #include "sim/motor_bench_run.h"
 #include "sim/output_folder.h"
@@ -30,7 +31,7 @@ namespace {
 /// The motor_bench flags as given (units as on the command line).
 struct BenchFlags {
   BenchFlags() {
-    run.model_path = std::string(SHEARER_SOURCE_DIR) + "/models/shearer.urdf";
+    run.model_path = dataFile("models/shearer.urdf");
     run.out = "results/motor_bench";
   }
   MotorBenchRunOptions run;            ///< --model, --out, --duration, --output-rate, --seed

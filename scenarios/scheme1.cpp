@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   SchemeFlags f;
   addCommonFlags(app, o, "scheme1", 6.0);
   addSchemeFlags(app, f);
+  removeFlags(app, {"--haul-low"});  // scheme 2's reduced haul speed
   if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
   return guardedMain("scheme1", [&] {
     // The output folder is this run's alone until it ends (src/sim/output_folder.h).

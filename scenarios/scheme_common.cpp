@@ -9,6 +9,7 @@
 #include "analysis/modal.h"
 #include "analysis/stft.h"
 #include "forces/constants.h"
+#include "runtime/data_path.h"
 #include "sim/child_process.h"
 #include "sim/format.h"
 #include "sim/output_folder.h"
@@ -218,7 +219,7 @@ FigureOutcome runFigureScript(const std::string& script, const std::vector<std::
   } else if (!probe.succeeded()) {
     f.reason = py + " has no matplotlib (apt-get install python3-matplotlib)";
   } else {
-    std::vector<std::string> argv = {py, std::string(SHEARER_SOURCE_DIR) + "/viz/" + script};
+    std::vector<std::string> argv = {py, dataFile("viz/" + script)};
     argv.insert(argv.end(), args.begin(), args.end());
     // The script's lines come after this process's own.
     std::cout.flush();
@@ -295,6 +296,10 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
               << formatFixed(t_min, 2)
               << " s the after-change figures need; they are reported as n/a\n";
   // Every input is checked: the folder's first write (the lock is the executable's).
+  if (const std::string why =
+          runDiagnosticsProblem(f.diagnostics, run.model, o.output_rate, 1 + f.rise_pct / 100);
+      !why.empty())
+    throw InputError(why);
   checkTraceNames(*run.train, runDiagnosticsTraces(f.diagnostics));
   prepareOutputFolder(o.out);
   writeResolvedModel(run, o);
@@ -421,8 +426,20 @@ void addClosedLoopFlags(CLI::App& app, ClosedLoopFlags& c) {
                  "scheme 1: speed-reference rate while i_rms is high, r/min/s")
       ->check(CLI::Range(1.0, 5000.0))
       ->capture_default_str();
-  app.add_option("--t-harden", c.t_harden, "time the seam hardens, s")
+  // The seam change is the closed loop's start: after the start-up transient, like a
+  // scheme's --t-change, which the closed loop does not take (nor --ramp-time, --haul-low).
+  for (const char* scheduled : {"--t-change", "--ramp-time", "--haul-low"})
+    if (CLI::Option* opt = app.get_option_no_throw(scheduled)) app.remove_option(opt);
+  const double t_settle = Scenario{}.t_settle;
+  app.add_option("--t-harden", c.t_harden, "time the seam hardens, s (after the start-up)")
       ->check(CLI::Range(0.0, 600.0))
+      ->check(CLI::Validator(
+          [t_settle](std::string& v) -> std::string {
+            if (std::strtod(v.c_str(), nullptr) > t_settle) return {};
+            return v + " s lies inside the start-up transient, which ends at " +
+                   formatFixed(t_settle, 2) + " s; give a later --t-harden";
+          },
+          ""))
       ->capture_default_str();
   app.add_option("--sigma-soft", c.sigma_soft_MPa,
                  "tensile strength of the soft seam cut before --t-harden, MPa (0: the model's)")

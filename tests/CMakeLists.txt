@@ -4,7 +4,8 @@ include(Catch)
 file(GLOB_RECURSE SHEARER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER SHEARER_TEST_SOURCES EXCLUDE REGEX "/consumer/|/fuzz/|/viz/")
 add_executable(shearer_tests ${SHEARER_TEST_SOURCES})
-target_link_libraries(shearer_tests PRIVATE shearer shearer_scenario_common Catch2::Catch2)
+target_link_libraries(shearer_tests PRIVATE shearer shearer_scenario_common shearer_startup_check
+  Catch2::Catch2)
 target_include_directories(shearer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(shearer_tests PRIVATE ${SHEARER_WARNINGS})
 target_compile_definitions(shearer_tests PRIVATE
@@ -76,3 +77,30 @@ if(SHEARER_PYTHON)
   set_tests_properties(python_tests example_scheme_study PROPERTIES
     LABELS python TIMEOUT 600 ENVIRONMENT "${_shearer_python_env}")
 endif()
+
+# The start-up library check: against a Simbody built the other way, a clear refusal (exit 2,
+# both library files named) instead of a crash. The other build: Debian's package for the
+# Release configuration; the Release Simbody, where it was built, for the Debian one.
+if(SHEARER_SIMBODY_NDEBUG)
+  set(_shearer_other_simbody /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE})
+else()
+  set(_shearer_other_simbody ${SHEARER_SIMBODY_PREFIX}/lib)
+endif()
+if(EXISTS ${_shearer_other_simbody}/libSimTKcommon.so)
+  add_test(NAME simbody_library_mismatch
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:steady_cut>
+      -DEXPECTED_LIB=${SHEARER_SIMBODY_LIBRARY} -DOTHER_LIB_DIR=${_shearer_other_simbody}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_simbody_mismatch.cmake)
+else()
+  message(STATUS "simbody_library_mismatch test not defined: no Simbody built the other way in "
+                 "${_shearer_other_simbody}")
+endif()
+
+# An installed tree runs for any user: run path relative to the programs, Simbody and the
+# models inside the prefix (as root, the run is also made as the user nobody).
+add_test(NAME install_tree_any_user
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.py ${PROJECT_BINARY_DIR})
+set_tests_properties(install_tree_any_user PROPERTIES TIMEOUT 300)
+
+# The model loader's fuzz target, built with clang and run for 60 s (label fuzz).
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_test.cmake)

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "model/model_io.h"
+#include "runtime/data_path.h"
 #include "sim/simulation.h"
 #include "system/drive_train.h"
 #include "viz/video.h"
@@ -57,7 +58,7 @@ Timed runOnce(const shearer::Model& model, const shearer::BuildOptions& bo, doub
 int main(int argc, char** argv) {
   using namespace shearer;
   CLI::App app{"render_demo: a steady-rolling run of a model, recorded as video or snapshot"};
-  std::string model_path = SHEARER_SOURCE_DIR "/models/shearer.urdf";
+  std::string model_path = dataFile("models/shearer.urdf");
   double duration = 0.5;
   double step = 1e-5;
   std::string drive = "ideal";

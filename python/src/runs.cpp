@@ -306,6 +306,8 @@ py::dict flagTable(const std::string& name) {
     addSchemeFlags(app, f);
     if (name == "closed_loop") addClosedLoopFlags(app, cf);
     if (name == "coordinated") addCoordinatedFlags(app, co);
+    // Scheme 1 and the coordinated scheme keep the haul speed: no reduced haul speed.
+    if (name == "scheme1" || name == "coordinated") removeFlags(app, {"--haul-low"});
   }
   py::dict d;
   for (const CLI::Option* opt : app.get_options()) {
@@ -392,7 +394,11 @@ void bindRuns(py::module_& m) {
             auto pending = std::make_shared<PendingError>();
             SchemeFlags f;
             return toPython(runExecutable(
-                name, 6.0, flags, [&](CLI::App& app) { addSchemeFlags(app, f); },
+                name, 6.0, flags,
+                [&](CLI::App& app) {
+                  addSchemeFlags(app, f);
+                  if (std::string(name) == "scheme1") removeFlags(app, {"--haul-low"});
+                },
                 [&](const CommonOptions& o) { return run(o, f); }, keep, on_output, signals,
                 pending));
           },
@@ -413,6 +419,7 @@ void bindRuns(py::module_& m) {
             "coordinated", 6.0, flags,
             [&](CLI::App& app) {
               addSchemeFlags(app, f);
+              removeFlags(app, {"--haul-low"});
               addCoordinatedFlags(app, c);
             },
             [&](const CommonOptions& o) { return runCoordinated(o, f, c); }, keep, on_output,

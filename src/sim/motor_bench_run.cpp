@@ -430,8 +430,11 @@ std::string motorBenchReport(const MotorBenchSpec& sc, const MotorBenchRunOption
           num(k.torque.t_min, "%.4f").c_str());
   appendf(t, "  %-30s %12s N m at %s s\n", "T_e max", num(k.torque.max, "%.1f").c_str(),
           num(k.torque.t_max, "%.4f").c_str());
-  appendf(t, "  %-30s %12s s\n", "time to 95 % of final speed",
-          std::isfinite(k.t95) ? num(k.t95, "%.4f").c_str() : "-");
+  // No time to speed (never reached, or a stopped run): a dash, with no unit.
+  if (std::isfinite(k.t95))
+    appendf(t, "  %-30s %12s s\n", "time to 95 % of final speed", num(k.t95, "%.4f").c_str());
+  else
+    appendf(t, "  %-30s %12s\n", "time to 95 % of final speed", "-");
   appendf(t, "  %-30s %12s N m, fluctuation %s N m RMS", "T_e over the last quarter",
           num(k.T_window.mean, "%.1f").c_str(), num(k.T_window.rms_fluct, "%.1f").c_str());
   if (std::isfinite(k.ripple)) appendf(t, " (%.2f %%)", 100 * k.ripple);

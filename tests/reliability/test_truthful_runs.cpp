@@ -24,6 +24,8 @@ namespace {
 constexpr int kCompleted = 0, kBadInput = 2, kStopped = 3, kInternal = 4;
 // Rows every 1 / 2000 s keep these runs cheap; no figure or map here needs more.
 const std::vector<std::string> kQuiet = {"--no-progress", "--no-figures", "--output-rate", "2000"};
+// steady_cut draws no figures, so it offers no --no-figures.
+const std::vector<std::string> kQuietSteady = {"--no-progress", "--output-rate", "2000"};
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
@@ -56,14 +58,14 @@ TEST_CASE("A bad model is exit 2 and a file that cannot be written is exit 4", "
       runProcess(executable("steady_cut"),
                  with({"--model", std::string(SHEARER_TEST_DATA) + "/invalid/zero_mass.urdf",
                        "--out", out + "/run"},
-                      kQuiet),
+                      kQuietSteady),
                  out);
   CHECK(bad.exit_code == kBadInput);
   CHECK_THAT(bad.err, Contains("zero_mass.urdf:8: <mass> value:"));
   CHECK_FALSE(std::filesystem::exists(out + "/run/timeseries.csv"));
   // /proc takes no new folders: the run cannot keep its results, an internal error (4).
   const ProcessResult internal = runProcess(
-      executable("steady_cut"), with({"--out", "/proc/shearer_no_such/run"}, kQuiet), out);
+      executable("steady_cut"), with({"--out", "/proc/shearer_no_such/run"}, kQuietSteady), out);
   CHECK(internal.exit_code == kInternal);
   CHECK_THAT(internal.err, StartsWith("steady_cut: internal error: "));
 }

@@ -123,7 +123,7 @@ TEST_CASE("Steady cutting at 100 Hz output: the drive followed, as at 25 kHz",
   }
 }
 
-TEST_CASE("A time-frequency map the output rate cannot support is skipped; the summary is final",
+TEST_CASE("A time-frequency map the output rate cannot support is skipped and the summary is final",
           "[scenario][output_rate]") {
   // 10 Hz rows: one 20 ms window of the 0-8000 Hz map holds no row. Before, the run ended in
   // "computeStft: window_s * fs = 0 samples" and summary.json stayed at "running".
