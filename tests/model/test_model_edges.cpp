@@ -18,10 +18,13 @@
 #include "model/gear_geometry.h"
 #include "model/model_io.h"
 #include "model/tvms.h"
+#include "support/test_models.h"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 using namespace shearer;
+using shearer::test::readFileText;
+using shearer::test::replaceOnce;
 
 namespace {
 
@@ -31,21 +34,6 @@ constexpr double kIssueRatioAbs = 1e-6;
 
 std::string dataPath(const std::string& name) {
   return std::string(SHEARER_TEST_DATA) + "/" + name;
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  REQUIRE(in.good());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string replaceOnce(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  REQUIRE(text.find(from, at + 1) == std::string::npos);
-  return text.replace(at, from.size(), to);
 }
 
 // 1-based line of the one line of `text` that holds `what`.
@@ -74,8 +62,8 @@ void checkRoundTrip(const Model& m) {
 // the fuzz regressions (the last two must fail to load, but any that loads must round-trip).
 std::vector<std::string> modelFiles() {
   std::vector<std::string> files;
-  for (const std::string dir : {std::string(SHEARER_MODELS_DIR), dataPath(""), dataPath("invalid"),
-                                dataPath("fuzz_regressions")})
+  for (const std::string& dir : {std::string(SHEARER_MODELS_DIR), dataPath(""), dataPath("invalid"),
+                                 dataPath("fuzz_regressions")})
     for (const auto& entry : std::filesystem::directory_iterator(dir))
       if (entry.path().extension() == ".urdf") files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
@@ -120,7 +108,7 @@ TEST_CASE("The loader's contact ratio is the tooth geometry's", "[model]") {
   }
   SECTION("the loader refuses it naming file, line, element and mesh") {
     const std::string file = dataPath("invalid/contact_ratio_interference.urdf");
-    const int line = lineOf(readText(file), "addendum=\"0.9\"");
+    const int line = lineOf(readFileText(file), "addendum=\"0.9\"");
     try {
       loadModel(file);
       FAIL("loaded without error");
@@ -159,7 +147,7 @@ TEST_CASE("A thin disc written with 7 or 8 significant digits is a valid inertia
     checkRoundTrip(m);
   }
   SECTION("a clear violation is refused naming file, line and link") {
-    const std::string text = readText(dataPath("thin_disc_8_digits.urdf"));
+    const std::string text = readFileText(dataPath("thin_disc_8_digits.urdf"));
     const int line = lineOf(text, "izz=\"0.0015537117\"");
     // 1e-5 of izz short: ten times the slack the digits need.
     for (const char* ixx : {"0.000776848", "0.0007"}) {
@@ -180,7 +168,7 @@ TEST_CASE("A thin disc written with 7 or 8 significant digits is a valid inertia
 }
 
 TEST_CASE("A polar inertia too small for any body is refused", "[model]") {
-  const std::string base = readText(dataPath("model_base.urdf"));
+  const std::string base = readFileText(dataPath("model_base.urdf"));
   const std::string from = "izz=\"0.055\"";
   const int line = lineOf(base, from);
   for (const char* izz : {"4.9e-324", "2.2250738585072014e-308", "9.99e-13"}) {
@@ -229,7 +217,7 @@ TEST_CASE("The base model with any one value at an edge loads and round-trips, o
   // read back the same; anything else must be a ModelError (no other exception).
   const char* const kEdges[] = {"0",       "-1",    "1e308", "1e-308",      "4.9e-324",  "1e-300 m",
                                 "1e300 m", "65536", "1e-9",  "0.999999999", "2147483647"};
-  const std::string base = readText(dataPath("model_base.urdf"));
+  const std::string base = readFileText(dataPath("model_base.urdf"));
   int variants = 0, loaded = 0;
   for (std::size_t i = 0; i + 1 < base.size(); ++i) {
     if (base[i] != '=' || base[i + 1] != '"') continue;

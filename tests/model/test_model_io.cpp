@@ -18,11 +18,14 @@
 #include "model/model_io.h"
 #include "model/schema.h"
 #include "model/units.h"
+#include "support/test_models.h"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 using namespace shearer;
+using shearer::test::readFileText;
+using shearer::test::replaceOnce;
 
 namespace {
 
@@ -59,22 +62,6 @@ std::string dataPath(const std::string& name) {
 }
 std::string modelPath(const std::string& name) {
   return std::string(SHEARER_MODELS_DIR) + "/" + name;
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  REQUIRE(in.good());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Replaces the one occurrence of `from` in text (which must occur exactly once).
-std::string replaceOnce(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  REQUIRE(text.find(from, at + 1) == std::string::npos);
-  return text.replace(at, from.size(), to);
 }
 
 // Goktan mean load of the front drum (docs/theory.md section 4) at drum speed w_d, for the checks
@@ -284,7 +271,7 @@ TEST_CASE("Write then read is identity for the shipped models", "[model]") {
 
 TEST_CASE("The drive keeps the selected type's parameters, and the writer writes only those",
           "[model]") {
-  const std::string base = readText(modelPath("shearer.urdf"));
+  const std::string base = readFileText(modelPath("shearer.urdf"));
   for (const char* type : {"ideal", "dtc", "dol"}) {
     INFO(type);
     const Model m = loadModelFromString(
@@ -330,7 +317,7 @@ TEST_CASE("sameModel sees a change in any part of the model", "[model]") {
 
 TEST_CASE("Editing planets from 4 to 3 gives three planets at 0 120 and 240 deg", "[model]") {
   const std::string text =
-      replaceOnce(readText(modelPath("shearer.urdf")), "planets=\"4\"", "planets=\"3\"");
+      replaceOnce(readFileText(modelPath("shearer.urdf")), "planets=\"4\"", "planets=\"3\"");
   std::vector<std::string> warnings;
   const Model m = loadModelFromString(text, "three_planets.urdf", &warnings);
   CHECK(warnings.empty());
@@ -347,7 +334,7 @@ TEST_CASE("Editing planets from 4 to 3 gives three planets at 0 120 and 240 deg"
 }
 
 TEST_CASE("Given planet angles are read in their unit and may be unequal", "[model]") {
-  const std::string base = readText(modelPath("shearer.urdf"));
+  const std::string base = readFileText(modelPath("shearer.urdf"));
   const std::string equal =
       replaceOnce(base, "planets=\"4\"", "planets=\"4\" planet_angles=\"0 90 180 270 deg\"");
   const Model m = loadModelFromString(equal, "equal.urdf");
@@ -363,7 +350,7 @@ TEST_CASE("Given planet angles are read in their unit and may be unequal", "[mod
 }
 
 TEST_CASE("A value without a unit is in SI and units convert at load time", "[model]") {
-  const std::string base = readText(dataPath("model_base.urdf"));
+  const std::string base = readFileText(dataPath("model_base.urdf"));
   const Model ref = loadModelFromString(base, "base.urdf");
   std::string si = replaceOnce(base, "module=\"5 mm\"", "module=\"0.005\"");
   si = replaceOnce(si, "motor_speed=\"1470 rpm\"", "motor_speed=\"153.93804002589985 rad/s\"");
@@ -420,7 +407,7 @@ TEST_CASE("The base model of the invalid files is valid and loads without warnin
   CHECK_THAT(dtc.w_base, WithinRel(1500 * kRpm, kUnitRel));
   // The grid's defaults, with the same element switched to type="dol".
   const Model g = loadModelFromString(
-      replaceOnce(readText(dataPath("model_base.urdf")), "type=\"dtc\"", "type=\"dol\""),
+      replaceOnce(readFileText(dataPath("model_base.urdf")), "type=\"dtc\"", "type=\"dol\""),
       "dol.urdf");
   REQUIRE(g.drive.dol());
   CHECK_THAT(g.drive.dol()->V_line, WithinRel(400, kUnitRel));
@@ -620,7 +607,7 @@ TEST_CASE("A contact ratio of 2 or more is rejected with its own message", "[mod
   // Addendum 1.3 on 25/67 teeth: ring-planet contact ratio 2.59 (planets still clear). The
   // rectangular law would give a constant stiffness there, so the loader refuses it.
   const std::string text =
-      replaceOnce(readText(modelPath("shearer.urdf")), "addendum=\"1\"", "addendum=\"1.3\"");
+      replaceOnce(readFileText(modelPath("shearer.urdf")), "addendum=\"1\"", "addendum=\"1.3\"");
   PlanetaryParams p;
   p.module = 8e-3;
   p.z_p = 25;
@@ -649,7 +636,7 @@ TEST_CASE("A contact ratio of 2 or more is rejected with its own message", "[mod
 TEST_CASE("A ring whose tip circle lies inside its base circle is rejected", "[model]") {
   // 67 ring teeth, addendum 1: tip radius r (1 - 2/67) = 0.970 r, base radius r cos(alpha):
   // below 14.0 deg the tip circle lies inside the base circle and the ring has no flank.
-  const std::string text = replaceOnce(readText(modelPath("shearer.urdf")),
+  const std::string text = replaceOnce(readFileText(modelPath("shearer.urdf")),
                                        "pressure_angle=\"20 deg\"", "pressure_angle=\"12 deg\"");
   CHECK(ringTipInsideBase(8e-3, 67, 12 * kPi / 180, 1.0));
   CHECK_FALSE(ringTipInsideBase(8e-3, 67, 20 * kPi / 180, 1.0));
@@ -670,7 +657,7 @@ TEST_CASE("A missing file is an error naming the path", "[model]") {
 }
 
 TEST_CASE("Unusual but legal values give warnings and the model still loads", "[model]") {
-  const std::string base = readText(dataPath("model_base.urdf"));
+  const std::string base = readFileText(dataPath("model_base.urdf"));
   std::vector<std::string> warnings;
 
   SECTION("mesh stiffness outside 1e7 to 1e11 N/m") {
@@ -714,7 +701,7 @@ TEST_CASE("validateModel applies the file rules to a model built in code", "[mod
 }
 
 TEST_CASE("models README documents every extension element and attribute", "[model]") {
-  const std::string readme = readText(modelPath("README.md"));
+  const std::string readme = readFileText(modelPath("README.md"));
   for (const ElementSpec& e : modelSchema()) {
     INFO(e.name);
     const std::string heading = "### `" + e.name + "`";

@@ -20,6 +20,13 @@ std::string readFileText(const std::string& path) {
   return ss.str();
 }
 
+std::string replaceOnce(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  if (at == std::string::npos || text.find(from, at + 1) != std::string::npos)
+    throw std::invalid_argument("replaceOnce: '" + from + "' does not occur exactly once");
+  return text.replace(at, from.size(), to);
+}
+
 const Model& shearerModel() {
   static const Model m = loadModel(modelPath("shearer.urdf"));
   return m;

@@ -15,5 +15,8 @@ const Model& testRigModel();
 std::string modelPath(const std::string& file);
 /// Whole text of a file (throws when it cannot be read).
 std::string readFileText(const std::string& path);
+/// `text` with its one occurrence of `from` replaced by `to` (throws std::invalid_argument when
+/// `from` occurs never or more than once: a variation must change exactly what it names).
+std::string replaceOnce(std::string text, const std::string& from, const std::string& to);
 
 }  // namespace shearer::test
