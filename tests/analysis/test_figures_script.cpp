@@ -3,7 +3,6 @@
 // non-zero exit with a message naming them. Needs /usr/bin/python3 with matplotlib
 // (docs/pitfalls.md #10); without it the tests warn and pass.
 #include <stdlib.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -20,6 +19,7 @@
 
 #include "analysis/stft.h"
 #include "forces/constants.h"
+#include "sim/child_process.h"
 
 using namespace shearer;
 using Catch::Matchers::Contains;
@@ -41,20 +41,10 @@ const std::vector<std::string> kFigures = {
     "fig_drum_accel.png", "fig_stft_8k.png",   "fig_stft_600.png"};
 
 bool haveMatplotlib() {
-  return std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
-}
-
-std::string shellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  const shearer::ChildResult r =
+      shearer::runChild({"/usr/bin/python3", "-c", "import matplotlib"},
+                        {shearer::ChildStream::discard(), shearer::ChildStream::discard()});
+  return r.exit_code == 0;
 }
 
 // A fresh temporary folder, removed with everything in it at scope exit.
@@ -160,16 +150,15 @@ void writeResults(const fs::path& dir, bool with_stft, const std::string& drop_c
 // Runs figures.py on `dir`; returns its exit status, its stdout and stderr in out/err.
 int runFigures(const fs::path& dir, const fs::path& logs, std::string& out, std::string& err) {
   const fs::path script = fs::path(SHEARER_SOURCE_DIR) / "viz" / "figures.py";
-  const fs::path out_file = logs / "stdout.txt", err_file = logs / "stderr.txt";
-  // matplotlib's cache goes to the temporary folder, not the user's home.
-  const std::string cmd = "MPLCONFIGDIR=" + shellQuote((logs / "mplconfig").string()) +
-                          " /usr/bin/python3 " + shellQuote(script.string()) + " " +
-                          shellQuote(dir.string()) + " >" + shellQuote(out_file.string()) + " 2>" +
-                          shellQuote(err_file.string());
-  const int status = std::system(cmd.c_str());
-  out = readText(out_file);
-  err = readText(err_file);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  // matplotlib's cache goes to the temporary folder, not the user's home (the child inherits
+  // this process's environment).
+  setenv("MPLCONFIGDIR", (logs / "mplconfig").c_str(), 1);
+  const shearer::ChildResult r =
+      shearer::runChild({"/usr/bin/python3", script.string(), dir.string()},
+                        {shearer::ChildStream::capture(), shearer::ChildStream::capture()});
+  out = r.out;
+  err = r.err;
+  return r.exit_code;
 }
 
 std::uint32_t bigEndian32(const unsigned char* p) {
