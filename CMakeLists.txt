@@ -26,7 +26,7 @@ if(SHEARER_SIMBODY STREQUAL "release")
   if(NOT EXISTS "${SHEARER_SIMBODY_PREFIX}/.shearer-simbody-release")
     message(FATAL_ERROR "SHEARER_SIMBODY=release, but there is no Release Simbody in "
                         "${SHEARER_SIMBODY_PREFIX}: run scripts/build-simbody.sh first (a "
-                        "one-time build of about 12-15 minutes on 2 idle cores), or use the preset "
+                        "one-time build of about 5 to 15 minutes on 2 cores), or use the preset "
                         "'debian' for Debian's package")
   endif()
   find_package(Simbody REQUIRED PATHS "${SHEARER_SIMBODY_PREFIX}" NO_DEFAULT_PATH)

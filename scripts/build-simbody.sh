@@ -57,7 +57,7 @@ version=$(basename "$srcdir")
 
 jobs=$(nproc)
 echo "build-simbody: building $version in Release into $prefix on $jobs cores"
-echo "build-simbody: this is a one-time build: about 12-15 minutes on 2 idle cores, longer on a busy machine"
+echo "build-simbody: this is a one-time build: about 5 minutes on 2 idle cores (278 s measured), up to 15 on a busy machine"
 start=$(date +%s)
 cmake -S "$srcdir" -B "$work/build" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_INSTALL_PREFIX="$prefix" -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF \
