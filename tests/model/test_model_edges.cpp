@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "forces/constants.h"
@@ -70,6 +71,19 @@ std::vector<std::string> modelFiles() {
   return files;
 }
 
+/// Every file of modelFiles() that loads, with its path (the ones refused are skipped).
+std::vector<std::pair<std::string, Model>> loadableModels() {
+  std::vector<std::pair<std::string, Model>> models;
+  for (const std::string& file : modelFiles()) {
+    try {
+      models.emplace_back(file, loadModel(file));
+    } catch (const ModelError&) {
+      // An invalid model, refused as it should be: nothing to round-trip.
+    }
+  }
+  return models;
+}
+
 }  // namespace
 
 TEST_CASE("The loader's contact ratio is the tooth geometry's", "[model]") {
@@ -121,13 +135,7 @@ TEST_CASE("The loader's contact ratio is the tooth geometry's", "[model]") {
     }
   }
   SECTION("every model that loads has tooth pairs the tooth-geometry stiffness accepts") {
-    for (const std::string& file : modelFiles()) {
-      Model m;
-      try {
-        m = loadModel(file);
-      } catch (const ModelError&) {
-        continue;
-      }
+    for (const auto& [file, m] : loadableModels()) {
       INFO(file);
       CHECK_NOTHROW(tvms::pathOfContact(sunPlanetPair(m.planetary)));
       CHECK_NOTHROW(tvms::pathOfContact(ringPlanetPair(m.planetary)));
@@ -195,13 +203,7 @@ TEST_CASE("A polar inertia too small for any body is refused", "[model]") {
 
 TEST_CASE("Every model file that loads round-trips through the resolved writer", "[model]") {
   int loaded = 0;
-  for (const std::string& file : modelFiles()) {
-    Model m;
-    try {
-      m = loadModel(file);
-    } catch (const ModelError&) {
-      continue;
-    }
+  for (const auto& [file, m] : loadableModels()) {
     INFO(file);
     ++loaded;
     checkRoundTrip(m);
