@@ -2,7 +2,13 @@ find_package(Catch2 REQUIRED)
 include(Catch)
 
 file(GLOB_RECURSE SHEARER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER SHEARER_TEST_SOURCES EXCLUDE REGEX "/consumer/|/fuzz/|/viz/")
+list(FILTER SHEARER_TEST_SOURCES EXCLUDE REGEX "/consumer/|/fuzz/|/viz/|/tools/")
+
+# Rewrites the element sections of models/README.md from the schema (tests/tools).
+add_executable(model_reference ${CMAKE_CURRENT_SOURCE_DIR}/tools/model_reference.cpp)
+target_link_libraries(model_reference PRIVATE shearer shearer_startup_check)
+target_compile_options(model_reference PRIVATE ${SHEARER_WARNINGS})
+
 add_executable(shearer_tests ${SHEARER_TEST_SOURCES})
 target_link_libraries(shearer_tests PRIVATE shearer shearer_scenario_common shearer_startup_check
   Catch2::Catch2)

@@ -23,15 +23,9 @@ import numpy as _np
 from . import _shearer
 from ._shearer import (  # noqa: F401  (the public API)
     BodyParams,
-    ChipDepthMode,
     CoalParams,
-    Connection,
-    DolDriveParams,
     DriveParams,
     DrumParams,
-    DrumPosition,
-    DtcDriveParams,
-    IdealDriveParams,
     MeshParams,
     Model,
     ModelError,
@@ -40,12 +34,11 @@ from ._shearer import (  # noqa: F401  (the public API)
     PlanetaryParams,
     ShaftParams,
     SpurStageParams,
-    StiffnessShape,
     SupervisorInputs,
     SupervisorLawParams,
     SupervisorParams,
     SupervisorState,
-    ToothBodyParams,
+    ToothFaultParams,
     flags,
     load_model,
     load_model_string,
@@ -56,13 +49,12 @@ from ._shearer import (  # noqa: F401  (the public API)
 __version__ = _shearer.__version__
 
 __all__ = [
-    "BodyParams", "ChipDepthMode", "CoalParams", "Connection", "DolDriveParams",
-    "DriveParams", "DrumParams", "DrumPosition", "DtcDriveParams", "IdealDriveParams",
-    "MeshParams", "Model", "ModelError", "MotorParams", "OperatingPoint", "PlanetaryParams",
-    "RunResult", "ShaftParams", "SpurStageParams", "StiffnessShape", "SupervisorInputs",
-    "SupervisorLawParams", "SupervisorParams", "SupervisorState", "ToothBodyParams",
-    "closed_loop", "coordinated", "flags", "load_model", "load_model_string", "modal",
-    "read_csv", "ridges", "scheme1", "scheme2", "steady_cut", "stft",
+    "BodyParams", "CoalParams", "DriveParams", "DrumParams", "MeshParams", "Model",
+    "ModelError", "MotorParams", "OperatingPoint", "PlanetaryParams", "RunResult",
+    "ShaftParams", "SpurStageParams", "SupervisorInputs", "SupervisorLawParams",
+    "SupervisorParams", "SupervisorState", "ToothFaultParams", "closed_loop", "coordinated",
+    "flags", "load_model", "load_model_string", "modal", "read_csv", "ridges", "scheme1",
+    "scheme2", "steady_cut", "stft",
 ]
 
 # The file name a ModelError gives for a Model passed as an object (its line is a line of

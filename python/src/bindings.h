@@ -12,6 +12,7 @@
 // model.stages[0].z_1 = 21 changes the model (docs in python/README.md).
 PYBIND11_MAKE_OPAQUE(std::vector<shearer::BodyParams>)
 PYBIND11_MAKE_OPAQUE(std::vector<shearer::SpurStageParams>)
+PYBIND11_MAKE_OPAQUE(std::vector<shearer::ToothFaultParams>)
 
 namespace shearer::python {
 

@@ -1,8 +1,12 @@
-// The model structs of src/model/model.h as Python classes (SI units, read and write), the
-// loader and writer, and ModelError with the file, line, element and attribute.
+// The model structs of src/model/model.h as Python classes, their attributes generated from
+// the schema (src/model/schema.h: names, units, ranges and docstrings, SI units, read and
+// write), the loader and writer, and ModelError with the file, line, element and attribute.
 #include <pybind11/stl_bind.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +14,7 @@
 #include "model/gear_geometry.h"
 #include "model/model_io.h"
 #include "model/schema.h"
+#include "model/units.h"
 
 namespace py = pybind11;
 
@@ -51,45 +56,139 @@ void validate(const Model& model) {
   warnAll(warnings);
 }
 
+/// The Python name of an attribute: its name in the model file, with a trailing underscore
+/// where that is a Python keyword (shearer:shaft `from` is `from_`).
+std::string pythonName(const std::string& attribute) {
+  // Called while the module is bound; no Python object outlives the call.
+  const bool keyword = py::module_::import("keyword").attr("iskeyword")(attribute).cast<bool>();
+  return keyword ? attribute + "_" : attribute;
+}
+
+/// The docstring of an attribute: its meaning, unit, range and default, from the schema.
+std::string attributeDoc(const ElementSpec& e, const AttributeSpec& a) {
+  std::string unit = a.kind == AttrKind::Number || a.kind == AttrKind::NumberList
+                         ? siUnit(a.quantity)
+                         : std::string();
+  std::string d = a.meaning + " (" + e.name + " " + a.name +
+                  ").\nUnit: " + (unit.empty() ? std::string("-") : unit);
+  if (!a.range.text.empty()) d += ". Range: " + a.range.text;
+  if (!a.choices.empty()) {
+    d += ". One of:";
+    for (const std::string& c : a.choices) d += " " + c;
+  }
+  d += ". Default: " + (a.required               ? std::string("required")
+                        : !a.default_doc.empty() ? a.default_doc
+                                                 : a.default_value);
+  if (a.applies) d += ". Applies only where the file would write it (see models/README.md)";
+  return d + ".";
+}
+
+/// An attribute value as a Python object: float, int, str, or a tuple of floats (a tuple has
+/// no append(), so an edit in place of a copy cannot be silently lost).
+py::object toPython(const AttrValue& v) {
+  if (const double* x = std::get_if<double>(&v)) return py::float_(*x);
+  if (const int* n = std::get_if<int>(&v)) return py::int_(*n);
+  if (const std::string* t = std::get_if<std::string>(&v)) return py::str(*t);
+  return py::tuple(py::cast(std::get<std::vector<double>>(v)));
+}
+
+bool isNumber(const py::handle& x) {
+  return !py::isinstance<py::bool_>(x) && PyNumber_Check(x.ptr()) && !py::isinstance<py::str>(x);
+}
+
+/// A Python value as the attribute's value, checked as the loader checks file text: the type
+/// (TypeError), the range and the choices (ValueError), SI units.
+AttrValue fromPython(const ElementSpec& e, const AttributeSpec& a, const py::handle& x) {
+  const std::string what = e.name + " " + a.name;
+  const std::string type = py::str(x.get_type().attr("__name__"));
+  auto inRange = [&](double v) {
+    if (!std::isfinite(v) || !a.range.contains(v))
+      throw py::value_error(what + ": " + std::string(py::repr(x)) + " is out of range, expected " +
+                            (a.range.text.empty() ? "a finite value" : a.range.text) +
+                            (siUnit(a.quantity).empty() ? "" : " (" + siUnit(a.quantity) + ")"));
+  };
+  switch (a.kind) {
+    case AttrKind::Number: {
+      if (!isNumber(x)) throw py::type_error(what + ": expected a number, got " + type);
+      const double v = x.cast<double>();
+      inRange(v);
+      return v;
+    }
+    case AttrKind::Integer: {
+      if (py::isinstance<py::bool_>(x) || !py::isinstance<py::int_>(x))
+        throw py::type_error(what + ": expected an int, got " + type);
+      const long long v = x.cast<long long>();
+      if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+        throw py::value_error(what + ": " + std::to_string(v) + " is out of range");
+      inRange(static_cast<double>(v));
+      return static_cast<int>(v);
+    }
+    case AttrKind::Text:
+    case AttrKind::Choice: {
+      if (!py::isinstance<py::str>(x)) throw py::type_error(what + ": expected a str, got " + type);
+      const std::string v = x.cast<std::string>();
+      if (a.kind == AttrKind::Choice &&
+          std::find(a.choices.begin(), a.choices.end(), v) == a.choices.end()) {
+        std::string words;
+        for (const std::string& c : a.choices) words += (words.empty() ? "" : ", ") + c;
+        throw py::value_error(what + ": " + "'" + v + "'" + " is not one of " + words);
+      }
+      return v;
+    }
+    case AttrKind::NumberList: {
+      if (py::isinstance<py::str>(x) || !py::isinstance<py::sequence>(x))
+        throw py::type_error(what + ": expected a sequence of numbers (" + siUnit(a.quantity) +
+                             "), got " + type);
+      std::vector<double> v;
+      for (const py::handle& item : x.cast<py::sequence>()) {
+        if (!isNumber(item))
+          throw py::type_error(what + ": " + std::string(py::repr(item)) + " is not a number");
+        v.push_back(item.cast<double>());
+      }
+      return v;
+    }
+  }
+  throw std::logic_error("unknown attribute kind");
+}
+
+/// Defines every bound attribute of element `name` on the class of its record R: a property
+/// named as in the file (pythonName), with the schema's docstring, read and written in place
+/// through the schema's field binding.
+template <class R>
+py::class_<R> recordClass(py::module_& m, const char* class_name, const char* element) {
+  const ElementSpec& e = *findElementSpec(element);
+  py::class_<R> cls(
+      m, class_name,
+      (e.meaning + "\n\nAttributes in SI units, named as in the model file (models/README.md).")
+          .c_str());
+  for (const AttributeSpec& a : e.attributes) {
+    if (!a.field) continue;
+    const AttributeSpec* spec = &a;
+    const ElementSpec* es = &e;
+    cls.def_property(
+        pythonName(a.name).c_str(), [spec](const R& r) { return toPython(spec->field.get(&r)); },
+        [es, spec](R& r, const py::object& v) { spec->field.set(&r, fromPython(*es, *spec, v)); },
+        attributeDoc(e, a).c_str());
+  }
+  cls.def_readonly("where", &R::where, "where the element was read (file, line, element)");
+  return cls;
+}
+
 /// Sets the planet count; angles that are the default layout of the old count follow the new
 /// one, so a model whose file gave no angles stays consistent.
-void setPlanetCount(PlanetaryParams& p, int N) {
-  if (p.planet_angles == equallySpacedAngles(p.N)) p.planet_angles = equallySpacedAngles(N);
-  p.N = N;
+void setPlanetCount(PlanetaryParams& p, const py::object& N) {
+  const ElementSpec& e = *findElementSpec("shearer:planetary");
+  const bool follow = p.planet_angles == equallySpacedAngles(p.N);
+  e.find("planets")->field.set(&p, fromPython(e, *e.find("planets"), N));
+  if (follow) p.planet_angles = equallySpacedAngles(p.N);
 }
 
-/// The planet angles as a tuple, rad: a tuple has no append(), so an edit in place of a copy
-/// cannot be silently lost.
-py::tuple planetAngles(const PlanetaryParams& p) {
-  return py::tuple(py::cast(p.planet_angles));
-}
-
-/// Assigns the planet angles from a sequence of numbers, rad; an empty one restores the
-/// default layout (equally spaced for the current count), as an absent attribute in a file.
+/// Assigns the planet angles, rad; an empty sequence restores the default layout (equally
+/// spaced for the current count), as an absent attribute in a file.
 void setPlanetAngles(PlanetaryParams& p, const py::object& angles) {
-  if (py::isinstance<py::str>(angles) || !py::isinstance<py::sequence>(angles))
-    throw py::type_error("planet_angles: expected a sequence of numbers (rad), got " +
-                         std::string(py::str(angles.get_type().attr("__name__"))));
-  std::vector<double> v;
-  for (const py::handle& a : angles.cast<py::sequence>()) {
-    if (py::isinstance<py::bool_>(a) || !PyNumber_Check(a.ptr()))
-      throw py::type_error("planet_angles: " + std::string(py::repr(a)) +
-                           " is not a number (an angle in rad)");
-    v.push_back(a.cast<double>());
-  }
-  p.planet_angles = v.empty() ? equallySpacedAngles(p.N) : v;
-}
-
-const char* driveTypeName(DriveType t) {
-  switch (t) {
-    case DriveType::Ideal:
-      return "ideal";
-    case DriveType::Dtc:
-      return "dtc";
-    case DriveType::Dol:
-      return "dol";
-  }
-  return "";
+  const ElementSpec& e = *findElementSpec("shearer:planetary");
+  p.planet_angles = std::get<std::vector<double>>(fromPython(e, *e.find("planet_angles"), angles));
+  if (p.planet_angles.empty()) p.planet_angles = equallySpacedAngles(p.N);
 }
 
 }  // namespace
@@ -116,25 +215,12 @@ void bindModel(py::module_& m) {
     }
   });
 
-  py::enum_<StiffnessShape>(m, "StiffnessShape", "Shape of the mesh-stiffness wave")
-      .value("rectangular", StiffnessShape::Rectangular)
-      .value("geometry", StiffnessShape::Geometry);
-  py::enum_<DrumPosition>(m, "DrumPosition", "Front or rear drum")
-      .value("front", DrumPosition::Front)
-      .value("rear", DrumPosition::Rear);
-  py::enum_<ChipDepthMode>(m, "ChipDepthMode", "Chip depth from the delayed or the instant speed")
-      .value("delayed", ChipDepthMode::Delayed)
-      .value("quasi_static", ChipDepthMode::QuasiStatic);
-  py::enum_<Connection>(m, "Connection", "Winding connection of the direct-on-line supply")
-      .value("star", Connection::Star)
-      .value("delta", Connection::Delta);
-
   py::class_<SourceRef>(m, "SourceRef", "Where a value was read from")
       .def_readonly("file", &SourceRef::file, "model file path")
       .def_readonly("line", &SourceRef::line, "1-based line, 0 when not from a file")
       .def_readonly("element", &SourceRef::element, "XML element name");
 
-  py::class_<BodyParams>(m, "BodyParams", "A rigid body on its rotation axis")
+  py::class_<BodyParams>(m, "BodyParams", "A rigid body on its rotation axis (the URDF part)")
       .def_readwrite("link", &BodyParams::link, "URDF link name")
       .def_readwrite("mass", &BodyParams::mass, "mass, kg")
       .def_readwrite("J", &BodyParams::J, "polar moment of inertia about the axis, kg m^2")
@@ -143,177 +229,60 @@ void bindModel(py::module_& m) {
       .def_readonly("where", &BodyParams::where);
   py::bind_vector<std::vector<BodyParams>>(m, "BodyList");
 
-  py::class_<ToothBodyParams>(m, "ToothBodyParams", "Gear steel and tooth root")
-      .def_readwrite("dedendum", &ToothBodyParams::dedendum, "dedendum coefficient h_f*, -")
-      .def_readwrite("E", &ToothBodyParams::E, "Young's modulus, Pa")
-      .def_readwrite("nu", &ToothBodyParams::nu, "Poisson's ratio, -");
-
-  py::class_<MeshParams>(m, "MeshParams", "Stiffness, damping, error and backlash of a mesh")
-      .def_readwrite("k_single", &MeshParams::k_single, "single-pair stiffness, N/m")
-      .def_readwrite("k_double", &MeshParams::k_double, "double-pair stiffness, N/m")
-      .def_readwrite("zeta", &MeshParams::zeta, "damping ratio, -")
-      .def_readwrite("e_a", &MeshParams::e_a, "profile error amplitude, m")
-      .def_readwrite("e_phase", &MeshParams::e_phase, "profile error phase, rad")
-      .def_readwrite("backlash", &MeshParams::backlash, "total backlash, m (0: none)")
-      .def_readwrite("shape", &MeshParams::shape, "StiffnessShape")
-      .def_readonly("where", &MeshParams::where);
-
-  py::class_<ShaftParams>(m, "ShaftParams", "Torsional shaft coupling with a ratio")
-      .def_readwrite("from_", &ShaftParams::from, "driving body (link name)")
-      .def_readwrite("to", &ShaftParams::to, "driven body (link name)")
-      .def_readwrite("ratio", &ShaftParams::ratio, "speed ratio from/to, -")
-      .def_readwrite("k", &ShaftParams::k, "torsional stiffness, N m/rad")
-      .def_readwrite("c", &ShaftParams::c, "torsional damping, N m s/rad")
-      .def_readonly("where", &ShaftParams::where);
-
-  py::class_<PlanetaryParams>(m, "PlanetaryParams", "The planetary stage")
+  // Each element's class: its attributes from the schema, then the parts that are not
+  // attributes (the URDF bodies, the child elements).
+  recordClass<MeshParams>(m, "MeshParams", "shearer:mesh");
+  recordClass<ToothFaultParams>(m, "ToothFaultParams", "shearer:fault");
+  py::bind_vector<std::vector<ToothFaultParams>>(m, "FaultList");
+  recordClass<ShaftParams>(m, "ShaftParams", "shearer:shaft");
+  recordClass<PlanetaryParams>(m, "PlanetaryParams", "shearer:planetary")
       .def_property(
-          "N", [](const PlanetaryParams& p) { return p.N; }, &setPlanetCount,
-          "number of planets; planet_angles that are the equally spaced ones (the default) "
-          "follow a new count, others are kept (validate() then checks them)")
-      .def_readwrite("z_s", &PlanetaryParams::z_s, "sun teeth")
-      .def_readwrite("z_p", &PlanetaryParams::z_p, "planet teeth")
-      .def_readwrite("z_r", &PlanetaryParams::z_r, "ring teeth")
-      .def_readwrite("module", &PlanetaryParams::module, "module, m")
-      .def_readwrite("alpha", &PlanetaryParams::alpha, "pressure angle, rad")
-      .def_readwrite("face_width", &PlanetaryParams::face_width, "face width, m")
-      .def_readwrite("addendum", &PlanetaryParams::addendum, "addendum coefficient h_a*, -")
-      .def_readwrite("teeth", &PlanetaryParams::teeth, "ToothBodyParams of the three gears")
-      .def_readwrite("r_bore_sun", &PlanetaryParams::r_bore_sun, "sun bore radius, m")
-      .def_readwrite("r_bore_planet", &PlanetaryParams::r_bore_planet, "planet bore radius, m")
-      .def_readwrite("r_rim_ring", &PlanetaryParams::r_rim_ring, "ring rim outer radius, m")
-      .def_property("planet_angles", &planetAngles, &setPlanetAngles,
-                    "planet angles phi_n, rad: a tuple (read-only in place; assign a new "
-                    "sequence of numbers, or [] for the default, equally spaced for N)")
-      .def_readwrite("gamma_rs", &PlanetaryParams::gamma_rs,
-                     "sun/ring mesh phase offset, cycles in [0, 1)")
+          "planets", [](const PlanetaryParams& p) { return p.N; }, &setPlanetCount,
+          (attributeDoc(*findElementSpec("shearer:planetary"),
+                        *findElementSpec("shearer:planetary")->find("planets")) +
+           " Angles that are the equally spaced ones (the default) follow a new count, others "
+           "are kept (validate() then checks them).")
+              .c_str())
+      .def_property(
+          "planet_angles",
+          [](const PlanetaryParams& p) { return toPython(AttrValue(p.planet_angles)); },
+          &setPlanetAngles,
+          (attributeDoc(*findElementSpec("shearer:planetary"),
+                        *findElementSpec("shearer:planetary")->find("planet_angles")) +
+           " A tuple: assign a new sequence of numbers, or [] for the default.")
+              .c_str())
       .def_readwrite("sun_planet", &PlanetaryParams::sun_planet, "MeshParams, external")
       .def_readwrite("ring_planet", &PlanetaryParams::ring_planet, "MeshParams, internal")
-      .def_readwrite("k_r", &PlanetaryParams::k_r, "ring support stiffness, N m/rad")
-      .def_readwrite("c_r", &PlanetaryParams::c_r, "ring support damping, N m s/rad")
-      .def_readwrite("sun", &PlanetaryParams::sun, "BodyParams")
-      .def_readwrite("planet", &PlanetaryParams::planet, "BodyParams of one planet")
-      .def_readwrite("carrier", &PlanetaryParams::carrier, "BodyParams")
-      .def_readwrite("ring", &PlanetaryParams::ring, "BodyParams")
-      .def_readonly("where", &PlanetaryParams::where);
-
-  py::class_<SpurStageParams>(m, "SpurStageParams", "An explicit parallel-axis spur pair")
-      .def_readwrite("name", &SpurStageParams::name)
-      .def_readwrite("driver", &SpurStageParams::driver, "driving gear's link name")
-      .def_readwrite("driven", &SpurStageParams::driven, "driven gear's link name")
-      .def_readwrite("z_1", &SpurStageParams::z_1, "driver teeth")
-      .def_readwrite("z_2", &SpurStageParams::z_2, "driven teeth")
-      .def_readwrite("module", &SpurStageParams::module, "module, m")
-      .def_readwrite("alpha", &SpurStageParams::alpha, "pressure angle, rad")
-      .def_readwrite("face_width", &SpurStageParams::face_width, "face width, m")
-      .def_readwrite("addendum", &SpurStageParams::addendum, "addendum coefficient, -")
-      .def_readwrite("teeth", &SpurStageParams::teeth, "ToothBodyParams of both gears")
-      .def_readwrite("r_bore_1", &SpurStageParams::r_bore_1, "driver bore radius, m")
-      .def_readwrite("r_bore_2", &SpurStageParams::r_bore_2, "driven bore radius, m")
-      .def_readwrite("phase", &SpurStageParams::phase, "mesh cycle phase, cycles in [0, 1)")
-      .def_readwrite("mesh", &SpurStageParams::mesh, "MeshParams")
-      .def_readonly("where", &SpurStageParams::where);
+      .def_readwrite("faults", &PlanetaryParams::faults, "FaultList of shearer:fault")
+      // The attributes sun, planet, carrier and ring are the links' names; the bodies:
+      .def_readwrite("sun_body", &PlanetaryParams::sun, "BodyParams of the sun")
+      .def_readwrite("planet_body", &PlanetaryParams::planet, "BodyParams of one planet")
+      .def_readwrite("carrier_body", &PlanetaryParams::carrier, "BodyParams of the carrier")
+      .def_readwrite("ring_body", &PlanetaryParams::ring, "BodyParams of the ring");
+  recordClass<SpurStageParams>(m, "SpurStageParams", "shearer:parallel_stage")
+      .def_readwrite("mesh", &SpurStageParams::mesh, "MeshParams");
   py::bind_vector<std::vector<SpurStageParams>>(m, "StageList");
-
-  py::class_<DrumParams>(m, "DrumParams", "The cutting drum and its Goktan load law")
-      .def_readwrite("body", &DrumParams::body, "BodyParams")
-      .def_readwrite("D", &DrumParams::D, "pick-tip diameter, m")
-      .def_readwrite("N_l", &DrumParams::N_l, "transversal pick lines")
-      .def_readwrite("m_l", &DrumParams::m_l, "picks in one transversal line")
-      .def_readwrite("alpha_a", &DrumParams::alpha_a, "pick attack angle, rad")
-      .def_readwrite("psi", &DrumParams::psi, "pick-coal friction angle, rad")
-      .def_readwrite("position", &DrumParams::position, "DrumPosition")
-      .def_readwrite("H", &DrumParams::H, "seam height, m (rear drum)")
-      .def_readwrite("chip_depth", &DrumParams::chip_depth, "ChipDepthMode")
-      .def_readwrite("kappa", &DrumParams::kappa, "random load fluctuation, relative RMS, -")
-      .def_readwrite("fluct_bandwidth", &DrumParams::fluct_bandwidth,
-                     "bandwidth of the fluctuation, Hz")
-      .def_readonly("where", &DrumParams::where);
-
-  py::class_<CoalParams>(m, "CoalParams", "Coal seam strengths")
-      .def_readwrite("sigma_t_hard", &CoalParams::sigma_t_hard, "hard seam tensile strength, Pa")
-      .def_readwrite("sigma_t_soft", &CoalParams::sigma_t_soft, "soft seam tensile strength, Pa")
-      .def_readonly("where", &CoalParams::where);
-
-  py::class_<OperatingPoint>(m, "OperatingPoint", "The operating point the model declares")
-      .def_readwrite("w_m", &OperatingPoint::w_m, "motor speed, rad/s")
-      .def_readwrite("v_q", &OperatingPoint::v_q, "haul speed, m/s")
-      .def_readwrite("hard", &OperatingPoint::hard, "hard seam (True) or soft")
-      .def_readonly("where", &OperatingPoint::where);
-
-  py::class_<MotorParams>(m, "MotorParams", "Squirrel-cage induction machine")
-      .def_readwrite("body", &MotorParams::body, "BodyParams of the rotor")
-      .def_readwrite("R_s", &MotorParams::R_s, "stator resistance, ohm")
-      .def_readwrite("R_r", &MotorParams::R_r, "rotor resistance, ohm")
-      .def_readwrite("L_ls", &MotorParams::L_ls, "stator leakage inductance, H")
-      .def_readwrite("L_lr", &MotorParams::L_lr, "rotor leakage inductance, H")
-      .def_readwrite("L_m", &MotorParams::L_m, "magnetising inductance, H")
-      .def_readwrite("p", &MotorParams::p, "pole pairs")
-      .def_readwrite("P_rated", &MotorParams::P_rated, "rated power, W")
-      .def_readwrite("V_rated", &MotorParams::V_rated, "rated RMS line-line voltage, V")
-      .def_readwrite("f_rated", &MotorParams::f_rated, "rated frequency, Hz")
-      .def_readwrite("I_rated", &MotorParams::I_rated, "rated RMS current, A")
-      .def_readonly("where", &MotorParams::where);
-
-  py::class_<IdealDriveParams>(m, "IdealDriveParams", "The ideal speed source (PI)")
-      .def(py::init<>())
-      .def_readwrite("Kp", &IdealDriveParams::Kp, "N m s/rad")
-      .def_readwrite("Ki", &IdealDriveParams::Ki, "N m/rad")
-      .def_readwrite("T_max", &IdealDriveParams::T_max, "torque limit, N m (0: unlimited)");
-  py::class_<DtcDriveParams>(m, "DtcDriveParams", "The DTC inverter")
-      .def(py::init<>())
-      .def_readwrite("V_dc", &DtcDriveParams::V_dc, "DC link voltage, V")
-      .def_readwrite("T_s", &DtcDriveParams::T_s, "DTC sampling period, s")
-      .def_readwrite("T_speed", &DtcDriveParams::T_speed, "speed loop period, s")
-      .def_readwrite("d_psi", &DtcDriveParams::d_psi, "flux hysteresis half band, Wb")
-      .def_readwrite("d_T", &DtcDriveParams::d_T, "torque hysteresis half band, N m")
-      .def_readwrite("psi_ref", &DtcDriveParams::psi_ref, "stator flux reference, Wb")
-      .def_readwrite("w_base", &DtcDriveParams::w_base, "base speed (mechanical), rad/s")
-      .def_readwrite("Kp", &DtcDriveParams::Kp, "speed PI gain, N m s/rad")
-      .def_readwrite("Ki", &DtcDriveParams::Ki, "speed PI integral gain, N m/rad")
-      .def_readwrite("T_max", &DtcDriveParams::T_max, "torque reference limit, N m")
-      .def_readwrite("ramp_max", &DtcDriveParams::ramp_max, "speed reference rate limit, rad/s^2")
-      .def_readwrite("true_flux", &DtcDriveParams::true_flux, "use the machine's true flux");
-  py::class_<DolDriveParams>(m, "DolDriveParams", "The grid, direct on line")
-      .def(py::init<>())
-      .def_readwrite("V_line", &DolDriveParams::V_line, "RMS line-line voltage, V")
-      .def_readwrite("f_grid", &DolDriveParams::f_grid, "grid frequency, Hz")
-      .def_readwrite("connection", &DolDriveParams::connection, "Connection")
-      .def_readwrite("t_on", &DolDriveParams::t_on, "switch-on time, s");
-
-  py::class_<DriveParams>(m, "DriveParams",
-                          "The drive: type 'ideal', 'dtc' or 'dol'; assigning dtc or dol "
-                          "selects that kind")
-      .def_property_readonly("type", [](const DriveParams& d) { return driveTypeName(d.type()); })
-      .def_readwrite("ideal", &DriveParams::ideal, "IdealDriveParams (always present)")
-      .def_property(
-          "dtc",
-          [](DriveParams& d) -> DtcDriveParams* { return std::get_if<DtcDriveParams>(&d.kind); },
-          [](DriveParams& d, const DtcDriveParams& p) { d.kind = p; },
-          py::return_value_policy::reference_internal, "DtcDriveParams, None for another kind")
-      .def_property(
-          "dol",
-          [](DriveParams& d) -> DolDriveParams* { return std::get_if<DolDriveParams>(&d.kind); },
-          [](DriveParams& d, const DolDriveParams& p) { d.kind = p; },
-          py::return_value_policy::reference_internal, "DolDriveParams, None for another kind")
-      .def(
-          "select_ideal", [](DriveParams& d) { d.kind = IdealDriveKind{}; },
-          "Selects the ideal speed source")
-      .def_readonly("where", &DriveParams::where);
+  recordClass<DrumParams>(m, "DrumParams", "shearer:drum")
+      .def_readwrite("body", &DrumParams::body, "BodyParams");
+  recordClass<CoalParams>(m, "CoalParams", "shearer:coal");
+  recordClass<OperatingPoint>(m, "OperatingPoint", "shearer:operating_point");
+  recordClass<MotorParams>(m, "MotorParams", "shearer:motor")
+      .def_readwrite("body", &MotorParams::body, "BodyParams of the rotor");
+  recordClass<DriveParams>(m, "DriveParams", "shearer:drive");
 
   py::class_<Model>(m, "Model", "A loaded model, SI units (models/README.md)")
       .def_readwrite("name", &Model::name, "URDF robot name")
       .def_readonly("source_file", &Model::source_file, "file it was loaded from")
-      .def_readwrite("motor", &Model::motor, "MotorParams")
-      .def_readwrite("drive", &Model::drive, "DriveParams")
+      .def_readwrite("operating_point", &Model::op, "OperatingPoint (shearer:operating_point)")
+      .def_readwrite("motor", &Model::motor, "MotorParams (shearer:motor)")
+      .def_readwrite("drive", &Model::drive, "DriveParams (shearer:drive)")
       .def_readwrite("shafts", &Model::shafts, "BodyList: extra bodies of explicit stages")
-      .def_readwrite("stages", &Model::stages, "StageList: explicit parallel stages")
+      .def_readwrite("stages", &Model::stages, "StageList (shearer:parallel_stage)")
       .def_readwrite("input_shaft", &Model::input_shaft, "ShaftParams, motor -> sun")
-      .def_readwrite("planetary", &Model::planetary, "PlanetaryParams")
+      .def_readwrite("planetary", &Model::planetary, "PlanetaryParams (shearer:planetary)")
       .def_readwrite("output_shaft", &Model::output_shaft, "ShaftParams, carrier -> drum")
-      .def_readwrite("drum", &Model::drum, "DrumParams")
-      .def_readwrite("coal", &Model::coal, "CoalParams")
-      .def_readwrite("op", &Model::op, "OperatingPoint")
+      .def_readwrite("drum", &Model::drum, "DrumParams (shearer:drum)")
+      .def_readwrite("coal", &Model::coal, "CoalParams (shearer:coal)")
       .def_property_readonly("total_ratio", &totalRatio, "motor speed / drum speed, -")
       .def("write", &writeFile, py::arg("path"),
            "Writes the resolved model (every default filled in) to path")

@@ -18,11 +18,11 @@ def equally_spaced(n):
 
 def test_planet_count_moves_the_default_angles(default_model):
     m = shearer.load_model(default_model)  # the file gives no planet_angles
-    m.planetary.N = 3
+    m.planetary.planets = 3
     assert m.planetary.planet_angles == pytest.approx(equally_spaced(3), abs=ANGLE_TOL)
     m.validate()
     back = shearer.load_model_string(m.to_string(), name="three.urdf")
-    assert back.planetary.N == 3
+    assert back.planetary.planets == 3
 
 
 def test_planet_count_keeps_a_layout_of_its_own(default_model):
@@ -30,7 +30,7 @@ def test_planet_count_keeps_a_layout_of_its_own(default_model):
     step = 2 * math.pi / (17 + 67)  # one tooth of sun + ring, the assembly grid (17/67)
     own = (1 * step, 22 * step, 43 * step, 64 * step)  # the default turned by one tooth
     m.planetary.planet_angles = own
-    m.planetary.N = 3
+    m.planetary.planets = 3
     assert m.planetary.planet_angles == pytest.approx(own, abs=0)
     with pytest.raises(shearer.ModelError) as info:
         m.validate()

@@ -2,6 +2,7 @@
 #include "calibration/model_parameters.h"
 
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <tuple>
@@ -53,48 +54,15 @@ std::pair<const ElementSpec*, const AttributeSpec*> splitName(const std::string&
   return {e, e ? e->find(name.substr(dot + 1)) : nullptr};
 }
 
-// Where the value of `attribute` of the single element `element` stands in a written model
-// (writeModel: the element's start tag, then one attribute a line): {offset, length}.
-std::pair<std::size_t, std::size_t> valueSpan(const std::string& text, const std::string& element,
-                                              const std::string& attribute) {
-  const std::string tag = "<" + element;
-  std::size_t start = text.find(tag);
-  while (start != std::string::npos &&
-         !std::isspace(static_cast<unsigned char>(text[start + tag.size()])))
-    start = text.find(tag, start + 1);
-  if (start != std::string::npos) {
-    const std::size_t end = text.find('>', start);
-    const std::string key = " " + attribute + "=\"";
-    const std::size_t at = text.find(key, start);
-    if (at != std::string::npos && at < end) {
-      const std::size_t from = at + key.size();
-      return {from, text.find('"', from) - from};
-    }
-  }
-  throw std::invalid_argument(element + " " + attribute +
-                              " is not written for this model and cannot be changed");
-}
-
-// Sets the attribute to the file text `value`: the model written out, the value replaced,
-// read back (every model check runs on it).
-void setThroughText(Model& model, const std::string& element, const std::string& attribute,
-                    const std::string& value) {
-  std::string text = writeModel(model);
-  const auto [at, length] = valueSpan(text, element, attribute);
-  text.replace(at, length, value);
-  const std::string file = model.source_file;
-  model = loadModelFromString(text, file.empty() ? "<calibration>" : file);
-  model.source_file = file;
-}
-
-// The attribute's value in the written model, SI.
-double getThroughText(const Model& model, const std::string& element, const std::string& attribute,
-                      Quantity q) {
-  const std::string text = writeModel(model);
-  const auto [at, length] = valueSpan(text, element, attribute);
-  const ParsedValue v = parseQuantity(text.substr(at, length), q);
-  if (!v.ok) throw std::logic_error(element + " " + attribute + " written as: " + v.problem);
-  return v.value;
+// The record of the parameter's element in `model`, where its attribute applies; throws
+// std::invalid_argument where it does not (a DTC gain of a model whose drive is not dtc).
+template <class M>
+auto recordOf(const ModelParameter& p, M& model) {
+  auto* r = p.element_spec->recordIn(model);
+  if (!p.attribute_spec->appliesTo(r))
+    throw std::invalid_argument(p.element + " " + p.attribute +
+                                " is not written for this model and cannot be changed");
+  return r;
 }
 
 }  // namespace
@@ -105,17 +73,16 @@ std::string ModelParameter::unit() const {
 }
 
 double ModelParameter::get(const Model& model) const {
-  if (field) return std::get<double>(field.get(model));
-  return getThroughText(model, element, attribute, quantity);
+  return std::get<double>(attribute_spec->field.get(recordOf(*this, model)));
 }
 
 void ModelParameter::set(Model& model, double value) const {
-  if (field) {
-    field.set(model, AttrValue(value));
-    return;
-  }
-  const std::string unit = siUnit(quantity);
-  setThroughText(model, element, attribute, formatNumber(value) + (unit.empty() ? "" : " " + unit));
+  if (!std::isfinite(value) || !range.contains(value))
+    throw ModelError(
+        {model.source_file, 0, element}, attribute,
+        formatNumber(value) + " " + unit() + " is out of range",
+        "a value " + (range.text.empty() ? std::string("that is finite") : range.text));
+  attribute_spec->field.set(recordOf(*this, model), AttrValue(value));
 }
 
 FitParameter ModelParameter::fitParameter(const Model& model) const {
@@ -183,7 +150,8 @@ ModelParameter findModelParameter(const std::string& name) {
   p.name = name;
   p.quantity = attribute->quantity;
   p.range = attribute->range;
-  p.field = attribute->field;
+  p.element_spec = element;
+  p.attribute_spec = attribute;
   return p;
 }
 
@@ -194,10 +162,11 @@ void setModelChoice(Model& model, const std::string& name, const std::string& wo
   std::string words;
   for (const auto& c : attribute->choices) {
     if (c == word) {
-      if (attribute->field)
-        attribute->field.set(model, AttrValue(word));
-      else
-        setThroughText(model, element->name, attribute->name, word);
+      // The model keeps its value unless the new one passes the model checks.
+      Model changed = model;
+      attribute->field.set(element->recordIn(changed), AttrValue(word));
+      validateModel(changed);
+      model = std::move(changed);
       return;
     }
     words += (words.empty() ? "" : ", ") + c;

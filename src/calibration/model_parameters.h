@@ -1,6 +1,5 @@
 // The numeric attributes of a model file that a fit may change, found by their names in the
-// schema and set through its field bindings, or through the model file's text for an
-// attribute without one (docs/rig.md, "Calibration").
+// schema and set through its field bindings (docs/rig.md, "Calibration").
 #pragma once
 
 #include <string>
@@ -12,23 +11,23 @@
 
 namespace shearer {
 
-/// One numeric attribute of the schema: where it is and how to read and set it. A bound
-/// attribute is read and set through its FieldBinding; any other attribute of an element
-/// that appears exactly once in <robot> through the model's text: the model is written out
-/// (writeModel), the attribute's value replaced, and the text read back, which also runs
-/// every model check on the new value.
+/// One numeric attribute of an element that appears exactly once: where it is and how to read
+/// and set it, through the schema's field binding.
 struct ModelParameter {
   std::string element;    ///< the element, e.g. "shearer:coal"
   std::string attribute;  ///< the attribute, e.g. "sigma_t_hard"
   std::string name;       ///< the name the fit reports, e.g. "sigma_t_hard" or "drum.attack_angle"
   Quantity quantity = Quantity::Dimensionless;
-  Range range;         ///< the schema's range, SI
-  FieldBinding field;  ///< the schema's binding to the Model field
+  Range range;                                    ///< the schema's range, SI
+  const ElementSpec* element_spec = nullptr;      ///< the schema's element
+  const AttributeSpec* attribute_spec = nullptr;  ///< the schema's attribute, with its binding
   /// The SI unit symbol, "-" when dimensionless.
   std::string unit() const;
-  /// The value in the model, SI.
+  /// The value in the model, SI; throws std::invalid_argument when the attribute does not
+  /// apply to the model (a DTC gain of a drive that is not dtc).
   double get(const Model& model) const;
-  /// Sets the value (SI) in the model.
+  /// Sets the value (SI) in the model; throws as get(), and ModelError naming the element and
+  /// the attribute for a value out of the schema's range.
   void set(Model& model, double value) const;
   /// The fit parameter with this range, starting from the model's value.
   FitParameter fitParameter(const Model& model) const;
@@ -47,7 +46,7 @@ ModelParameter findModelParameter(const std::string& name);
 std::vector<std::string> fittableParameterNames();
 
 /// Sets the choice attribute "element.attribute" (e.g. "drum.cutting_law") to `word`,
-/// through its binding or the model's text as ModelParameter; throws std::invalid_argument
+/// through its binding; throws std::invalid_argument
 /// for an unknown attribute or a word that is not one of its choices, ModelError when the
 /// model with it fails the model checks.
 void setModelChoice(Model& model, const std::string& name, const std::string& word);

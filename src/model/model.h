@@ -1,14 +1,23 @@
 // The model structs: every parameter of the cutting drive in SI units, loaded once from a
 // model file and never changed afterwards. Nothing here depends on Simbody, urdfdom or an
-// XML parser; the loader (model_io.h) fills these structs and the builder reads them.
+// XML parser; the loader (model_io.h) fills these structs and the builder reads them. Where a
+// force element has a parameter struct of its own (the machine, the DTC drive, the grid, the
+// ideal drive, the mesh law, the shaft law), the model holds that struct itself: each value is
+// declared once, in forces/, and reaches the force element without a copy.
 // The defaults of a model are the schema's alone (model/schema.cpp, listed in
 // models/README.md): the fields here start at zero, the loader fills every one, and a model
 // built in code sets every field it uses.
 #pragma once
 
 #include <string>
-#include <variant>
 #include <vector>
+
+#include "forces/dtc_controller.h"
+#include "forces/gear_mesh_law.h"
+#include "forces/grid_supply.h"
+#include "forces/ideal_drive_law.h"
+#include "forces/induction_machine.h"
+#include "forces/shaft_coupling_law.h"
 
 namespace shearer {
 
@@ -42,26 +51,21 @@ struct ToothBodyParams {
   double nu = 0;        ///< Poisson's ratio, -, in [0, 0.5)
 };
 
-/// Stiffness, damping, error and backlash of one gear mesh (docs/theory.md sections 3.1-3.2).
-struct MeshParams {
-  double k_single = 0;  ///< single-tooth-pair stiffness, N/m, > 0
-  double k_double = 0;  ///< double-tooth-pair stiffness, N/m, >= k_single
-  double zeta = 0;      ///< mesh damping ratio, -, >= 0
-  double e_a = 0;       ///< profile error amplitude, m, >= 0
-  double e_phase = 0;   ///< profile error phase, rad
-  double backlash = 0;  ///< total backlash b, m, >= 0 (0: no dead band)
+/// Stiffness, damping, error and backlash of one gear mesh (docs/theory.md sections 3.1-3.2):
+/// the mesh law's own parameters (GearMeshParams: k_single, k_double, e_a, e_phase, backlash)
+/// and how the model derives the rest of the law.
+struct MeshParams : GearMeshParams {
+  double zeta = 0;  ///< mesh damping ratio, -, >= 0
   StiffnessShape shape = StiffnessShape::Rectangular;
   SourceRef where;
 };
 
-/// Torsional shaft coupling between two bodies with a ratio (docs/theory.md section 2):
+/// Torsional shaft coupling between two bodies with a ratio (docs/theory.md section 2): the
+/// coupling law's own parameters (ShaftCouplingLaw: k, c, ratio) and the two bodies.
 /// e = theta_from - ratio * theta_to, T = k e + c de/dt; torque on "from" -T, on "to" +ratio T.
-struct ShaftParams {
+struct ShaftParams : ShaftCouplingLaw {
   std::string from;  ///< driving body (link name)
   std::string to;    ///< driven body (link name)
-  double ratio = 0;  ///< speed ratio from/to, -, > 0
-  double k = 0;      ///< torsional stiffness, N m/rad, > 0
-  double c = 0;      ///< torsional damping, N m s/rad, >= 0
   SourceRef where;
 };
 
@@ -185,15 +189,11 @@ struct OperatingPoint {
   SourceRef where;
 };
 
-/// Squirrel-cage induction machine (docs/theory.md section 5), rotor referred to the stator.
-struct MotorParams {
+/// Squirrel-cage induction machine (docs/theory.md section 5), rotor referred to the stator:
+/// the machine's own parameters (InductionMachineParams: R_s, R_r, L_ls, L_lr, L_m, p), the
+/// rotor body and the ratings.
+struct MotorParams : InductionMachineParams {
   BodyParams body;     ///< rotor (and lumped parallel stages when no explicit stages)
-  double R_s = 0;      ///< stator resistance, ohm, > 0
-  double R_r = 0;      ///< rotor resistance, ohm, > 0
-  double L_ls = 0;     ///< stator leakage inductance, H, > 0
-  double L_lr = 0;     ///< rotor leakage inductance, H, > 0
-  double L_m = 0;      ///< magnetising inductance, H, > 0
-  int p = 0;           ///< pole pairs, >= 1
   double P_rated = 0;  ///< rated power, W (informative)
   double V_rated = 0;  ///< rated RMS line-line voltage, V
   double f_rated = 0;  ///< rated frequency, Hz
@@ -201,59 +201,25 @@ struct MotorParams {
   SourceRef where;
 };
 
-/// Which supply drives the motor body, in the order of DriveParams::kind's alternatives.
+/// Which supply drives the motor body, in the order of the schema's words.
 enum class DriveType { Ideal, Dtc, Dol };
-/// Winding connection of the direct-on-line supply.
-enum class Connection { Star, Delta };
 
-/// The ideal speed source: T = Kp (w_ref - w) + Ki * integral(w_ref - w), clamped to +-T_max.
-/// Every model has one: it drives the motor body with type="ideal" and with a scenario's
-/// `--drive ideal`, whatever the model's own drive.
-struct IdealDriveParams {
-  double Kp = 0;     ///< N m s/rad
-  double Ki = 0;     ///< N m/rad
-  double T_max = 0;  ///< torque limit, N m (0: unlimited)
-};
-
-/// The ideal drive selected (type="ideal"): no parameters beyond DriveParams::ideal.
-struct IdealDriveKind {};
-
-/// The DTC inverter (docs/theory.md section 6).
-struct DtcDriveParams {
-  double V_dc = 0;         ///< DC link voltage, V
-  double T_s = 0;          ///< DTC sampling period, s
-  double T_speed = 0;      ///< speed loop period, s
-  double d_psi = 0;        ///< flux hysteresis half band, Wb
-  double d_T = 0;          ///< torque hysteresis half band, N m
-  double psi_ref = 0;      ///< stator flux reference, Wb
-  double w_base = 0;       ///< base speed for field weakening, rad/s (mechanical)
-  double Kp = 0;           ///< speed PI gain, N m s/rad
-  double Ki = 0;           ///< speed PI integral gain, N m/rad
-  double T_max = 0;        ///< torque reference limit, N m
-  double ramp_max = 0;     ///< speed reference rate limit, rad/s^2
-  bool true_flux = false;  ///< use the machine's true flux instead of the estimator
-};
-
-/// The grid, direct on line.
-struct DolDriveParams {
-  double V_line = 0;  ///< RMS line-line voltage, V
-  double f_grid = 0;  ///< Hz
-  Connection connection = Connection::Star;
-  double t_on = 0;  ///< switch-on time, s
-};
-
-/// The drive of the motor body: one of the three kinds, with the ideal source always at hand.
+/// The drive of the motor body: which supply, and the parameters of each (the force elements'
+/// own structs). Every model has the ideal source: it drives the motor body with
+/// type="ideal" and with a scenario's `--drive ideal`, whatever the model's own drive. The
+/// parameters of the kinds not selected are the file's (checked) or the schema's defaults;
+/// they are not written and not compared.
 struct DriveParams {
-  std::variant<IdealDriveKind, DtcDriveParams, DolDriveParams> kind;
-  IdealDriveParams ideal;  ///< the ideal source (type="ideal" or a scenario's --drive ideal)
+  DriveType type = DriveType::Ideal;
+  IdealDriveLaw ideal;  ///< the ideal source (type="ideal" or a scenario's --drive ideal)
+  DtcParams dtc;        ///< the DTC inverter, used when type is Dtc
+  GridSupply grid;      ///< the grid, direct on line, used when type is Dol
   SourceRef where;
 
-  /// Which kind the model selects.
-  DriveType type() const { return DriveType(kind.index()); }
   /// The DTC inverter, or nullptr when the model selects another kind.
-  const DtcDriveParams* dtc() const { return std::get_if<DtcDriveParams>(&kind); }
+  const DtcParams* selectedDtc() const { return type == DriveType::Dtc ? &dtc : nullptr; }
   /// The grid supply, or nullptr when the model selects another kind.
-  const DolDriveParams* dol() const { return std::get_if<DolDriveParams>(&kind); }
+  const GridSupply* selectedGrid() const { return type == DriveType::Dol ? &grid : nullptr; }
 };
 
 /// A whole loaded model: the cutting drive from motor to drum.

@@ -312,8 +312,8 @@ void checkChain(const Checker& c, const Model& m) {
 }
 
 void checkDrive(const Checker& c, const DriveParams& drive) {
-  if (const DtcDriveParams* dtc = drive.dtc()) {
-    const DtcDriveParams& d = *dtc;
+  if (const DtcParams* dtc = drive.selectedDtc()) {
+    const DtcParams& d = *dtc;
     const std::pair<const char*, double> must[] = {
         {"flux_band", d.d_psi}, {"torque_band", d.d_T}, {"Kp", d.Kp}, {"torque_max", d.T_max}};
     for (const auto& [attr, v] : must)
@@ -336,7 +336,7 @@ void checkDrive(const Checker& c, const DriveParams& drive) {
     if (d.T_speed < d.T_s)
       c.warn(drive.where, "speed_period", "speed-loop period is shorter than the DTC period T_s");
   }
-  if (drive.type() == DriveType::Ideal && !(drive.ideal.T_max > 0))
+  if (drive.type == DriveType::Ideal && !(drive.ideal.T_max > 0))
     c.fail(drive.where, "torque_max",
            "torque_max = " + num(drive.ideal.T_max) + " for an ideal drive",
            "a value > 0 for type=\"ideal\"");

@@ -459,13 +459,13 @@ class Loader {
     Model m;
     m.name = robot_->Attribute("name") ? robot_->Attribute("name") : "";
     m.source_file = src_.file();
+    // The single elements in schema order (a derived default may use an element read
+    // before it: the drive's from the motor), the planetary's meshes and faults, the stages,
+    // then the shafts (whose default bodies are those of the stages and the planetary).
     for (const ElementSpec& e : modelSchema())
-      if (e.isBound()) readBound(m, e);
-    readDrive(m.drive, m.motor);
-    readPlanetary(m.planetary);
+      if (e.single) readRecord(one(e.name), e, e.recordIn(m), m);
+    readPlanetaryChildren(m);
     readStages(m);
-    readDrum(m.drum);
-    readCoal(m.coal);
     readShafts(m);
     readBodies(m);
     checkModel(
@@ -732,163 +732,81 @@ class Loader {
     return ElementReader(src_, v[0], *findElementSpec(name));
   }
 
-  // A bound element (ElementSpec::isBound): every attribute read into its field.
-  void readBound(Model& m, const ElementSpec& spec) const {
-    const ElementReader r = one(spec.name);
-    spec.set_where(m, r.where());
-    for (const AttributeSpec& a : spec.attributes) {
-      switch (a.kind) {
-        case AttrKind::Number:
-          a.field.set(m, r.number(a.name));
-          break;
-        case AttrKind::Integer:
-          a.field.set(m, r.integer(a.name));
-          break;
-        case AttrKind::Text:
-          a.field.set(m, r.text(a.name));
-          break;
-        case AttrKind::Choice:
-          a.field.set(m, r.choice(a.name));
-          break;
-        case AttrKind::NumberList:
-          a.field.set(m, r.list(a.name));
-          break;
+  // One attribute's value: from the file, else its default text, else `context` (a default
+  // the enclosing element supplies), else its derived default from the record read so far.
+  static AttrValue readAttribute(const ElementReader& r, const AttributeSpec& a, const void* rec,
+                                 const Model& m, const AttrValue* context) {
+    const bool present = r.has(a.name);
+    if (!present && a.required_when && a.required_when(rec)) r.missing(a.name, a.required_why);
+    const bool derived = !present && !a.required && a.default_value.empty();
+    AttrValue fallback;
+    if (derived) {
+      if (context)
+        fallback = *context;
+      else if (a.derive)
+        fallback = a.derive(rec, m);
+      else
+        throw std::logic_error(r.where().element + " " + a.name + ": no default");
+    }
+    switch (a.kind) {
+      case AttrKind::Number: {
+        const double f = derived ? std::get<double>(fallback) : std::nan("");
+        return a.percent ? r.fraction(a.name, f) : r.number(a.name, f);
       }
+      case AttrKind::Integer:
+        return r.integer(a.name);
+      case AttrKind::Text:
+        return r.text(a.name, derived ? std::get<std::string>(fallback) : "");
+      case AttrKind::Choice:
+        return r.choice(a.name);
+      case AttrKind::NumberList:
+        return derived ? fallback : r.list(a.name);
+    }
+    throw std::logic_error("unknown attribute kind");
+  }
+
+  // Every bound attribute of the element read into its record `rec`; `context` holds the
+  // defaults the enclosing element supplies (the shafts' bodies).
+  static void readRecord(const ElementReader& r, const ElementSpec& spec, void* rec, const Model& m,
+                         const std::map<std::string, AttrValue>& context = {}) {
+    spec.set_where(rec, r.where());
+    for (const AttributeSpec& a : spec.attributes) {
+      if (!a.field) continue;
+      const auto c = context.find(a.name);
+      a.field.set(rec, readAttribute(r, a, rec, m, c == context.end() ? nullptr : &c->second));
     }
   }
 
-  void readDrive(DriveParams& d, const MotorParams& mo) {
-    const ElementReader r = one("shearer:drive");
-    d.where = r.where();
-    const std::string type = r.choice("type");
-    const bool dtc = type == "dtc";
-    for (const char* attr : {"flux_band", "torque_band", "Kp", "Ki", "torque_max"})
-      if (dtc && !r.has(attr)) r.missing(attr, "required for type=\"dtc\"");
-    if (type == "ideal" && !r.has("torque_max"))
-      r.missing("torque_max", "required for type=\"ideal\"");
-    // Every attribute is read, so the values kept for another type are checked too; the model
-    // keeps the selected kind's.
-    const double w_s = 2 * kPi * mo.f_rated;
-    DtcDriveParams c;
-    c.V_dc = r.number("V_dc", 3 * std::sqrt(2.0) / kPi * mo.V_rated);
-    c.T_s = r.number("T_s");
-    c.T_speed = r.number("speed_period");
-    c.d_psi = r.number("flux_band", 0);
-    c.d_T = r.number("torque_band", 0);
-    c.psi_ref = r.number("flux_ref", std::sqrt(2.0 / 3.0) * mo.V_rated / w_s);
-    c.w_base = r.number("base_speed", w_s / mo.p);
-    c.Kp = r.number("Kp", 0);
-    c.Ki = r.number("Ki", 0);
-    c.T_max = r.number("torque_max", 0);
-    c.ramp_max = r.number("ramp_max");
-    c.true_flux = r.choice("flux_source") == "true";
-    d.ideal.Kp = r.number("ideal_Kp");
-    d.ideal.Ki = r.number("ideal_Ki");
-    d.ideal.T_max = c.T_max;
-    DolDriveParams g;
-    g.V_line = r.number("dol_voltage", mo.V_rated);
-    g.f_grid = r.number("dol_frequency", mo.f_rated);
-    g.connection = r.choice("connection") == "delta" ? Connection::Delta : Connection::Star;
-    g.t_on = r.number("switch_on");
-    if (type == "ideal")
-      d.kind = IdealDriveKind{};
-    else if (dtc)
-      d.kind = c;
-    else
-      d.kind = g;
+  MeshParams readMesh(const tinyxml2::XMLElement* e, const Model& m) const {
+    MeshParams mesh;
+    readRecord(ElementReader(src_, e, *findElementSpec("shearer:mesh")),
+               *findElementSpec("shearer:mesh"), &mesh, m);
+    return mesh;
   }
 
-  static ToothBodyParams readToothBody(const ElementReader& r) {
-    ToothBodyParams t;
-    t.dedendum = r.number("dedendum");
-    t.E = r.number("youngs_modulus");
-    t.nu = r.number("poisson_ratio");
-    return t;
-  }
-
-  MeshParams readMesh(const tinyxml2::XMLElement* e) const {
-    const ElementReader r(src_, e, *findElementSpec("shearer:mesh"));
-    MeshParams m;
-    m.where = r.where();
-    m.k_single = r.number("k_single");
-    m.k_double = r.number("k_double");
-    m.zeta = r.number("damping_ratio");
-    m.e_a = r.number("profile_error");
-    m.e_phase = r.number("profile_error_phase");
-    m.backlash = r.number("backlash");
-    m.shape =
-        r.choice("shape") == "geometry" ? StiffnessShape::Geometry : StiffnessShape::Rectangular;
-    return m;
-  }
-
-  ToothFaultParams readFault(const tinyxml2::XMLElement* e) const {
-    const ElementReader r(src_, e, *findElementSpec("shearer:fault"));
+  ToothFaultParams readFault(const tinyxml2::XMLElement* e, const Model& m) const {
+    const ElementSpec& spec = *findElementSpec("shearer:fault");
+    const ElementReader r(src_, e, spec);
     ToothFaultParams f;
-    f.where = r.where();
-    const std::string gear = r.choice("gear");
-    f.gear = gear == "sun" ? FaultGear::Sun : gear == "ring" ? FaultGear::Ring : FaultGear::Planet;
-    if (f.gear == FaultGear::Planet && !r.has("planet"))
-      r.missing("planet", "required for gear=\"planet\"");
-    f.planet = r.integer("planet");
+    readRecord(r, spec, &f, m);
     if (f.gear == FaultGear::Planet && f.planet < 1)
       r.fail("planet", "planet " + std::to_string(f.planet) + " of a planet tooth",
              "a planet number from 1");
     if (f.gear != FaultGear::Planet && r.has("planet"))
-      r.fail("planet", "a planet number on a " + gear + " tooth",
+      r.fail("planet", "a planet number on a " + r.choice("gear") + " tooth",
              "no planet attribute unless gear=\"planet\"");
-    f.tooth = r.integer("tooth");
-    const std::string type = r.choice("type");
-    f.type = type == "spall"     ? FaultType::Spall
-             : type == "missing" ? FaultType::Missing
-                                 : FaultType::RootCrack;
-    if (f.type == FaultType::RootCrack && !r.has("crack_depth"))
-      r.missing("crack_depth", "required for type=\"root_crack\"");
-    for (const char* attr : {"spall_width", "spall_length"})
-      if (f.type == FaultType::Spall && !r.has(attr))
-        r.missing(attr, "required for type=\"spall\"");
-    f.crack_depth = r.fraction("crack_depth", 0);
-    f.crack_angle = r.number("crack_angle");
-    f.crack_width_fraction = r.number("crack_width_fraction");
-    f.crack_profile =
-        r.choice("crack_profile") == "linear" ? CrackProfile::Linear : CrackProfile::Uniform;
-    f.spall_width = r.number("spall_width", 0);
-    f.spall_length = r.number("spall_length", 0);
-    f.spall_position = r.number("spall_position");
     return f;
   }
 
-  void readPlanetary(PlanetaryParams& p) {
+  // The meshes and faults inside <shearer:planetary>.
+  void readPlanetaryChildren(Model& m) {
+    PlanetaryParams& p = m.planetary;
     const ElementReader r = one("shearer:planetary");
-    p.where = r.where();
-    p.N = r.integer("planets");
-    p.z_s = r.integer("sun_teeth");
-    p.z_p = r.integer("planet_teeth");
-    p.z_r = r.integer("ring_teeth");
-    p.module = r.number("module");
-    p.alpha = r.number("pressure_angle");
-    p.face_width = r.number("face_width");
-    p.addendum = r.number("addendum");
-    p.teeth = readToothBody(r);
-    p.r_bore_sun =
-        r.number("sun_bore_radius", 0.5 * rootRadius(p.module, p.z_s, p.teeth.dedendum, false));
-    p.r_bore_planet =
-        r.number("planet_bore_radius", 0.5 * rootRadius(p.module, p.z_p, p.teeth.dedendum, false));
-    p.r_rim_ring = r.number("ring_rim_radius",
-                            rootRadius(p.module, p.z_r, p.teeth.dedendum, true) + 4 * p.module);
-    p.planet_angles = r.has("planet_angles") ? r.list("planet_angles") : equallySpacedAngles(p.N);
-    p.gamma_rs = r.number("ring_phase");
-    p.sun.link = r.text("sun");
-    p.planet.link = r.text("planet");
-    p.carrier.link = r.text("carrier");
-    p.ring.link = r.text("ring");
-    p.k_r = r.number("ring_support_stiffness");
-    p.c_r = r.number("ring_support_damping");
-
     const tinyxml2::XMLElement* meshes[2] = {nullptr, nullptr};
     const char* kinds[2] = {"sun_planet", "ring_planet"};
     for (const auto* c = r.element()->FirstChildElement(); c; c = c->NextSiblingElement()) {
       if (std::string(c->Name()) == "shearer:fault") {
-        p.faults.push_back(readFault(c));
+        p.faults.push_back(readFault(c, m));
         continue;
       }
       const ElementReader mr(src_, c, *findElementSpec("shearer:mesh"));
@@ -908,35 +826,21 @@ class Loader {
       if (!meshes[i])
         r.fail("", std::string("missing <shearer:mesh kind=\"") + kinds[i] + "\">",
                "one sun_planet and one ring_planet mesh inside <shearer:planetary>");
-    p.sun_planet = readMesh(meshes[0]);
-    p.ring_planet = readMesh(meshes[1]);
+    p.sun_planet = readMesh(meshes[0], m);
+    p.ring_planet = readMesh(meshes[1], m);
   }
 
   void readStages(Model& m) {
+    const ElementSpec& spec = *findElementSpec("shearer:parallel_stage");
     std::map<std::string, int> names;
-    for (const auto* e : all("shearer:parallel_stage")) {
-      const ElementReader r(src_, e, *findElementSpec("shearer:parallel_stage"));
+    for (const auto* e : all(spec.name)) {
+      const ElementReader r(src_, e, spec);
       SpurStageParams s;
-      s.where = r.where();
-      s.name = r.text("name");
+      readRecord(r, spec, &s, m);
       if (names.count(s.name))
         r.fail("name", "duplicate stage name " + quoted(s.name),
                "a unique name (the first is at line " + std::to_string(names[s.name]) + ")");
       names[s.name] = e->GetLineNum();
-      s.driver = r.text("driver");
-      s.driven = r.text("driven");
-      s.z_1 = r.integer("driver_teeth");
-      s.z_2 = r.integer("driven_teeth");
-      s.module = r.number("module");
-      s.alpha = r.number("pressure_angle");
-      s.face_width = r.number("face_width");
-      s.addendum = r.number("addendum");
-      s.teeth = readToothBody(r);
-      s.r_bore_1 = r.number("driver_bore_radius",
-                            0.5 * rootRadius(s.module, s.z_1, s.teeth.dedendum, false));
-      s.r_bore_2 = r.number("driven_bore_radius",
-                            0.5 * rootRadius(s.module, s.z_2, s.teeth.dedendum, false));
-      s.phase = r.number("phase");
       const tinyxml2::XMLElement* mesh = nullptr;
       for (const auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
         const ElementReader mr(src_, c, *findElementSpec("shearer:mesh"));
@@ -953,15 +857,16 @@ class Loader {
       if (!mesh)
         r.fail("", "stage " + quoted(s.name) + " has no <shearer:mesh>",
                "one <shearer:mesh> inside <shearer:parallel_stage>");
-      s.mesh = readMesh(mesh);
+      s.mesh = readMesh(mesh, m);
       m.stages.push_back(s);
     }
   }
 
   void readShafts(Model& m) {
+    const ElementSpec& spec = *findElementSpec("shearer:shaft");
     std::optional<ElementReader> readers[2];
-    for (const auto* e : all("shearer:shaft")) {
-      ElementReader r(src_, e, *findElementSpec("shearer:shaft"));
+    for (const auto* e : all(spec.name)) {
+      ElementReader r(src_, e, spec);
       const int i = r.choice("name") == "input" ? 0 : 1;
       if (readers[i])
         r.fail("name", "duplicate shaft " + quoted(r.choice("name")),
@@ -976,56 +881,10 @@ class Loader {
              std::string("missing <shearer:shaft name=\"") + names[i] + "\">",
              "one input and one output <shearer:shaft>");
     const std::string in_from = m.stages.empty() ? m.motor.body.link : m.stages.back().driven;
-    readShaft(*readers[0], in_from, m.planetary.sun.link, m.input_shaft);
-    readShaft(*readers[1], m.planetary.carrier.link, m.drum.body.link, m.output_shaft);
-  }
-
-  void readShaft(const ElementReader& r, const std::string& from, const std::string& to,
-                 ShaftParams& s) {
-    s.where = r.where();
-    s.from = r.text("from", from);
-    s.to = r.text("to", to);
-    s.ratio = r.number("ratio");
-    s.k = r.number("stiffness");
-    s.c = r.number("damping");
-  }
-
-  void readDrum(DrumParams& d) {
-    const ElementReader r = one("shearer:drum");
-    d.where = r.where();
-    d.body.link = r.text("link");
-    d.D = r.number("diameter");
-    d.N_l = r.integer("lines");
-    d.m_l = r.integer("picks_per_line");
-    d.alpha_a = r.number("attack_angle");
-    d.psi = r.number("friction_angle");
-    d.position = r.choice("position") == "rear" ? DrumPosition::Rear : DrumPosition::Front;
-    if (d.position == DrumPosition::Rear && !r.has("seam_height"))
-      r.missing("seam_height", "required for position=\"rear\"");
-    d.H = r.number("seam_height");
-    d.chip_depth = r.choice("chip_depth") == "quasi_static" ? ChipDepthMode::QuasiStatic
-                                                            : ChipDepthMode::Delayed;
-    d.kappa = r.number("fluctuation");
-    d.fluct_bandwidth = r.number("fluctuation_bandwidth");
-    const std::string law = r.choice("cutting_law");
-    d.cutting_law = law == "evans"   ? DrumCuttingLaw::Evans
-                    : law == "power" ? DrumCuttingLaw::Power
-                                     : DrumCuttingLaw::Goktan;
-    d.tip_angle = r.number("tip_angle");
-    d.power_exponent = r.number("power_exponent");
-    d.power_ref_depth = r.number("power_reference_depth");
-    d.load = r.choice("load") == "picks" ? DrumLoadForm::Picks : DrumLoadForm::Mean;
-    d.lacing = r.number("lacing", kTwoPi / (static_cast<double>(d.N_l) * d.m_l));
-    d.pick_strength_variation = r.number("pick_strength_variation");
-  }
-
-  void readCoal(CoalParams& c) {
-    const ElementReader r = one("shearer:coal");
-    c.where = r.where();
-    c.sigma_t_hard = r.number("sigma_t_hard");
-    c.sigma_t_soft = r.number("sigma_t_soft");
-    c.sigma_c_hard = r.number("sigma_c_hard");
-    c.sigma_c_soft = r.number("sigma_c_soft");
+    readRecord(*readers[0], spec, &m.input_shaft, m,
+               {{"from", in_from}, {"to", m.planetary.sun.link}});
+    readRecord(*readers[1], spec, &m.output_shaft, m,
+               {{"from", m.planetary.carrier.link}, {"to", m.drum.body.link}});
   }
 
   // ---- bodies from the URDF ----
@@ -1243,165 +1102,53 @@ class Loader {
 
 // ---- the writer ------------------------------------------------------------------------------
 
-// Writes one element's attributes in schema order; every schema attribute must be set.
-class ElementWriter {
- public:
-  ElementWriter(const std::string& element) : spec_(*findElementSpec(element)) {}
-
-  ElementWriter& number(const std::string& name, double v) {
-    return set(name, formatSI(v, spec(name).quantity));
-  }
-  ElementWriter& integer(const std::string& name, int v) { return set(name, std::to_string(v)); }
-  ElementWriter& text(const std::string& name, const std::string& v) { return set(name, v); }
-  /// Leaves an optional attribute out: it does not apply to what is written.
-  ElementWriter& omit(const std::string& name) {
-    if (spec(name).required)
-      throw std::logic_error("writeModel: " + spec_.name + " " + name + " is required");
-    omitted_.insert(name);
-    return *this;
-  }
-  ElementWriter& list(const std::string& name, const std::vector<double>& v) {
-    std::string s;
-    for (double x : v) s += (s.empty() ? "" : " ") + formatNumber(x);
-    return set(name, s + " " + siUnit(spec(name).quantity));
-  }
-
-  /// The element as text, attributes one per line; children (already indented) inside.
-  std::string str(const std::string& indent, const std::string& children = "") const {
-    std::string s = indent + "<" + spec_.name;
-    for (const auto& a : spec_.attributes) {
-      if (omitted_.count(a.name)) continue;
-      const auto it = values_.find(a.name);
-      if (it == values_.end())
-        throw std::logic_error("writeModel: " + spec_.name + " " + a.name + " not written");
-      s += "\n" + indent + "    " + a.name + "=\"" + xmlEscape(it->second) + "\"";
+// The text of one attribute value as the writer writes it: SI units, exact numbers.
+std::string attributeText(const AttributeSpec& a, const AttrValue& v) {
+  switch (a.kind) {
+    case AttrKind::Number:
+      return formatSI(std::get<double>(v), a.quantity);
+    case AttrKind::Integer:
+      return std::to_string(std::get<int>(v));
+    case AttrKind::Text:
+    case AttrKind::Choice:
+      return std::get<std::string>(v);
+    case AttrKind::NumberList: {
+      std::string s;
+      for (double x : std::get<std::vector<double>>(v))
+        s += (s.empty() ? "" : " ") + formatNumber(x);
+      return s + " " + siUnit(a.quantity);
     }
-    if (children.empty()) return s + "/>\n";
-    return s + ">\n" + children + indent + "</" + spec_.name + ">\n";
   }
+  throw std::logic_error("unknown attribute kind");
+}
 
- private:
-  const AttributeSpec& spec(const std::string& name) const {
-    const AttributeSpec* a = spec_.find(name);
-    if (!a) throw std::logic_error("writeModel: " + spec_.name + " has no " + name);
-    return *a;
-  }
-  ElementWriter& set(const std::string& name, const std::string& v) {
-    spec(name);
-    values_[name] = v;
-    return *this;
-  }
-  const ElementSpec& spec_;
-  std::map<std::string, std::string> values_;
-  std::set<std::string> omitted_;
-};
-
-// A bound element (ElementSpec::isBound): every attribute from its field.
-ElementWriter boundElement(const Model& m, const ElementSpec& spec) {
-  ElementWriter w(spec.name);
+// One element, attributes in schema order one per line: each bound attribute that applies to
+// the record from its field, each structural one from `structural`; children (already
+// indented) inside.
+std::string writeRecord(const ElementSpec& spec, const void* rec, const std::string& indent,
+                        const std::map<std::string, std::string>& structural = {},
+                        const std::string& children = "") {
+  std::string s = indent + "<" + spec.name;
   for (const AttributeSpec& a : spec.attributes) {
-    const AttrValue v = a.field.get(m);
-    switch (a.kind) {
-      case AttrKind::Number:
-        w.number(a.name, std::get<double>(v));
-        break;
-      case AttrKind::Integer:
-        w.integer(a.name, std::get<int>(v));
-        break;
-      case AttrKind::Text:
-      case AttrKind::Choice:
-        w.text(a.name, std::get<std::string>(v));
-        break;
-      case AttrKind::NumberList:
-        w.list(a.name, std::get<std::vector<double>>(v));
-        break;
+    std::string value;
+    if (!a.field) {
+      const auto it = structural.find(a.name);
+      if (it == structural.end())
+        throw std::logic_error("writeModel: " + spec.name + " " + a.name + " not written");
+      value = it->second;
+    } else if (!a.appliesTo(rec)) {
+      continue;
+    } else {
+      value = attributeText(a, a.field.get(rec));
     }
+    s += "\n" + indent + "    " + a.name + "=\"" + xmlEscape(value) + "\"";
   }
-  return w;
+  if (children.empty()) return s + "/>\n";
+  return s + ">\n" + children + indent + "</" + spec.name + ">\n";
 }
 
-// The drive element: its type, the selected kind's attributes, and the ideal source's gains.
-ElementWriter driveElement(const DriveParams& d) {
-  ElementWriter w("shearer:drive");
-  const char* const dtc_only[] = {"V_dc",        "T_s",      "speed_period", "flux_band",
-                                  "torque_band", "flux_ref", "base_speed",   "Kp",
-                                  "Ki",          "ramp_max", "flux_source"};
-  const char* const dol_only[] = {"dol_voltage", "dol_frequency", "connection", "switch_on"};
-  w.text("type", d.dtc()   ? "dtc"
-                 : d.dol() ? "dol"
-                           : "ideal")
-      .number("ideal_Kp", d.ideal.Kp)
-      .number("ideal_Ki", d.ideal.Ki);
-  if (const DtcDriveParams* c = d.dtc())
-    w.number("V_dc", c->V_dc)
-        .number("T_s", c->T_s)
-        .number("speed_period", c->T_speed)
-        .number("flux_band", c->d_psi)
-        .number("torque_band", c->d_T)
-        .number("flux_ref", c->psi_ref)
-        .number("base_speed", c->w_base)
-        .number("Kp", c->Kp)
-        .number("Ki", c->Ki)
-        .number("torque_max", c->T_max)
-        .number("ramp_max", c->ramp_max)
-        .text("flux_source", c->true_flux ? "true" : "estimator");
-  else
-    for (const char* a : dtc_only) w.omit(a);
-  if (const DolDriveParams* g = d.dol())
-    w.number("dol_voltage", g->V_line)
-        .number("dol_frequency", g->f_grid)
-        .text("connection", g->connection == Connection::Delta ? "delta" : "star")
-        .number("switch_on", g->t_on);
-  else
-    for (const char* a : dol_only) w.omit(a);
-  if (!d.dtc()) w.number("torque_max", d.ideal.T_max);
-  return w;
-}
-
-std::string writeMesh(const MeshParams& m, const std::string& kind, const std::string& indent) {
-  ElementWriter w("shearer:mesh");
-  w.text("kind", kind)
-      .number("k_single", m.k_single)
-      .number("k_double", m.k_double)
-      .number("damping_ratio", m.zeta)
-      .number("profile_error", m.e_a)
-      .number("profile_error_phase", m.e_phase)
-      .number("backlash", m.backlash)
-      .text("shape", m.shape == StiffnessShape::Geometry ? "geometry" : "rectangular");
-  return w.str(indent);
-}
-
-// One fault; the attributes of the other types are left out.
-std::string writeFault(const ToothFaultParams& f, const std::string& indent) {
-  ElementWriter w("shearer:fault");
-  w.text("gear", f.gear == FaultGear::Sun    ? "sun"
-                 : f.gear == FaultGear::Ring ? "ring"
-                                             : "planet")
-      .integer("tooth", f.tooth)
-      .text("type", f.type == FaultType::Spall     ? "spall"
-                    : f.type == FaultType::Missing ? "missing"
-                                                   : "root_crack");
-  if (f.gear == FaultGear::Planet)
-    w.integer("planet", f.planet);
-  else
-    w.omit("planet");
-  const char* const crack[] = {"crack_depth", "crack_angle", "crack_width_fraction",
-                               "crack_profile"};
-  const char* const spall[] = {"spall_width", "spall_length", "spall_position"};
-  if (f.type == FaultType::RootCrack)
-    w.number("crack_depth", f.crack_depth)
-        .number("crack_angle", f.crack_angle)
-        .number("crack_width_fraction", f.crack_width_fraction)
-        .text("crack_profile", f.crack_profile == CrackProfile::Linear ? "linear" : "uniform");
-  else
-    for (const char* a : crack) w.omit(a);
-  if (f.type == FaultType::Spall)
-    w.number("spall_width", f.spall_width)
-        .number("spall_length", f.spall_length)
-        .number("spall_position", f.spall_position);
-  else
-    for (const char* a : spall) w.omit(a);
-  return w.str(indent);
+const ElementSpec& specOf(const std::string& name) {
+  return *findElementSpec(name);
 }
 
 // Offset d with parent + d == child exactly, so a written child position reads back the same.
@@ -1431,64 +1178,25 @@ bool same(const BodyParams& a, const BodyParams& b) {
   return a.link == b.link && a.mass == b.mass && a.J == b.J && a.x == b.x && a.y == b.y;
 }
 
-bool same(const MeshParams& a, const MeshParams& b) {
-  return a.k_single == b.k_single && a.k_double == b.k_double && a.zeta == b.zeta &&
-         a.e_a == b.e_a && a.e_phase == b.e_phase && a.backlash == b.backlash && a.shape == b.shape;
+// The bodies on the housing's axes, in the order the writer writes them (the planet, on the
+// carrier, follows).
+std::vector<const BodyParams*> groundBodies(const Model& m) {
+  std::vector<const BodyParams*> ground = {&m.motor.body};
+  for (const auto& b : m.shafts) ground.push_back(&b);
+  const PlanetaryParams& p = m.planetary;
+  for (const BodyParams* b : {&p.sun, &p.carrier, &p.ring, &m.drum.body}) ground.push_back(b);
+  return ground;
 }
 
-bool same(const ToothFaultParams& a, const ToothFaultParams& b) {
-  return a.gear == b.gear && a.planet == b.planet && a.tooth == b.tooth && a.type == b.type &&
-         a.crack_depth == b.crack_depth && a.crack_angle == b.crack_angle &&
-         a.crack_width_fraction == b.crack_width_fraction && a.crack_profile == b.crack_profile &&
-         a.spall_width == b.spall_width && a.spall_length == b.spall_length &&
-         a.spall_position == b.spall_position;
-}
-
-bool same(const ToothBodyParams& a, const ToothBodyParams& b) {
-  return a.dedendum == b.dedendum && a.E == b.E && a.nu == b.nu;
-}
-
-bool same(const ShaftParams& a, const ShaftParams& b) {
-  return a.from == b.from && a.to == b.to && a.ratio == b.ratio && a.k == b.k && a.c == b.c;
-}
-
-bool same(const SpurStageParams& a, const SpurStageParams& b) {
-  return a.name == b.name && a.driver == b.driver && a.driven == b.driven && a.z_1 == b.z_1 &&
-         a.z_2 == b.z_2 && a.module == b.module && a.alpha == b.alpha &&
-         a.face_width == b.face_width && a.addendum == b.addendum && same(a.teeth, b.teeth) &&
-         a.r_bore_1 == b.r_bore_1 && a.r_bore_2 == b.r_bore_2 && a.phase == b.phase &&
-         same(a.mesh, b.mesh);
-}
-
-bool same(const DtcDriveParams& a, const DtcDriveParams& b) {
-  return a.V_dc == b.V_dc && a.T_s == b.T_s && a.T_speed == b.T_speed && a.d_psi == b.d_psi &&
-         a.d_T == b.d_T && a.psi_ref == b.psi_ref && a.w_base == b.w_base && a.Kp == b.Kp &&
-         a.Ki == b.Ki && a.T_max == b.T_max && a.ramp_max == b.ramp_max &&
-         a.true_flux == b.true_flux;
-}
-
-bool same(const DolDriveParams& a, const DolDriveParams& b) {
-  return a.V_line == b.V_line && a.f_grid == b.f_grid && a.connection == b.connection &&
-         a.t_on == b.t_on;
-}
-
-bool same(const IdealDriveKind&, const IdealDriveKind&) {
-  return true;
-}
-
-bool same(const DriveParams& a, const DriveParams& b) {
-  if (a.kind.index() != b.kind.index()) return false;
-  const bool kind = std::visit(
-      [&](const auto& x) { return same(x, std::get<std::decay_t<decltype(x)>>(b.kind)); }, a.kind);
-  return kind && a.ideal.Kp == b.ideal.Kp && a.ideal.Ki == b.ideal.Ki &&
-         a.ideal.T_max == b.ideal.T_max;
-}
-
-template <typename T>
-bool sameList(const std::vector<T>& a, const std::vector<T>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!same(a[i], b[i])) return false;
+// Whether two records of one element hold the same values: every bound attribute that
+// applies.
+bool sameRecord(const ElementSpec& spec, const void* a, const void* b) {
+  for (const AttributeSpec& f : spec.attributes) {
+    if (!f.field) continue;
+    const bool in_a = f.appliesTo(a);
+    if (in_a != f.appliesTo(b)) return false;
+    if (in_a && !(f.field.get(a) == f.field.get(b))) return false;
+  }
   return true;
 }
 
@@ -1527,144 +1235,48 @@ std::string writeModel(const Model& m) {
     << "<robot name=\"" << xmlEscape(m.name) << "\" xmlns:shearer=\"" << kShearerNamespace
     << "\">\n"
     << "  <link name=\"housing\"/>\n";
-  std::vector<const BodyParams*> ground = {&m.motor.body};
-  for (const auto& b : m.shafts) ground.push_back(&b);
-  for (const BodyParams* b : {&p.sun, &p.carrier, &p.ring, &m.drum.body}) ground.push_back(b);
-  for (const BodyParams* b : ground)
+  for (const BodyParams* b : groundBodies(m))
     o << writeLink(*b) << writeJoint("housing", b->link, b->x, b->y);
   o << writeLink(p.planet)
     << writeJoint(p.carrier.link, p.planet.link, exactOffset(p.carrier.x, p.planet.x),
                   exactOffset(p.carrier.y, p.planet.y));
 
   const std::string in1 = "  ", in2 = "    ";
-  for (const ElementSpec& e : modelSchema())
-    if (e.isBound()) o << boundElement(m, e).str(in1);
-  o << driveElement(m.drive).str(in1);
+  auto single = [&](const char* name) {
+    const ElementSpec& e = specOf(name);
+    return writeRecord(e, e.recordIn(m), in1);
+  };
+  const ElementSpec& mesh = specOf("shearer:mesh");
+  o << single("shearer:operating_point") << single("shearer:motor") << single("shearer:drive");
   for (const auto& s : m.stages)
-    o << ElementWriter("shearer:parallel_stage")
-             .text("name", s.name)
-             .text("driver", s.driver)
-             .text("driven", s.driven)
-             .integer("driver_teeth", s.z_1)
-             .integer("driven_teeth", s.z_2)
-             .number("module", s.module)
-             .number("pressure_angle", s.alpha)
-             .number("face_width", s.face_width)
-             .number("addendum", s.addendum)
-             .number("dedendum", s.teeth.dedendum)
-             .number("youngs_modulus", s.teeth.E)
-             .number("poisson_ratio", s.teeth.nu)
-             .number("driver_bore_radius", s.r_bore_1)
-             .number("driven_bore_radius", s.r_bore_2)
-             .number("phase", s.phase)
-             .str(in1, writeMesh(s.mesh, "external", in2));
+    o << writeRecord(specOf("shearer:parallel_stage"), &s, in1, {},
+                     writeRecord(mesh, &s.mesh, in2, {{"kind", "external"}}));
   const std::pair<const char*, const ShaftParams*> shafts[] = {{"input", &m.input_shaft},
                                                                {"output", &m.output_shaft}};
   for (const auto& [name, s] : shafts)
-    o << ElementWriter("shearer:shaft")
-             .text("name", name)
-             .text("from", s->from)
-             .text("to", s->to)
-             .number("ratio", s->ratio)
-             .number("stiffness", s->k)
-             .number("damping", s->c)
-             .str(in1);
-  std::string faults;
-  for (const ToothFaultParams& f : p.faults) faults += writeFault(f, in2);
-  o << ElementWriter("shearer:planetary")
-           .integer("planets", p.N)
-           .integer("sun_teeth", p.z_s)
-           .integer("planet_teeth", p.z_p)
-           .integer("ring_teeth", p.z_r)
-           .number("module", p.module)
-           .number("pressure_angle", p.alpha)
-           .number("face_width", p.face_width)
-           .number("addendum", p.addendum)
-           .number("dedendum", p.teeth.dedendum)
-           .number("youngs_modulus", p.teeth.E)
-           .number("poisson_ratio", p.teeth.nu)
-           .number("sun_bore_radius", p.r_bore_sun)
-           .number("planet_bore_radius", p.r_bore_planet)
-           .number("ring_rim_radius", p.r_rim_ring)
-           .list("planet_angles", p.planet_angles)
-           .number("ring_phase", p.gamma_rs)
-           .text("sun", p.sun.link)
-           .text("planet", p.planet.link)
-           .text("carrier", p.carrier.link)
-           .text("ring", p.ring.link)
-           .number("ring_support_stiffness", p.k_r)
-           .number("ring_support_damping", p.c_r)
-           .str(in1, writeMesh(p.sun_planet, "sun_planet", in2) +
-                         writeMesh(p.ring_planet, "ring_planet", in2) + faults);
-  const DrumParams& dr = m.drum;
-  o << ElementWriter("shearer:drum")
-           .text("link", dr.body.link)
-           .number("diameter", dr.D)
-           .integer("lines", dr.N_l)
-           .integer("picks_per_line", dr.m_l)
-           .number("attack_angle", dr.alpha_a)
-           .number("friction_angle", dr.psi)
-           .text("position", dr.position == DrumPosition::Rear ? "rear" : "front")
-           .number("seam_height", dr.H)
-           .text("chip_depth",
-                 dr.chip_depth == ChipDepthMode::QuasiStatic ? "quasi_static" : "delayed")
-           .number("fluctuation", dr.kappa)
-           .number("fluctuation_bandwidth", dr.fluct_bandwidth)
-           .text("cutting_law", dr.cutting_law == DrumCuttingLaw::Evans   ? "evans"
-                                : dr.cutting_law == DrumCuttingLaw::Power ? "power"
-                                                                          : "goktan")
-           .number("tip_angle", dr.tip_angle)
-           .number("power_exponent", dr.power_exponent)
-           .number("power_reference_depth", dr.power_ref_depth)
-           .text("load", dr.load == DrumLoadForm::Picks ? "picks" : "mean")
-           .number("lacing", dr.lacing)
-           .number("pick_strength_variation", dr.pick_strength_variation)
-           .str(in1);
-  o << ElementWriter("shearer:coal")
-           .number("sigma_t_hard", m.coal.sigma_t_hard)
-           .number("sigma_t_soft", m.coal.sigma_t_soft)
-           .number("sigma_c_hard", m.coal.sigma_c_hard)
-           .number("sigma_c_soft", m.coal.sigma_c_soft)
-           .str(in1);
+    o << writeRecord(specOf("shearer:shaft"), s, in1, {{"name", name}});
+  std::string children = writeRecord(mesh, &p.sun_planet, in2, {{"kind", "sun_planet"}}) +
+                         writeRecord(mesh, &p.ring_planet, in2, {{"kind", "ring_planet"}});
+  for (const ToothFaultParams& f : p.faults)
+    children += writeRecord(specOf("shearer:fault"), &f, in2);
+  o << writeRecord(specOf("shearer:planetary"), &p, in1, {}, children);
+  o << single("shearer:drum") << single("shearer:coal");
   o << "</robot>\n";
   return o.str();
 }
 
 bool sameModel(const Model& a, const Model& b) {
-  // The bound elements, attribute by attribute; the motor's body (inertia, position) comes
-  // from the URDF part.
-  bool bound = true;
-  for (const ElementSpec& e : modelSchema())
-    if (e.isBound())
-      for (const AttributeSpec& f : e.attributes) bound = bound && f.field.get(a) == f.field.get(b);
-  const bool motor = same(a.motor.body, b.motor.body);
-  const DriveParams &da = a.drive, &db = b.drive;
-  const bool drive = same(da, db);
-  const PlanetaryParams &pa = a.planetary, &pb = b.planetary;
-  const bool planetary =
-      pa.N == pb.N && pa.z_s == pb.z_s && pa.z_p == pb.z_p && pa.z_r == pb.z_r &&
-      pa.module == pb.module && pa.alpha == pb.alpha && pa.face_width == pb.face_width &&
-      pa.addendum == pb.addendum && same(pa.teeth, pb.teeth) && pa.r_bore_sun == pb.r_bore_sun &&
-      pa.r_bore_planet == pb.r_bore_planet && pa.r_rim_ring == pb.r_rim_ring &&
-      pa.planet_angles == pb.planet_angles && pa.gamma_rs == pb.gamma_rs &&
-      same(pa.sun_planet, pb.sun_planet) && same(pa.ring_planet, pb.ring_planet) &&
-      pa.k_r == pb.k_r && pa.c_r == pb.c_r && same(pa.sun, pb.sun) && same(pa.planet, pb.planet) &&
-      same(pa.carrier, pb.carrier) && same(pa.ring, pb.ring) && sameList(pa.faults, pb.faults);
-  const DrumParams &ra = a.drum, &rb = b.drum;
-  const bool drum =
-      same(ra.body, rb.body) && ra.D == rb.D && ra.N_l == rb.N_l && ra.m_l == rb.m_l &&
-      ra.alpha_a == rb.alpha_a && ra.psi == rb.psi && ra.position == rb.position && ra.H == rb.H &&
-      ra.chip_depth == rb.chip_depth && ra.kappa == rb.kappa &&
-      ra.fluct_bandwidth == rb.fluct_bandwidth && ra.cutting_law == rb.cutting_law &&
-      ra.tip_angle == rb.tip_angle && ra.power_exponent == rb.power_exponent &&
-      ra.power_ref_depth == rb.power_ref_depth && ra.load == rb.load && ra.lacing == rb.lacing &&
-      ra.pick_strength_variation == rb.pick_strength_variation;
-  const bool coal =
-      a.coal.sigma_t_hard == b.coal.sigma_t_hard && a.coal.sigma_t_soft == b.coal.sigma_t_soft &&
-      a.coal.sigma_c_hard == b.coal.sigma_c_hard && a.coal.sigma_c_soft == b.coal.sigma_c_soft;
-  return a.name == b.name && bound && motor && drive && sameList(a.shafts, b.shafts) &&
-         sameList(a.stages, b.stages) && same(a.input_shaft, b.input_shaft) && planetary &&
-         same(a.output_shaft, b.output_shaft) && drum && coal;
+  const auto ga = groundBodies(a), gb = groundBodies(b);
+  const auto ra = modelRecords(a), rb = modelRecords(b);
+  if (a.name != b.name || ga.size() != gb.size() || ra.size() != rb.size() ||
+      !same(a.planetary.planet, b.planetary.planet))
+    return false;
+  for (std::size_t i = 0; i < ga.size(); ++i)
+    if (!same(*ga[i], *gb[i])) return false;
+  for (std::size_t i = 0; i < ra.size(); ++i)
+    if (ra[i].spec != rb[i].spec || !sameRecord(*ra[i].spec, ra[i].record, rb[i].record))
+      return false;
+  return true;
 }
 
 void validateModel(const Model& model, std::vector<std::string>* warnings) {

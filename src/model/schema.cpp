@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "forces/constants.h"
+#include "model/gear_geometry.h"
 
 namespace shearer {
 
@@ -113,33 +115,78 @@ AttributeSpec choice(std::string name, std::vector<std::string> choices, std::st
   return a;
 }
 
-// The tooth and steel attributes of the mesh stiffness from the geometry (docs/tvms.md),
-// shared by shearer:planetary and shearer:parallel_stage.
-AttributeSpec dedendumAttribute() {
-  return optional("dedendum", Quantity::Dimensionless, "1.25", dedendumRange(),
-                  "dedendum coefficient h_f* (root radius r - h_f* m; ring r + h_f* m)");
-}
-AttributeSpec youngsModulusAttribute() {
-  return optional("youngs_modulus", Quantity::Stress, "206.8 GPa", positive(),
-                  "Young's modulus E of the gear steel");
-}
-AttributeSpec poissonRatioAttribute() {
-  return optional("poisson_ratio", Quantity::Dimensionless, "0.3", poissonRange(),
-                  "Poisson's ratio nu of the gear steel");
-}
-
 AttributeSpec bind(AttributeSpec a, FieldBinding f) {
   a.field = std::move(f);
   return a;
 }
 
-// The set_where of a bound element whose struct is the Model member `part`.
-template <class Part>
-std::function<void(Model&, const SourceRef&)> whereOf(Part Model::*part) {
-  return [=](Model& m, const SourceRef& w) { (m.*part).where = w; };
+// `a`, required when `when` holds of the record read so far, for the reason `why`.
+AttributeSpec requiredWhen(AttributeSpec a, RecordTest when, std::string why) {
+  a.required_when = std::move(when);
+  a.required_why = std::move(why);
+  return a;
+}
+
+// `a`, belonging to the record only when `when` holds (neither written nor compared else).
+AttributeSpec appliesWhen(AttributeSpec a, RecordTest when) {
+  a.applies = std::move(when);
+  return a;
+}
+
+AttributeSpec withRangeDoc(AttributeSpec a, std::string range_doc) {
+  a.range_doc = std::move(range_doc);
+  return a;
+}
+
+AttributeSpec withDerived(AttributeSpec a, DerivedDefault f) {
+  a.derive = std::move(f);
+  return a;
+}
+
+// The set_where of an element whose record is R.
+template <class R>
+std::function<void(void*, const SourceRef&)> whereOf() {
+  return [](void* r, const SourceRef& w) { static_cast<R*>(r)->where = w; };
+}
+
+// The record accessor of an element whose record is the Model member `part`.
+template <class R>
+std::function<void*(Model&)> singleOf(R Model::*part) {
+  return [=](Model& m) -> void* { return &(m.*part); };
+}
+
+// The tooth and steel attributes of the mesh stiffness from the geometry (docs/tvms.md) of a
+// record R with a ToothBodyParams `teeth`: shearer:planetary and shearer:parallel_stage.
+template <class R>
+std::vector<AttributeSpec> toothBodyAttributes() {
+  return {
+      bind(optional("dedendum", Quantity::Dimensionless, "1.25", dedendumRange(),
+                    "dedendum coefficient h_f* (root radius r - h_f* m; ring r + h_f* m)"),
+           field<R>(&R::teeth, &ToothBodyParams::dedendum)),
+      bind(optional("youngs_modulus", Quantity::Stress, "206.8 GPa", positive(),
+                    "Young's modulus E of the gear steel"),
+           field<R>(&R::teeth, &ToothBodyParams::E)),
+      bind(optional("poisson_ratio", Quantity::Dimensionless, "0.3", poissonRange(),
+                    "Poisson's ratio nu of the gear steel"),
+           field<R>(&R::teeth, &ToothBodyParams::nu)),
+  };
+}
+
+// The bore radius `member` of a record R, by default half the root radius of the gear with
+// `teeth` teeth.
+template <class R>
+AttributeSpec boreRadius(std::string name, int R::*teeth, double R::*member, std::string doc,
+                         std::string meaning) {
+  AttributeSpec a = bind(
+      derived(std::move(name), Quantity::Length, std::move(doc), positive(), std::move(meaning)),
+      field<R>(member));
+  return withDerived(a, derivedFrom<R>([teeth](const R& g, const Model&) -> AttrValue {
+                       return 0.5 * rootRadius(g.module, g.*teeth, g.teeth.dedendum, false);
+                     }));
 }
 
 std::vector<AttributeSpec> meshAttributes() {
+  using R = MeshParams;
   AttributeSpec kind = choice("kind", {"sun_planet", "ring_planet", "external"}, "",
                               "which mesh: sun_planet or ring_planet inside "
                               "shearer:planetary (one of each), external inside "
@@ -148,365 +195,586 @@ std::vector<AttributeSpec> meshAttributes() {
   kind.default_doc = "required in shearer:planetary; external in shearer:parallel_stage";
   return {
       kind,
-      required("k_single", Quantity::LinearStiffness, positive(),
-               "mesh stiffness with one tooth pair in contact, along the line of action"),
-      required("k_double", Quantity::LinearStiffness, positive(),
-               "mesh stiffness with two tooth pairs in contact; >= k_single"),
-      optional("damping_ratio", Quantity::Dimensionless, "0.07", nonNegative(),
-               "mesh damping ratio zeta; c = 2 zeta sqrt(k_mean m_e) (docs/theory.md section 3.2)"),
-      optional("profile_error", Quantity::Length, "3 um", nonNegative(),
-               "amplitude e_a of the profile error e = e_a sin(2 pi xi + phase)"),
-      optional("profile_error_phase", Quantity::Angle, "0 rad", anyValue(),
-               "phase of the profile error"),
-      optional("backlash", Quantity::Length, "0 m", nonNegative(),
-               "total backlash b along the line of action (0: no dead band)"),
-      choice("shape", {"rectangular", "geometry"}, "rectangular",
-             "stiffness over the mesh cycle: `rectangular`, k_double for frac(xi) < eps - 1, "
-             "else k_single; `geometry`, the mesh stiffness of the tooth geometry "
-             "(docs/tvms.md), k_single and k_double then unused"),
+      bind(required("k_single", Quantity::LinearStiffness, positive(),
+                    "mesh stiffness with one tooth pair in contact, along the line of action"),
+           field<R>(&R::k_single)),
+      bind(required("k_double", Quantity::LinearStiffness, positive(),
+                    "mesh stiffness with two tooth pairs in contact; >= k_single"),
+           field<R>(&R::k_double)),
+      bind(optional("damping_ratio", Quantity::Dimensionless, "0.07", nonNegative(),
+                    "mesh damping ratio zeta; c = 2 zeta sqrt(k_mean m_e) (docs/theory.md "
+                    "section 3.2)"),
+           field<R>(&R::zeta)),
+      bind(optional("profile_error", Quantity::Length, "3 um", nonNegative(),
+                    "amplitude e_a of the profile error e = e_a sin(2 pi xi + phase)"),
+           field<R>(&R::e_a)),
+      bind(optional("profile_error_phase", Quantity::Angle, "0 rad", anyValue(),
+                    "phase of the profile error"),
+           field<R>(&R::e_phase)),
+      bind(optional("backlash", Quantity::Length, "0 m", nonNegative(),
+                    "total backlash b along the line of action (0: no dead band)"),
+           field<R>(&R::backlash)),
+      bind(choice("shape", {"rectangular", "geometry"}, "rectangular",
+                  "stiffness over the mesh cycle: `rectangular`, k_double for frac(xi) < eps - "
+                  "1, else k_single; `geometry`, the mesh stiffness of the tooth geometry "
+                  "(docs/tvms.md), k_single and k_double then unused"),
+           choiceField<R>({"rectangular", "geometry"}, &R::shape)),
   };
 }
 
-std::vector<ElementSpec> buildSchema() {
-  std::vector<ElementSpec> s;
+ElementSpec operatingPointElement() {
+  using R = OperatingPoint;
+  return {"shearer:operating_point",
+          "robot",
+          "exactly one",
+          "The operating point the model declares: where steady_cut runs and scenarios "
+          "start.",
+          {
+              bind(required("motor_speed", Quantity::AngularSpeed, positive(),
+                            "motor speed w_m (the drive's speed reference)"),
+                   field<R>(&R::w_m)),
+              bind(required("haul_speed", Quantity::LinearSpeed, nonNegative(),
+                            "haul speed v_q of the shearer along the face"),
+                   field<R>(&R::v_q)),
+              // hard = true: the words in the order of the bool's values.
+              bind(choice("seam", {"hard", "soft"}, "hard",
+                          "which coal strength of shearer:coal is cut"),
+                   choiceField<R>({"soft", "hard"}, &R::hard)),
+          },
+          whereOf<R>(),
+          singleOf(&Model::op)};
+}
 
-  s.push_back({"shearer:operating_point",
-               "robot",
-               "exactly one",
-               "The operating point the model declares: where steady_cut runs and scenarios "
-               "start.",
-               {
-                   bind(required("motor_speed", Quantity::AngularSpeed, positive(),
-                                 "motor speed w_m (the drive's speed reference)"),
-                        field(&Model::op, &OperatingPoint::w_m)),
-                   bind(required("haul_speed", Quantity::LinearSpeed, nonNegative(),
-                                 "haul speed v_q of the shearer along the face"),
-                        field(&Model::op, &OperatingPoint::v_q)),
-                   // hard = true: the words in the order of the bool's values.
-                   bind(choice("seam", {"hard", "soft"}, "hard",
-                               "which coal strength of shearer:coal is cut"),
-                        choiceField({"soft", "hard"}, &Model::op, &OperatingPoint::hard)),
-               },
-               whereOf(&Model::op)});
+ElementSpec motorElement() {
+  using R = MotorParams;
+  return {"shearer:motor",
+          "robot",
+          "exactly one",
+          "Squirrel-cage induction motor (docs/theory.md section 5), rotor quantities referred "
+          "to the stator. The rotor's inertia is the URDF link named by `link` (with no "
+          "explicit stages it includes the lumped parallel stages).",
+          {
+              bind(text("link", "motor", "URDF link of the rotor"),
+                   field<R>(&R::body, &BodyParams::link)),
+              bind(required("R_s", Quantity::Resistance, positive(), "stator resistance"),
+                   field<R>(&R::R_s)),
+              bind(required("R_r", Quantity::Resistance, positive(),
+                            "rotor resistance referred to the stator"),
+                   field<R>(&R::R_r)),
+              bind(required("L_ls", Quantity::Inductance, positive(), "stator leakage inductance"),
+                   field<R>(&R::L_ls)),
+              bind(required("L_lr", Quantity::Inductance, positive(),
+                            "rotor leakage inductance referred to the stator"),
+                   field<R>(&R::L_lr)),
+              bind(required("L_m", Quantity::Inductance, positive(), "magnetising inductance"),
+                   field<R>(&R::L_m)),
+              bind(integer("pole_pairs", atLeastOne(), "pole pairs p"), field<R>(&R::p)),
+              bind(required("rated_power", Quantity::Power, positive(),
+                            "rated mechanical power (informative)"),
+                   field<R>(&R::P_rated)),
+              bind(required("rated_voltage", Quantity::Voltage, positive(),
+                            "rated RMS line-to-line voltage"),
+                   field<R>(&R::V_rated)),
+              bind(optional("rated_frequency", Quantity::Frequency, "50 Hz", positive(),
+                            "rated supply frequency"),
+                   field<R>(&R::f_rated)),
+              bind(required("rated_current", Quantity::Current, positive(),
+                            "rated RMS line current (the default allowable current)"),
+                   field<R>(&R::I_rated)),
+          },
+          whereOf<R>(),
+          singleOf(&Model::motor)};
+}
 
-  s.push_back(
-      {"shearer:motor",
-       "robot",
-       "exactly one",
-       "Squirrel-cage induction motor (docs/theory.md section 5), rotor quantities referred "
-       "to the stator. The rotor's inertia is the URDF link named by `link` (with no "
-       "explicit stages it includes the lumped parallel stages).",
-       {
-           bind(text("link", "motor", "URDF link of the rotor"),
-                field(&Model::motor, &MotorParams::body, &BodyParams::link)),
-           bind(required("R_s", Quantity::Resistance, positive(), "stator resistance"),
-                field(&Model::motor, &MotorParams::R_s)),
-           bind(required("R_r", Quantity::Resistance, positive(),
-                         "rotor resistance referred to the stator"),
-                field(&Model::motor, &MotorParams::R_r)),
-           bind(required("L_ls", Quantity::Inductance, positive(), "stator leakage inductance"),
-                field(&Model::motor, &MotorParams::L_ls)),
-           bind(required("L_lr", Quantity::Inductance, positive(),
-                         "rotor leakage inductance referred to the stator"),
-                field(&Model::motor, &MotorParams::L_lr)),
-           bind(required("L_m", Quantity::Inductance, positive(), "magnetising inductance"),
-                field(&Model::motor, &MotorParams::L_m)),
-           bind(integer("pole_pairs", atLeastOne(), "pole pairs p"),
-                field(&Model::motor, &MotorParams::p)),
-           bind(required("rated_power", Quantity::Power, positive(),
-                         "rated mechanical power (informative)"),
-                field(&Model::motor, &MotorParams::P_rated)),
-           bind(required("rated_voltage", Quantity::Voltage, positive(),
-                         "rated RMS line-to-line voltage"),
-                field(&Model::motor, &MotorParams::V_rated)),
-           bind(optional("rated_frequency", Quantity::Frequency, "50 Hz", positive(),
-                         "rated supply frequency"),
-                field(&Model::motor, &MotorParams::f_rated)),
-           bind(required("rated_current", Quantity::Current, positive(),
-                         "rated RMS line current (the default allowable current)"),
-                field(&Model::motor, &MotorParams::I_rated)),
-       },
-       whereOf(&Model::motor)});
+ElementSpec driveElement() {
+  using R = DriveParams;
+  const RecordTest dtc = on<R>([](const R& d) { return d.type == DriveType::Dtc; });
+  const RecordTest dol = on<R>([](const R& d) { return d.type == DriveType::Dol; });
+  const std::string for_dtc = "required for type=\"dtc\"";
+  // A DTC attribute: read and checked whatever the type, kept for type dtc.
+  auto dtcAttr = [&](AttributeSpec a, double DtcParams::*member) {
+    return appliesWhen(bind(std::move(a), field<R>(&R::dtc, member)), dtc);
+  };
+  auto gain = [&](AttributeSpec a, double DtcParams::*member) {
+    return requiredWhen(dtcAttr(std::move(a), member), dtc, for_dtc);
+  };
+  const DerivedDefault zero = [](const void*, const Model&) -> AttrValue { return 0.0; };
+  // torque_max limits the DTC torque reference and the ideal source alike.
+  AttributeSpec torque_max = requiredWhen(
+      withDerived(derived("torque_max", Quantity::Torque, "required for dtc and ideal; otherwise 0",
+                          nonNegative(),
+                          "torque reference limit +-T_max of the DTC and of the ideal drive"),
+                  zero),
+      on<R>([](const R& d) { return d.type != DriveType::Dol; }),
+      "required for type=\"dtc\" and type=\"ideal\"");
+  torque_max.field.set = [](void* r, const AttrValue& v) {
+    R& d = *static_cast<R*>(r);
+    d.dtc.T_max = d.ideal.T_max = std::get<double>(v);
+  };
+  torque_max.field.get = [](const void* r) -> AttrValue {
+    const R& d = *static_cast<const R*>(r);
+    return d.type == DriveType::Dtc ? d.dtc.T_max : d.ideal.T_max;
+  };
+  auto dolAttr = [&](AttributeSpec a, FieldBinding f) {
+    return appliesWhen(bind(std::move(a), std::move(f)), dol);
+  };
+  return {
+      "shearer:drive",
+      "robot",
+      "exactly one",
+      "The supply of the motor: `ideal` (a PI torque source on the motor speed), `dtc` (the "
+      "DTC inverter of docs/theory.md section 6) or `dol` (the grid, direct on line, "
+      "docs/theory.md section 5). The attributes of the other types may stay in the file, "
+      "so a change of type needs no other edit: they are checked, and the loaded model "
+      "keeps the selected type's (and the ideal gains, which a scenario's `--drive ideal` "
+      "uses whatever the type).",
+      {
+          bind(choice("type", {"ideal", "dtc", "dol"}, "", "which supply drives the motor"),
+               choiceField<R>({"ideal", "dtc", "dol"}, &R::type)),
+          withDerived(dtcAttr(derived("V_dc", Quantity::Voltage,
+                                      "3 sqrt(2) / pi x rated_voltage (six-pulse diode bridge)",
+                                      positive(), "DC link voltage of the inverter"),
+                              &DtcParams::V_dc),
+                      [](const void*, const Model& m) -> AttrValue {
+                        return 3 * std::sqrt(2.0) / kPi * m.motor.V_rated;
+                      }),
+          dtcAttr(optional("T_s", Quantity::Time, "20 us", positive(), "DTC sampling period"),
+                  &DtcParams::T_s),
+          dtcAttr(optional("speed_period", Quantity::Time, "100 us", positive(),
+                           "speed-loop period of the DTC drive"),
+                  &DtcParams::T_speed),
+          withDerived(gain(derived("flux_band", Quantity::Flux, "required for dtc; otherwise 0",
+                                   nonNegative(), "flux hysteresis half band d_psi (> 0 for dtc)"),
+                           &DtcParams::d_psi),
+                      zero),
+          withDerived(gain(derived("torque_band", Quantity::Torque, "required for dtc; otherwise 0",
+                                   nonNegative(), "torque hysteresis half band d_T (> 0 for dtc)"),
+                           &DtcParams::d_T),
+                      zero),
+          withDerived(
+              dtcAttr(derived("flux_ref", Quantity::Flux,
+                              "rated stator flux sqrt(2/3) rated_voltage / (2 pi "
+                              "rated_frequency)",
+                              positive(), "stator flux reference psi_ref up to the base speed"),
+                      &DtcParams::psi_ref),
+              [](const void*, const Model& m) -> AttrValue {
+                return std::sqrt(2.0 / 3.0) * m.motor.V_rated / (2 * kPi * m.motor.f_rated);
+              }),
+          withDerived(
+              dtcAttr(
+                  derived("base_speed", Quantity::AngularSpeed,
+                          "synchronous speed 2 pi rated_frequency / pole_pairs", positive(),
+                          "mechanical speed above which the flux reference falls as w_base / w"),
+                  &DtcParams::w_base),
+              [](const void*, const Model& m) -> AttrValue {
+                return 2 * kPi * m.motor.f_rated / m.motor.p;
+              }),
+          withDerived(gain(derived("Kp", Quantity::TorsionalDamping,
+                                   "required for dtc; otherwise 0", nonNegative(),
+                                   "speed PI proportional gain of the DTC drive (> 0 for dtc)"),
+                           &DtcParams::Kp),
+                      zero),
+          withDerived(
+              gain(derived("Ki", Quantity::TorsionalStiffness, "required for dtc; otherwise 0",
+                           nonNegative(), "speed PI integral gain of the DTC drive"),
+                   &DtcParams::Ki),
+              zero),
+          torque_max,
+          dtcAttr(optional("ramp_max", Quantity::AngularAcceleration, "1000 rpm/s", positive(),
+                           "rate limit of the speed reference"),
+                  &DtcParams::ramp_max),
+          appliesWhen(bind(choice("flux_source", {"estimator", "true"}, "estimator",
+                                  "DTC flux from the voltage-model estimator or the machine's "
+                                  "true flux"),
+                           choiceField<R>({"estimator", "true"}, &R::dtc, &DtcParams::true_flux)),
+                      dtc),
+          bind(optional("ideal_Kp", Quantity::TorsionalDamping, "2000 N*m*s/rad", nonNegative(),
+                        "proportional gain of the ideal drive"),
+               field<R>(&R::ideal, &IdealDriveLaw::Kp)),
+          bind(optional("ideal_Ki", Quantity::TorsionalStiffness, "1e5 N*m/rad", nonNegative(),
+                        "integral gain of the ideal drive"),
+               field<R>(&R::ideal, &IdealDriveLaw::Ki)),
+          withDerived(
+              dolAttr(derived("dol_voltage", Quantity::Voltage, "rated_voltage of shearer:motor",
+                              positive(), "RMS line-to-line grid voltage of the dol supply"),
+                      field<R>(&R::grid, &GridSupply::V_line_rms)),
+              [](const void*, const Model& m) -> AttrValue { return m.motor.V_rated; }),
+          withDerived(dolAttr(derived("dol_frequency", Quantity::Frequency,
+                                      "rated_frequency of shearer:motor", positive(),
+                                      "grid frequency of the dol supply"),
+                              field<R>(&R::grid, &GridSupply::f)),
+                      [](const void*, const Model& m) -> AttrValue { return m.motor.f_rated; }),
+          dolAttr(choice("connection", {"star", "delta"}, "star", "winding connection on the grid"),
+                  choiceField<R>({"star", "delta"}, &R::grid, &GridSupply::connection)),
+          dolAttr(optional("switch_on", Quantity::Time, "0 s", nonNegative(),
+                           "time the dol supply is switched on"),
+                  field<R>(&R::grid, &GridSupply::t_on)),
+      },
+      whereOf<R>(),
+      singleOf(&Model::drive)};
+}
 
-  s.push_back(
-      {"shearer:drive",
-       "robot",
-       "exactly one",
-       "The supply of the motor: `ideal` (a PI torque source on the motor speed), `dtc` (the "
-       "DTC inverter of docs/theory.md section 6) or `dol` (the grid, direct on line, "
-       "docs/theory.md section 5). The attributes of the other types may stay in the file, "
-       "so a change of type needs no other edit: they are checked, and the loaded model "
-       "keeps the selected type's (and the ideal gains, which a scenario's `--drive ideal` "
-       "uses whatever the type).",
-       {
-           choice("type", {"ideal", "dtc", "dol"}, "", "which supply drives the motor"),
-           derived("V_dc", Quantity::Voltage,
-                   "3 sqrt(2) / pi x rated_voltage (six-pulse diode bridge)", positive(),
-                   "DC link voltage of the inverter"),
-           optional("T_s", Quantity::Time, "20 us", positive(), "DTC sampling period"),
-           optional("speed_period", Quantity::Time, "100 us", positive(),
-                    "speed-loop period of the DTC drive"),
-           derived("flux_band", Quantity::Flux, "required for dtc; otherwise 0", nonNegative(),
-                   "flux hysteresis half band d_psi (> 0 for dtc)"),
-           derived("torque_band", Quantity::Torque, "required for dtc; otherwise 0", nonNegative(),
-                   "torque hysteresis half band d_T (> 0 for dtc)"),
-           derived("flux_ref", Quantity::Flux,
-                   "rated stator flux sqrt(2/3) rated_voltage / (2 pi rated_frequency)", positive(),
-                   "stator flux reference psi_ref up to the base speed"),
-           derived("base_speed", Quantity::AngularSpeed,
-                   "synchronous speed 2 pi rated_frequency / pole_pairs", positive(),
-                   "mechanical speed above which the flux reference falls as w_base / w"),
-           derived("Kp", Quantity::TorsionalDamping, "required for dtc; otherwise 0", nonNegative(),
-                   "speed PI proportional gain of the DTC drive (> 0 for dtc)"),
-           derived("Ki", Quantity::TorsionalStiffness, "required for dtc; otherwise 0",
-                   nonNegative(), "speed PI integral gain of the DTC drive"),
-           derived("torque_max", Quantity::Torque, "required for dtc and ideal; otherwise 0",
-                   nonNegative(),
-                   "torque reference limit +-T_max of the DTC and of the ideal drive"),
-           optional("ramp_max", Quantity::AngularAcceleration, "1000 rpm/s", positive(),
-                    "rate limit of the speed reference"),
-           choice("flux_source", {"estimator", "true"}, "estimator",
-                  "DTC flux from the voltage-model estimator or the machine's true flux"),
-           optional("ideal_Kp", Quantity::TorsionalDamping, "2000 N*m*s/rad", nonNegative(),
-                    "proportional gain of the ideal drive"),
-           optional("ideal_Ki", Quantity::TorsionalStiffness, "1e5 N*m/rad", nonNegative(),
-                    "integral gain of the ideal drive"),
-           derived("dol_voltage", Quantity::Voltage, "rated_voltage of shearer:motor", positive(),
-                   "RMS line-to-line grid voltage of the dol supply"),
-           derived("dol_frequency", Quantity::Frequency, "rated_frequency of shearer:motor",
-                   positive(), "grid frequency of the dol supply"),
-           choice("connection", {"star", "delta"}, "star", "winding connection on the grid"),
-           optional("switch_on", Quantity::Time, "0 s", nonNegative(),
-                    "time the dol supply is switched on"),
-       }});
+ElementSpec shaftElement() {
+  using R = ShaftParams;
+  AttributeSpec from = bind(text("from", "", "driving body of the coupling"), field<R>(&R::from));
+  from.required = false;
+  from.default_doc =
+      "input: the driven link of the last shearer:parallel_stage, or the motor link; "
+      "output: the carrier link";
+  AttributeSpec to = bind(text("to", "", "driven body of the coupling"), field<R>(&R::to));
+  to.required = false;
+  to.default_doc = "input: the sun link; output: the drum link";
+  return {"shearer:shaft",
+          "robot",
+          "exactly two: name=\"input\" and name=\"output\"",
+          "Torsional shaft coupling e = theta_from - ratio theta_to, T = k e + c de/dt "
+          "(docs/theory.md section 2). `input`: motor (or last explicit stage) to sun; "
+          "`output`: carrier to drum.",
+          {
+              choice("name", {"input", "output"}, "", "which shaft"),
+              from,
+              to,
+              bind(optional("ratio", Quantity::Dimensionless, "1", positive(),
+                            "speed ratio from/to: i_mp for the lumped input shaft; "
+                            "must be 1 for the output shaft"),
+                   field<R>(&R::ratio)),
+              bind(required("stiffness", Quantity::TorsionalStiffness, positive(),
+                            "torsional stiffness k (for input: referred to the from side)"),
+                   field<R>(&R::k)),
+              bind(optional("damping", Quantity::TorsionalDamping, "0 N*m*s/rad", nonNegative(),
+                            "torsional damping c"),
+                   field<R>(&R::c)),
+          },
+          whereOf<R>(),
+          nullptr};
+}
 
-  {
-    AttributeSpec from = text("from", "", "driving body of the coupling");
-    from.required = false;
-    from.default_doc =
-        "input: the driven link of the last shearer:parallel_stage, or the motor link; "
-        "output: the carrier link";
-    AttributeSpec to = text("to", "", "driven body of the coupling");
-    to.required = false;
-    to.default_doc = "input: the sun link; output: the drum link";
-    AttributeSpec ratio = optional("ratio", Quantity::Dimensionless, "1", positive(),
-                                   "speed ratio from/to: i_mp for the lumped input shaft; "
-                                   "must be 1 for the output shaft");
-    s.push_back({"shearer:shaft",
-                 "robot",
-                 "exactly two: name=\"input\" and name=\"output\"",
-                 "Torsional shaft coupling e = theta_from - ratio theta_to, T = k e + c de/dt "
-                 "(docs/theory.md section 2). `input`: motor (or last explicit stage) to sun; "
-                 "`output`: carrier to drum.",
-                 {
-                     choice("name", {"input", "output"}, "", "which shaft"),
-                     from,
-                     to,
-                     ratio,
-                     required("stiffness", Quantity::TorsionalStiffness, positive(),
-                              "torsional stiffness k (for input: referred to the from side)"),
-                     optional("damping", Quantity::TorsionalDamping, "0 N*m*s/rad", nonNegative(),
-                              "torsional damping c"),
-                 }});
-  }
-
-  {
-    AttributeSpec angles;
-    angles.name = "planet_angles";
-    angles.kind = AttrKind::NumberList;
-    angles.quantity = Quantity::Angle;
-    angles.default_doc = "equally spaced, 2 pi (n - 1) / N";
-    angles.range = anyValue();
-    angles.meaning =
-        "angle phi_n of each planet centre on the carrier, one per planet, e.g. "
-        "\"0 90 180 270 deg\"";
-    s.push_back(
-        {"shearer:planetary",
-         "robot",
-         "exactly one",
-         "The planetary stage: sun input, carrier output, ring held by a torsional support. "
-         "Contains one shearer:mesh kind=\"sun_planet\" and one kind=\"ring_planet\". The "
-         "URDF has ONE planet link (the template, child of the carrier); `planets` sets how "
-         "many there are.",
-         {
-             integer("planets", planetCount(), "number of planets N"),
-             integer("sun_teeth", atLeastOne(), "sun teeth z_s"),
-             integer("planet_teeth", atLeastOne(), "planet teeth z_p"),
-             integer("ring_teeth", atLeastOne(), "ring teeth z_r = z_s + 2 z_p"),
-             required("module", Quantity::Length, positive(), "module m"),
-             optional("pressure_angle", Quantity::Angle, "20 deg", openDegrees(45),
-                      "pressure angle alpha"),
-             required("face_width", Quantity::Length, positive(), "face width b"),
-             optional("addendum", Quantity::Dimensionless, "1", positive(),
-                      "addendum coefficient h_a* (tip radius r + h_a* m)"),
-             dedendumAttribute(),
-             youngsModulusAttribute(),
-             poissonRatioAttribute(),
-             derived("sun_bore_radius", Quantity::Length, "half the sun's root radius", positive(),
-                     "bore (hub) radius of the sun, below its root circle"),
-             derived("planet_bore_radius", Quantity::Length, "half the planet's root radius",
-                     positive(), "bore radius of a planet, below its root circle"),
-             derived("ring_rim_radius", Quantity::Length, "the ring's root radius + 4 module",
-                     positive(), "outer radius of the ring's rim, above its root circle"),
-             angles,
-             optional("ring_phase", Quantity::Dimensionless, "0", cycle(),
-                      "sun/ring mesh phase offset gamma_rs, in mesh cycles"),
-             text("sun", "sun", "URDF link of the sun"),
-             text("planet", "planet", "URDF link of the planet template"),
-             text("carrier", "carrier", "URDF link of the carrier"),
-             text("ring", "ring", "URDF link of the ring"),
-             required("ring_support_stiffness", Quantity::TorsionalStiffness, positive(),
-                      "torsional stiffness k_r of the ring support to the housing"),
-             optional("ring_support_damping", Quantity::TorsionalDamping, "0 N*m*s/rad",
-                      nonNegative(), "torsional damping c_r of the ring support"),
-         }});
-  }
-
-  s.push_back(
-      {"shearer:parallel_stage",
-       "robot",
-       "any number, in chain order",
-       "An explicit parallel-axis external spur pair (docs/theory.md section 3.4). "
-       "Stages form a chain: the first is driven by the motor link, each next one by "
-       "the previous one's driven link; the input shaft starts at the last driven link. "
-       "Contains one shearer:mesh.",
-       {
-           text("name", "", "unique name of the stage"),
-           text("driver", "", "URDF link of the driving gear's body"),
-           text("driven", "", "URDF link of the driven gear's body"),
-           integer("driver_teeth", atLeastOne(), "driver teeth z_1"),
-           integer("driven_teeth", atLeastOne(), "driven teeth z_2"),
-           required("module", Quantity::Length, positive(), "module m"),
-           optional("pressure_angle", Quantity::Angle, "20 deg", openDegrees(45),
+ElementSpec planetaryElement() {
+  using R = PlanetaryParams;
+  AttributeSpec angles;
+  angles.name = "planet_angles";
+  angles.kind = AttrKind::NumberList;
+  angles.quantity = Quantity::Angle;
+  angles.default_doc = "equally spaced, 2 pi (n - 1) / N";
+  angles.range = anyValue();
+  angles.meaning =
+      "angle phi_n of each planet centre on the carrier, one per planet, e.g. "
+      "\"0 90 180 270 deg\"";
+  angles.field = field<R>(&R::planet_angles);
+  angles.derive = derivedFrom<R>(
+      [](const R& p, const Model&) -> AttrValue { return equallySpacedAngles(p.N); });
+  AttributeSpec ring_rim =
+      bind(derived("ring_rim_radius", Quantity::Length, "the ring's root radius + 4 module",
+                   positive(), "outer radius of the ring's rim, above its root circle"),
+           field<R>(&R::r_rim_ring));
+  ring_rim.derive = derivedFrom<R>([](const R& p, const Model&) -> AttrValue {
+    return rootRadius(p.module, p.z_r, p.teeth.dedendum, true) + 4 * p.module;
+  });
+  std::vector<AttributeSpec> a = {
+      bind(integer("planets", planetCount(), "number of planets N"), field<R>(&R::N)),
+      bind(integer("sun_teeth", atLeastOne(), "sun teeth z_s"), field<R>(&R::z_s)),
+      bind(integer("planet_teeth", atLeastOne(), "planet teeth z_p"), field<R>(&R::z_p)),
+      bind(integer("ring_teeth", atLeastOne(), "ring teeth z_r = z_s + 2 z_p"), field<R>(&R::z_r)),
+      bind(required("module", Quantity::Length, positive(), "module m"), field<R>(&R::module)),
+      bind(optional("pressure_angle", Quantity::Angle, "20 deg", openDegrees(45),
                     "pressure angle alpha"),
-           required("face_width", Quantity::Length, positive(), "face width b"),
-           optional("addendum", Quantity::Dimensionless, "1", positive(),
+           field<R>(&R::alpha)),
+      bind(required("face_width", Quantity::Length, positive(), "face width b"),
+           field<R>(&R::face_width)),
+      bind(optional("addendum", Quantity::Dimensionless, "1", positive(),
+                    "addendum coefficient h_a* (tip radius r + h_a* m)"),
+           field<R>(&R::addendum)),
+  };
+  for (AttributeSpec& t : toothBodyAttributes<R>()) a.push_back(std::move(t));
+  a.push_back(boreRadius<R>("sun_bore_radius", &R::z_s, &R::r_bore_sun,
+                            "half the sun's root radius",
+                            "bore (hub) radius of the sun, below its root circle"));
+  a.push_back(boreRadius<R>("planet_bore_radius", &R::z_p, &R::r_bore_planet,
+                            "half the planet's root radius",
+                            "bore radius of a planet, below its root circle"));
+  a.push_back(ring_rim);
+  a.push_back(angles);
+  a.push_back(bind(optional("ring_phase", Quantity::Dimensionless, "0", cycle(),
+                            "sun/ring mesh phase offset gamma_rs, in mesh cycles"),
+                   field<R>(&R::gamma_rs)));
+  a.push_back(
+      bind(text("sun", "sun", "URDF link of the sun"), field<R>(&R::sun, &BodyParams::link)));
+  a.push_back(bind(text("planet", "planet", "URDF link of the planet template"),
+                   field<R>(&R::planet, &BodyParams::link)));
+  a.push_back(bind(text("carrier", "carrier", "URDF link of the carrier"),
+                   field<R>(&R::carrier, &BodyParams::link)));
+  a.push_back(
+      bind(text("ring", "ring", "URDF link of the ring"), field<R>(&R::ring, &BodyParams::link)));
+  a.push_back(bind(required("ring_support_stiffness", Quantity::TorsionalStiffness, positive(),
+                            "torsional stiffness k_r of the ring support to the housing"),
+                   field<R>(&R::k_r)));
+  a.push_back(bind(optional("ring_support_damping", Quantity::TorsionalDamping, "0 N*m*s/rad",
+                            nonNegative(), "torsional damping c_r of the ring support"),
+                   field<R>(&R::c_r)));
+  return {"shearer:planetary",
+          "robot",
+          "exactly one",
+          "The planetary stage: sun input, carrier output, ring held by a torsional support. "
+          "Contains one shearer:mesh kind=\"sun_planet\" and one kind=\"ring_planet\". The "
+          "URDF has ONE planet link (the template, child of the carrier); `planets` sets how "
+          "many there are.",
+          std::move(a),
+          whereOf<R>(),
+          singleOf(&Model::planetary)};
+}
+
+// The name of a parallel stage: a name, no link, unique among the stages.
+AttributeSpec stageName() {
+  AttributeSpec a = withRangeDoc(bind(text("name", "", "unique name of the stage"),
+                                      field<SpurStageParams>(&SpurStageParams::name)),
+                                 "unique");
+  a.unit_doc = "name";
+  return a;
+}
+
+ElementSpec parallelStageElement() {
+  using R = SpurStageParams;
+  std::vector<AttributeSpec> a = {
+      stageName(),
+      bind(text("driver", "", "URDF link of the driving gear's body"), field<R>(&R::driver)),
+      bind(text("driven", "", "URDF link of the driven gear's body"), field<R>(&R::driven)),
+      bind(integer("driver_teeth", atLeastOne(), "driver teeth z_1"), field<R>(&R::z_1)),
+      bind(integer("driven_teeth", atLeastOne(), "driven teeth z_2"), field<R>(&R::z_2)),
+      bind(required("module", Quantity::Length, positive(), "module m"), field<R>(&R::module)),
+      bind(optional("pressure_angle", Quantity::Angle, "20 deg", openDegrees(45),
+                    "pressure angle alpha"),
+           field<R>(&R::alpha)),
+      bind(required("face_width", Quantity::Length, positive(), "face width b"),
+           field<R>(&R::face_width)),
+      bind(optional("addendum", Quantity::Dimensionless, "1", positive(),
                     "addendum coefficient h_a*"),
-           dedendumAttribute(),
-           youngsModulusAttribute(),
-           poissonRatioAttribute(),
-           derived("driver_bore_radius", Quantity::Length, "half the driver's root radius",
-                   positive(), "bore radius of the driving gear, below its root circle"),
-           derived("driven_bore_radius", Quantity::Length, "half the driven gear's root radius",
-                   positive(), "bore radius of the driven gear, below its root circle"),
-           optional("phase", Quantity::Dimensionless, "0", cycle(),
-                    "mesh cycle phase at zero angles, in mesh cycles"),
-       }});
+           field<R>(&R::addendum)),
+  };
+  for (AttributeSpec& t : toothBodyAttributes<R>()) a.push_back(std::move(t));
+  a.push_back(boreRadius<R>("driver_bore_radius", &R::z_1, &R::r_bore_1,
+                            "half the driver's root radius",
+                            "bore radius of the driving gear, below its root circle"));
+  a.push_back(boreRadius<R>("driven_bore_radius", &R::z_2, &R::r_bore_2,
+                            "half the driven gear's root radius",
+                            "bore radius of the driven gear, below its root circle"));
+  a.push_back(bind(optional("phase", Quantity::Dimensionless, "0", cycle(),
+                            "mesh cycle phase at zero angles, in mesh cycles"),
+                   field<R>(&R::phase)));
+  return {"shearer:parallel_stage",
+          "robot",
+          "any number, in chain order",
+          "An explicit parallel-axis external spur pair (docs/theory.md section 3.4). "
+          "Stages form a chain: the first is driven by the motor link, each next one by "
+          "the previous one's driven link; the input shaft starts at the last driven link. "
+          "Contains one shearer:mesh.",
+          std::move(a),
+          whereOf<R>(),
+          nullptr};
+}
 
-  s.push_back({"shearer:mesh", "shearer:planetary, shearer:parallel_stage",
-               "one per kind in shearer:planetary; one in shearer:parallel_stage",
-               "Stiffness, damping, error and backlash of a gear mesh (docs/theory.md "
-               "sections 3.1-3.2).",
-               meshAttributes()});
+ElementSpec faultElement() {
+  using R = ToothFaultParams;
+  const RecordTest on_planet = on<R>([](const R& f) { return f.gear == FaultGear::Planet; });
+  const RecordTest crack = on<R>([](const R& f) { return f.type == FaultType::RootCrack; });
+  const RecordTest spall = on<R>([](const R& f) { return f.type == FaultType::Spall; });
+  const DerivedDefault zero = [](const void*, const Model&) -> AttrValue { return 0.0; };
+  AttributeSpec planet =
+      appliesWhen(requiredWhen(bind(integer("planet", {0, kMaxPlanets, false, false, "in [0, 32]"},
+                                            "planet number 1..N of a planet tooth"),
+                                    field<R>(&R::planet)),
+                               on_planet, "required for gear=\"planet\""),
+                  on_planet);
+  planet.required = false;
+  planet.range_doc = "in [1, N] for a planet tooth";
+  planet.default_value = "0";
+  planet.default_doc = "required for gear planet; otherwise 0";
+  AttributeSpec depth = appliesWhen(
+      requiredWhen(
+          withDerived(
+              bind(derived("crack_depth", Quantity::Dimensionless, "required for type root_crack",
+                           {0, 1, true, false, "in (0, 1] (0 % < value <= 100 %)"},
+                           "crack depth as a fraction (or %) of the depth at which the crack "
+                           "reaches the tooth centre line, h_root / sin(crack_angle)"),
+                   field<R>(&R::crack_depth)),
+              zero),
+          crack, "required for type=\"root_crack\""),
+      crack);
+  depth.percent = true;
+  auto spallSize = [&](std::string name, double R::*member, std::string meaning,
+                       std::string range_doc) {
+    AttributeSpec a = bind(derived(std::move(name), Quantity::Length, "required for type spall",
+                                   positive(), std::move(meaning)),
+                           field<R>(member));
+    a = requiredWhen(withDerived(std::move(a), zero), spall, "required for type=\"spall\"");
+    return withRangeDoc(appliesWhen(std::move(a), spall), std::move(range_doc));
+  };
+  return {
+      "shearer:fault",
+      "shearer:planetary",
+      "any number, one per tooth",
+      "A faulted tooth of the planetary (docs/tvms.md section 4): a root crack, a spall "
+      "or a missing tooth, on a named gear and tooth. It acts through the pair "
+      "stiffness of the tooth geometry, so the meshes it takes part in need "
+      "shape=\"geometry\" (a planet tooth: both; a sun tooth: sun_planet; a ring "
+      "tooth: ring_planet).",
+      {
+          bind(choice("gear", {"sun", "planet", "ring"}, "", "the gear the tooth is on"),
+               choiceField<R>({"sun", "planet", "ring"}, &R::gear)),
+          planet,
+          withRangeDoc(bind(integer("tooth", nonNegative(),
+                                    "tooth number, 0..z-1 counter-clockwise (docs/tvms.md "
+                                    "section 9)"),
+                            field<R>(&R::tooth)),
+                       "in [0, z - 1] of its gear"),
+          bind(choice("type", {"root_crack", "spall", "missing"}, "", "what is wrong"),
+               choiceField<R>({"root_crack", "spall", "missing"}, &R::type)),
+          depth,
+          appliesWhen(bind(optional("crack_angle", Quantity::Angle, "45 deg",
+                                    {0, 90 * kRadPerDeg, true, false, "0 < value <= 90 deg"},
+                                    "angle nu of the straight crack to the tooth centre line"),
+                           field<R>(&R::crack_angle)),
+                      crack),
+          appliesWhen(bind(optional("crack_width_fraction", Quantity::Dimensionless, "1",
+                                    {0, 1, true, false, "in (0, 1]"},
+                                    "share of the face width the crack spans"),
+                           field<R>(&R::crack_width_fraction)),
+                      crack),
+          appliesWhen(bind(choice("crack_profile", {"uniform", "linear"}, "uniform",
+                                  "crack depth across its span: the same, or falling "
+                                  "linearly to 0"),
+                           choiceField<R>({"uniform", "linear"}, &R::crack_profile)),
+                      crack),
+          spallSize("spall_width", &R::spall_width,
+                    "spall extent across the face, below the face width", "> 0, below face_width"),
+          spallSize("spall_length", &R::spall_length, "spall extent along the involute profile",
+                    ""),
+          appliesWhen(bind(optional("spall_position", Quantity::Dimensionless, "0.5",
+                                    {0, 1, false, false, "in [0, 1]"},
+                                    "spall centre on the flank: 0 the involute's root end, "
+                                    "1 the tip"),
+                           field<R>(&R::spall_position)),
+                      spall),
+      },
+      whereOf<R>(),
+      nullptr};
+}
 
-  {
-    AttributeSpec planet = integer("planet", {0, kMaxPlanets, false, false, "in [0, 32]"},
-                                   "planet number 1..N of a planet tooth");
-    planet.required = false;
-    planet.default_value = "0";
-    planet.default_doc = "required for gear planet; otherwise 0";
-    AttributeSpec tooth = integer(
-        "tooth", nonNegative(), "tooth number, 0..z-1 counter-clockwise (docs/tvms.md section 9)");
-    AttributeSpec depth = derived(
-        "crack_depth", Quantity::Dimensionless, "required for type root_crack",
-        {0, 1, true, false, "in (0, 1] (0 % < value <= 100 %)"},
-        "crack depth as a fraction (or %) of the depth at which the crack reaches the tooth "
-        "centre line, h_root / sin(crack_angle)");
-    s.push_back(
-        {"shearer:fault",
-         "shearer:planetary",
-         "any number, one per tooth",
-         "A faulted tooth of the planetary (docs/tvms.md section 4): a root crack, a spall "
-         "or a missing tooth, on a named gear and tooth. It acts through the pair "
-         "stiffness of the tooth geometry, so the meshes it takes part in need "
-         "shape=\"geometry\" (a planet tooth: both; a sun tooth: sun_planet; a ring "
-         "tooth: ring_planet).",
-         {
-             choice("gear", {"sun", "planet", "ring"}, "", "the gear the tooth is on"),
-             planet,
-             tooth,
-             choice("type", {"root_crack", "spall", "missing"}, "", "what is wrong"),
-             depth,
-             optional("crack_angle", Quantity::Angle, "45 deg",
-                      {0, 90 * kRadPerDeg, true, false, "0 < value <= 90 deg"},
-                      "angle nu of the straight crack to the tooth centre line"),
-             optional("crack_width_fraction", Quantity::Dimensionless, "1",
-                      {0, 1, true, false, "in (0, 1]"}, "share of the face width the crack spans"),
-             choice("crack_profile", {"uniform", "linear"}, "uniform",
-                    "crack depth across its span: the same, or falling linearly to 0"),
-             derived("spall_width", Quantity::Length, "required for type spall", positive(),
-                     "spall extent across the face, below the face width"),
-             derived("spall_length", Quantity::Length, "required for type spall", positive(),
-                     "spall extent along the involute profile"),
-             optional("spall_position", Quantity::Dimensionless, "0.5",
-                      {0, 1, false, false, "in [0, 1]"},
-                      "spall centre on the flank: 0 the involute's root end, 1 the tip"),
-         }});
-  }
+ElementSpec drumElement() {
+  using R = DrumParams;
+  AttributeSpec seam =
+      requiredWhen(bind(optional("seam_height", Quantity::Length, "0 m", nonNegative(),
+                                 "seam height H (used by the rear drum)"),
+                        field<R>(&R::H)),
+                   on<R>([](const R& d) { return d.position == DrumPosition::Rear; }),
+                   "required for position=\"rear\"");
+  seam.default_doc = "0 m; required for position rear, with D < H <= 2 D";
+  AttributeSpec lacing = withDerived(
+      bind(derived("lacing", Quantity::Angle, "360 deg / (lines x picks_per_line)", anyValue(),
+                   "angle between the first picks of neighbouring lines (load picks)"),
+           field<R>(&R::lacing)),
+      derivedFrom<R>([](const R& d, const Model&) -> AttrValue {
+        return kTwoPi / (static_cast<double>(d.N_l) * d.m_l);
+      }));
+  return {
+      "shearer:drum",
+      "robot",
+      "exactly one",
+      "The cutting drum, its load element and the force law of its picks (docs/theory.md "
+      "section 4).",
+      {
+          bind(text("link", "drum", "URDF link of the drum"),
+               field<R>(&R::body, &BodyParams::link)),
+          bind(required("diameter", Quantity::Length, positive(), "pick-tip diameter D"),
+               field<R>(&R::D)),
+          bind(integer("lines", atLeastOne(), "transversal pick lines N_l"), field<R>(&R::N_l)),
+          bind(integer("picks_per_line", atLeastOne(), "picks in one line m_l = N_pi"),
+               field<R>(&R::m_l)),
+          bind(required("attack_angle", Quantity::Angle, openDegrees(90),
+                        "pick attack angle alpha_a"),
+               field<R>(&R::alpha_a)),
+          bind(required("friction_angle", Quantity::Angle, halfOpenDegrees(90),
+                        "pick-coal friction angle psi"),
+               field<R>(&R::psi)),
+          bind(choice("position", {"front", "rear"}, "front",
+                      "front drum (phi_u = pi) or rear drum (phi_u from D and H)"),
+               choiceField<R>({"front", "rear"}, &R::position)),
+          seam,
+          bind(choice("chip_depth", {"delayed", "quasi_static"}, "delayed",
+                      "chip depth from the rotation over the last pick interval, or "
+                      "from the instantaneous speed (destabilising: a warning)"),
+               choiceField<R>({"delayed", "quasi_static"}, &R::chip_depth)),
+          bind(optional("fluctuation", Quantity::Dimensionless, "0", nonNegative(),
+                        "relative RMS kappa of the random load fluctuation"),
+               field<R>(&R::kappa)),
+          bind(optional("fluctuation_bandwidth", Quantity::Frequency, "50 Hz", positive(),
+                        "bandwidth of the fluctuation process"),
+               field<R>(&R::fluct_bandwidth)),
+          bind(choice("cutting_law", {"goktan", "evans", "power"}, "goktan",
+                      "force law of one pick (docs/theory.md section 4): Goktan's mean force, "
+                      "Evans's peak force of conical picks (a load about twice the mean at the "
+                      "defaults), or a power law in the depth"),
+               choiceField<R>({"goktan", "evans", "power"}, &R::cutting_law)),
+          bind(optional("tip_angle", Quantity::Angle, "80 deg", openDegrees(180),
+                        "cone tip angle theta of a pick (Evans law)"),
+               field<R>(&R::tip_angle)),
+          bind(optional("power_exponent", Quantity::Dimensionless, "2", powerExponentRange(),
+                        "exponent a of the power law F = G sigma_t h_r^2 (h / h_r)^a"),
+               field<R>(&R::power_exponent)),
+          bind(optional("power_reference_depth", Quantity::Length, "10 mm", positive(),
+                        "reference depth h_r of the power law"),
+               field<R>(&R::power_ref_depth)),
+          bind(choice("load", {"mean", "picks"}, "mean",
+                      "load element: the mean torque of the paper's Eq. 8, or the sum "
+                      "over the engaged picks"),
+               choiceField<R>({"mean", "picks"}, &R::load)),
+          lacing,
+          bind(optional("pick_strength_variation", Quantity::Dimensionless, "0", variationRange(),
+                        "relative RMS s of each pick pass's tensile strength (load picks)"),
+               field<R>(&R::pick_strength_variation)),
+      },
+      whereOf<R>(),
+      singleOf(&Model::drum)};
+}
 
-  {
-    AttributeSpec seam = optional("seam_height", Quantity::Length, "0 m", nonNegative(),
-                                  "seam height H (used by the rear drum)");
-    seam.default_doc = "0 m; required for position rear, with D < H <= 2 D";
-    s.push_back(
-        {"shearer:drum",
-         "robot",
-         "exactly one",
-         "The cutting drum, its load element and the force law of its picks (docs/theory.md "
-         "section 4).",
-         {
-             text("link", "drum", "URDF link of the drum"),
-             required("diameter", Quantity::Length, positive(), "pick-tip diameter D"),
-             integer("lines", atLeastOne(), "transversal pick lines N_l"),
-             integer("picks_per_line", atLeastOne(), "picks in one line m_l = N_pi"),
-             required("attack_angle", Quantity::Angle, openDegrees(90),
-                      "pick attack angle alpha_a"),
-             required("friction_angle", Quantity::Angle, halfOpenDegrees(90),
-                      "pick-coal friction angle psi"),
-             choice("position", {"front", "rear"}, "front",
-                    "front drum (phi_u = pi) or rear drum (phi_u from D and H)"),
-             seam,
-             choice("chip_depth", {"delayed", "quasi_static"}, "delayed",
-                    "chip depth from the rotation over the last pick interval, or "
-                    "from the instantaneous speed (destabilising: a warning)"),
-             optional("fluctuation", Quantity::Dimensionless, "0", nonNegative(),
-                      "relative RMS kappa of the random load fluctuation"),
-             optional("fluctuation_bandwidth", Quantity::Frequency, "50 Hz", positive(),
-                      "bandwidth of the fluctuation process"),
-             choice("cutting_law", {"goktan", "evans", "power"}, "goktan",
-                    "force law of one pick (docs/theory.md section 4): Goktan's mean force, "
-                    "Evans's peak force of conical picks, or a power law in the depth"),
-             optional("tip_angle", Quantity::Angle, "80 deg", openDegrees(180),
-                      "cone tip angle theta of a pick (Evans law)"),
-             optional("power_exponent", Quantity::Dimensionless, "2", powerExponentRange(),
-                      "exponent a of the power law F = G sigma_t h_r^2 (h / h_r)^a"),
-             optional("power_reference_depth", Quantity::Length, "10 mm", positive(),
-                      "reference depth h_r of the power law"),
-             choice("load", {"mean", "picks"}, "mean",
-                    "load element: the mean torque of the paper's Eq. 8, or the sum "
-                    "over the engaged picks"),
-             derived("lacing", Quantity::Angle, "360 deg / (lines x picks_per_line)", anyValue(),
-                     "angle between the first picks of neighbouring lines (load picks)"),
-             optional("pick_strength_variation", Quantity::Dimensionless, "0", variationRange(),
-                      "relative RMS s of each pick pass's tensile strength (load picks)"),
-         }});
-  }
-
-  s.push_back({"shearer:coal",
-               "robot",
-               "exactly one",
-               "Tensile and compressive strengths of the coal seams.",
-               {
-                   required("sigma_t_hard", Quantity::Stress, positive(),
+ElementSpec coalElement() {
+  using R = CoalParams;
+  return {"shearer:coal",
+          "robot",
+          "exactly one",
+          "Tensile and compressive strengths of the coal seams.",
+          {
+              bind(required("sigma_t_hard", Quantity::Stress, positive(),
                             "tensile strength sigma_t of the hard seam"),
-                   required("sigma_t_soft", Quantity::Stress, positive(),
+                   field<R>(&R::sigma_t_hard)),
+              bind(required("sigma_t_soft", Quantity::Stress, positive(),
                             "tensile strength sigma_t of the soft seam"),
-                   optional("sigma_c_hard", Quantity::Stress, "30 MPa", positive(),
+                   field<R>(&R::sigma_t_soft)),
+              bind(optional("sigma_c_hard", Quantity::Stress, "30 MPa", positive(),
                             "compressive strength sigma_c of the hard seam (Evans law)"),
-                   optional("sigma_c_soft", Quantity::Stress, "20 MPa", positive(),
+                   field<R>(&R::sigma_c_hard)),
+              bind(optional("sigma_c_soft", Quantity::Stress, "20 MPa", positive(),
                             "compressive strength sigma_c of the soft seam (Evans law)"),
-               }});
-  return s;
+                   field<R>(&R::sigma_c_soft)),
+          },
+          whereOf<R>(),
+          singleOf(&Model::coal)};
+}
+
+std::vector<ElementSpec> buildSchema() {
+  return {operatingPointElement(),
+          motorElement(),
+          driveElement(),
+          shaftElement(),
+          planetaryElement(),
+          parallelStageElement(),
+          {"shearer:mesh", "shearer:planetary, shearer:parallel_stage",
+           "one per kind in shearer:planetary; one in shearer:parallel_stage",
+           "Stiffness, damping, error and backlash of a gear mesh (docs/theory.md "
+           "sections 3.1-3.2).",
+           meshAttributes(), whereOf<MeshParams>(), nullptr},
+          faultElement(),
+          drumElement(),
+          coalElement()};
 }
 
 }  // namespace
@@ -564,6 +832,80 @@ std::string nearestName(const std::string& name, const std::vector<std::string>&
     }
   }
   return best;
+}
+
+namespace {
+
+template <class M, class Void>
+std::vector<ModelRecordOf<Void>> recordsOf(M& m) {
+  std::vector<ModelRecordOf<Void>> r;
+  for (const ElementSpec& e : modelSchema())
+    if (e.single) r.push_back({&e, e.recordIn(m)});
+  const ElementSpec* shaft = findElementSpec("shearer:shaft");
+  const ElementSpec* mesh = findElementSpec("shearer:mesh");
+  r.push_back({shaft, &m.input_shaft});
+  r.push_back({shaft, &m.output_shaft});
+  r.push_back({mesh, &m.planetary.sun_planet});
+  r.push_back({mesh, &m.planetary.ring_planet});
+  for (auto& f : m.planetary.faults) r.push_back({findElementSpec("shearer:fault"), &f});
+  for (auto& s : m.stages) {
+    r.push_back({findElementSpec("shearer:parallel_stage"), &s});
+    r.push_back({mesh, &s.mesh});
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<ModelRecord> modelRecords(const Model& m) {
+  return recordsOf<const Model, const void>(m);
+}
+
+std::vector<ModelRecordOf<void>> modelRecords(Model& m) {
+  return recordsOf<Model, void>(m);
+}
+
+std::string referenceSection(const ElementSpec& e) {
+  std::string place;
+  for (std::size_t from = 0; from < e.parent.size();) {
+    std::size_t comma = e.parent.find(", ", from);
+    if (comma == std::string::npos) comma = e.parent.size();
+    place += (place.empty() ? "" : " or ") + ("`<" + e.parent.substr(from, comma - from) + ">`");
+    from = comma + 2;
+  }
+  std::string s =
+      "### `" + e.name + "`\n\n" + e.meaning + "\n\nPlace: inside " + place +
+      "; count: " + e.count +
+      ".\n\n| attribute | meaning | unit(s) | default | range |\n|---|---|---|---|---|\n";
+  for (const AttributeSpec& a : e.attributes) {
+    std::string unit, range = a.range.text.empty() ? "any" : a.range.text;
+    switch (a.kind) {
+      case AttrKind::Number:
+      case AttrKind::NumberList:
+        unit = a.quantity == Quantity::Dimensionless ? "-" : allowedUnitsText(a.quantity);
+        if (a.percent) unit += " or % (`0.3` = `30 %`)";
+        break;
+      case AttrKind::Integer:
+        unit = "- (whole number)";
+        break;
+      case AttrKind::Text:
+        unit = "link name";
+        range = "a URDF link";
+        break;
+      case AttrKind::Choice:
+        unit = "word";
+        range.clear();
+        for (const std::string& c : a.choices) range += (range.empty() ? "`" : ", `") + c + "`";
+        break;
+    }
+    if (!a.range_doc.empty()) range = a.range_doc;
+    if (!a.unit_doc.empty()) unit = a.unit_doc;
+    const std::string def = a.required               ? "required"
+                            : !a.default_doc.empty() ? a.default_doc
+                                                     : "`" + a.default_value + "`";
+    s += "| `" + a.name + "` | " + a.meaning + " | " + unit + " | " + def + " | " + range + " |\n";
+  }
+  return s;
 }
 
 std::vector<double> equallySpacedAngles(int N) {

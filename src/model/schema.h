@@ -47,46 +47,69 @@ struct Range {
 /// numbers in SI units (NumberList).
 using AttrValue = std::variant<double, int, std::string, std::vector<double>>;
 
-/// Where an attribute's value lives in a Model: with it, the loader, the writer and sameModel
-/// handle the attribute from the schema alone, with no code of their own.
+/// Where an attribute's value lives in the element's record, the struct the element fills
+/// (MeshParams for shearer:mesh, DriveParams for shearer:drive, ...): with it, the loader,
+/// the writer, sameModel and the Python attributes handle the attribute from the schema alone.
+/// The record is passed type-erased; field<R>() checks nothing at run time, so a binding is
+/// only ever called with its own element's record.
 struct FieldBinding {
-  std::function<void(Model&, const AttrValue&)> set;
-  std::function<AttrValue(const Model&)> get;
+  std::function<void(void*, const AttrValue&)> set;
+  std::function<AttrValue(const void*)> get;
   explicit operator bool() const { return bool(set); }
 };
 
-/// The binding of the field reached from a Model by a chain of member pointers, e.g.
-/// field(&Model::motor, &MotorParams::R_s). The field is a double, int, std::string or
-/// std::vector<double>.
-template <class... Members>
+/// The binding of the field reached from a record R by a chain of member pointers, e.g.
+/// field<MotorParams>(&MotorParams::body, &BodyParams::link). The field is a double, int,
+/// std::string or std::vector<double>.
+template <class R, class... Members>
 FieldBinding field(Members... path) {
   FieldBinding b;
-  b.set = [=](Model& m, const AttrValue& v) {
-    auto& f = (m.*....*path);
+  b.set = [=](void* r, const AttrValue& v) {
+    auto& f = (*static_cast<R*>(r).*....*path);
     f = std::get<std::decay_t<decltype(f)>>(v);
   };
-  b.get = [=](const Model& m) -> AttrValue { return (m.*....*path); };
+  b.get = [=](const void* r) -> AttrValue { return (*static_cast<const R*>(r).*....*path); };
   return b;
 }
 
-/// The binding of an enum (or bool) field to a choice: words[i] is the value T(i).
-template <class... Members>
+/// The binding of an enum (or bool) field of a record R to a choice: words[i] is the value
+/// T(i).
+template <class R, class... Members>
 FieldBinding choiceField(std::vector<std::string> words, Members... path) {
   FieldBinding b;
-  b.set = [=](Model& m, const AttrValue& v) {
-    auto& f = (m.*....*path);
+  b.set = [=](void* r, const AttrValue& v) {
+    auto& f = (*static_cast<R*>(r).*....*path);
     using T = std::decay_t<decltype(f)>;
     const std::string& word = std::get<std::string>(v);
     for (std::size_t i = 0; i < words.size(); ++i)
       if (words[i] == word) f = static_cast<T>(i);
   };
-  b.get = [=](const Model& m) -> AttrValue {
-    return words.at(static_cast<std::size_t>((m.*....*path)));
+  b.get = [=](const void* r) -> AttrValue {
+    return words.at(static_cast<std::size_t>((*static_cast<const R*>(r).*....*path)));
   };
   return b;
 }
 
-/// One attribute of an extension element.
+/// A condition on a record (whether an attribute is required, or applies).
+using RecordTest = std::function<bool(const void* record)>;
+/// The test `test` on a record R.
+template <class R, class F>
+RecordTest on(F test) {
+  return [test](const void* r) { return test(*static_cast<const R*>(r)); };
+}
+
+/// A derived default: the value from the record's attributes read before it (schema order)
+/// and the model's elements read before its element (Model::readOrder).
+using DerivedDefault = std::function<AttrValue(const void* record, const Model& model)>;
+/// The derived default `f(record, model)` of a record R.
+template <class R, class F>
+DerivedDefault derivedFrom(F f) {
+  return
+      [f](const void* r, const Model& m) -> AttrValue { return f(*static_cast<const R*>(r), m); };
+}
+
+/// One attribute of an extension element: everything the loader, the writer, sameModel, the
+/// range checks, models/README.md and the Python attributes know of it.
 struct AttributeSpec {
   std::string name;
   AttrKind kind = AttrKind::Number;
@@ -97,7 +120,24 @@ struct AttributeSpec {
   Range range;
   std::vector<std::string> choices;  ///< for Choice
   std::string meaning;               ///< one line for the tag reference
-  FieldBinding field;                ///< where the value lives, for a bound element
+  /// Where the value lives. Unset for a structural attribute (shearer:mesh kind,
+  /// shearer:shaft name): the enclosing element's reader places the record by it.
+  FieldBinding field;
+  DerivedDefault derive;     ///< the default when absent and default_value is ""
+  RecordTest required_when;  ///< required when this holds of the record read so far
+  std::string required_why;  ///< e.g. "required for type=\"dtc\""
+  /// Whether the value belongs to the record (unset: always). One that does not, e.g. a DTC
+  /// gain of a drive of type dol, is read and checked but neither written nor compared.
+  RecordTest applies;
+  bool percent = false;  ///< a Number that may also be written as a percentage, "30 %"
+  /// The range as the tag reference states it where the loader checks more than `range`
+  /// (a check against other values, e.g. "in [0, z - 1] of its gear"); "" to state `range`.
+  std::string range_doc;
+  /// The unit column of the tag reference where it is not the quantity's units (a name that
+  /// is no link); "" for the quantity's.
+  std::string unit_doc;
+  /// Whether the attribute applies to record r.
+  bool appliesTo(const void* r) const { return !applies || applies(r); }
 };
 
 /// One extension element.
@@ -107,12 +147,16 @@ struct ElementSpec {
   std::string count;    ///< how many, e.g. "exactly one"
   std::string meaning;  ///< one paragraph for the tag reference
   std::vector<AttributeSpec> attributes;
-  /// Set for a bound element: one that appears exactly once in <robot>, with every attribute
-  /// bound to a field and no derived or conditional default. The loader, the writer and
-  /// sameModel then handle it from the schema alone; this stores where it was read.
-  std::function<void(Model&, const SourceRef&)> set_where = nullptr;
-  /// Whether the element is bound (see set_where).
-  bool isBound() const { return bool(set_where); }
+  /// Stores where the record was read (the record's `where`).
+  std::function<void(void* record, const SourceRef&)> set_where;
+  /// For an element of which a model has exactly one (parent "robot", count "exactly one"):
+  /// its record in a model; unset for the others.
+  std::function<void*(Model&)> single;
+  /// The element's record in a model, or nullptr for an element that is not single.
+  const void* recordIn(const Model& m) const {
+    return single ? single(const_cast<Model&>(m)) : nullptr;
+  }
+  void* recordIn(Model& m) const { return single ? single(m) : nullptr; }
   /// The attribute spec, or nullptr.
   const AttributeSpec* find(const std::string& attribute) const;
   /// Names of all attributes, in order.
@@ -121,6 +165,25 @@ struct ElementSpec {
 
 /// Every extension element, in the order the tag reference lists them.
 const std::vector<ElementSpec>& modelSchema();
+
+/// One record of a model: its element's schema and the struct it fills.
+template <class Record>
+struct ModelRecordOf {
+  const ElementSpec* spec;
+  Record* record;
+};
+using ModelRecord = ModelRecordOf<const void>;
+
+/// Every record of a model with its element, in a fixed order: the single elements (schema
+/// order), the input and output shafts, the planetary's sun_planet and ring_planet meshes and
+/// its faults, then each stage followed by its mesh.
+std::vector<ModelRecord> modelRecords(const Model& m);
+/// The same records, to change.
+std::vector<ModelRecordOf<void>> modelRecords(Model& m);
+
+/// The section of models/README.md that documents element `e`: its heading, meaning, place
+/// and count, and the table of its attributes (meaning, units, default, range), Markdown.
+std::string referenceSection(const ElementSpec& e);
 
 /// The element spec for a name such as "shearer:drum", or nullptr.
 const ElementSpec* findElementSpec(const std::string& name);

@@ -144,7 +144,7 @@ class SupervisorHandler : public SimTK::PeriodicEventHandler {
 RatedPoint calcRatedPoint(const Model& m) {
   if (!(m.motor.I_rated > 0) || !(m.motor.V_rated > 0))
     throw std::invalid_argument("rated point: the model has no rated current or voltage");
-  const InductionMachineParams mp = machineParams(m.motor);
+  const InductionMachineParams& mp = m.motor;
   const double V_ph = m.motor.V_rated / std::sqrt(3.0);
   const double f = m.motor.f_rated;
   // The stator current grows with the slip from the no-load current: bisect on [0, 1].

@@ -20,7 +20,7 @@ namespace shearer {
 
 std::string stepProblem(const Model& model, const std::string& drive, double step, bool* uneven) {
   if (uneven) *uneven = false;
-  const DtcDriveParams* dtc = model.drive.dtc();
+  const DtcParams* dtc = model.drive.selectedDtc();
   if (drive == "ideal" || !dtc) return "";
   const double T_s = dtc->T_s;
   constexpr double kWholeTol = 1e-9;  // relative: round-off of a decimal period, not a sliver
@@ -44,7 +44,7 @@ ScenarioRun prepareRun(const RunOptions& o, const std::function<void(DriveTrain&
   if (const std::string why = stepProblem(run.model, o.drive, o.step, &uneven); !why.empty())
     throw std::invalid_argument(why);
   if (uneven)
-    std::cerr << "warning: the DTC period T_s = " << shortNumber(run.model.drive.dtc()->T_s)
+    std::cerr << "warning: the DTC period T_s = " << shortNumber(run.model.drive.selectedDtc()->T_s)
               << " s is not a whole number of --step " << shortNumber(o.step)
               << " s steps: the steps between controller samples are of unequal length\n";
   // Operating-point overrides: the resolved model written next to the results carries them.

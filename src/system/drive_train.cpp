@@ -200,22 +200,21 @@ void DriveTrain::build() {
   // Drive.
   if (!opt_.drive) return;
   static_torque_ = addStaticTorque(forces_, motor_);
-  drive_type_ = opt_.use_model_drive ? model_.drive.type() : DriveType::Ideal;
+  drive_type_ = opt_.use_model_drive ? model_.drive.type : DriveType::Ideal;
   if (drive_type_ == DriveType::Ideal) {
-    ideal_ =
-        &IdealSpeedDrive::add(forces_, motor_, idealDriveLaw(model_.drive.ideal), model_.op.w_m);
+    ideal_ = &IdealSpeedDrive::add(forces_, motor_, model_.drive.ideal, model_.op.w_m);
     return;
   }
-  const InductionMachineParams mp = machineParams(mo);
-  if (const DtcDriveParams* d = model_.drive.dtc()) {
+  const InductionMachineParams& mp = mo;
+  if (const DtcParams* d = model_.drive.selectedDtc()) {
     DtcReferenceRamp ramp;
     ramp.enabled = true;
     ramp.w_ref0 = model_.op.w_m;
-    dtc_ = &DtcInductionMotor::add(forces_, motor_, mp, dtcParams(*d),
+    dtc_ = &DtcInductionMotor::add(forces_, motor_, mp, *d,
                                    DtcInductionMotor::Sampling::EventHandler, ramp);
     machine_ = dtc_;
   } else {
-    grid_ = &GridInductionMotor::add(forces_, motor_, mp, gridSupply(*model_.drive.dol()));
+    grid_ = &GridInductionMotor::add(forces_, motor_, mp, *model_.drive.selectedGrid());
     machine_ = grid_;
   }
 }
@@ -403,11 +402,10 @@ double DriveTrain::calcNoLoadCurrent() const {
   // The flux the drive holds at no load: the DTC reference; on the grid, the winding voltage
   // over the grid's angular frequency; for the ideal source, the motor's rated flux.
   double psi = 0;
-  if (const DtcDriveParams* d = model_.drive.dtc()) {
+  if (const DtcParams* d = model_.drive.selectedDtc()) {
     psi = d->psi_ref;
-  } else if (const DolDriveParams* g = model_.drive.dol()) {
-    const GridSupply grid = gridSupply(*g);
-    psi = grid.calcWindingVoltagePeak() / (kTwoPi * grid.f);
+  } else if (const GridSupply* g = model_.drive.selectedGrid()) {
+    psi = g->calcWindingVoltagePeak() / (kTwoPi * g->f);
   } else {
     psi = std::sqrt(2.0 / 3.0) * model_.motor.V_rated / (2 * kPi * model_.motor.f_rated);
   }

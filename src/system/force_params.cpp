@@ -9,52 +9,6 @@
 
 namespace shearer {
 
-InductionMachineParams machineParams(const MotorParams& mo) {
-  InductionMachineParams mp;
-  mp.R_s = mo.R_s;
-  mp.R_r = mo.R_r;
-  mp.L_ls = mo.L_ls;
-  mp.L_lr = mo.L_lr;
-  mp.L_m = mo.L_m;
-  mp.p = mo.p;
-  return mp;
-}
-
-DtcParams dtcParams(const DtcDriveParams& d) {
-  DtcParams dp;
-  dp.V_dc = d.V_dc;
-  dp.T_s = d.T_s;
-  dp.T_speed = d.T_speed;
-  dp.d_psi = d.d_psi;
-  dp.d_T = d.d_T;
-  dp.psi_ref = d.psi_ref;
-  dp.w_base = d.w_base;
-  dp.Kp = d.Kp;
-  dp.Ki = d.Ki;
-  dp.T_max = d.T_max;
-  dp.ramp_max = d.ramp_max;
-  dp.true_flux = d.true_flux;
-  return dp;
-}
-
-GridSupply gridSupply(const DolDriveParams& d) {
-  GridSupply g;
-  g.V_line_rms = d.V_line;
-  g.f = d.f_grid;
-  g.connection =
-      d.connection == Connection::Star ? WindingConnection::Star : WindingConnection::Delta;
-  g.t_on = d.t_on;
-  return g;
-}
-
-IdealDriveLaw idealDriveLaw(const IdealDriveParams& d) {
-  IdealDriveLaw law;
-  law.Kp = d.Kp;
-  law.Ki = d.Ki;
-  law.T_max = d.T_max;
-  return law;
-}
-
 GoktanParams goktanParams(const DrumParams& d) {
   GoktanParams g;
   g.D = d.D;
@@ -95,24 +49,21 @@ double steadyDrumTorque(const Model& model, double w_d, double v_q, double sigma
 
 GearMeshLaw gearMeshLaw(const MeshParams& m, double eps, double c, bool switching) {
   GearMeshLaw law;
-  law.k_single = m.k_single;
-  law.k_double = m.k_double;
+  static_cast<GearMeshParams&>(law) = m;
   if (!switching) law.k_single = law.k_double = meanMeshStiffness(m, eps);
   law.eps = eps;
   law.c = c;
-  law.e_a = m.e_a;
-  law.e_phase = m.e_phase;
-  law.backlash = m.backlash;
   return law;
 }
 
 GearMeshLaw gearMeshLaw(const MeshParams& m, double eps, const tvms::GearPair& pair,
                         bool switching) {
   if (m.shape != StiffnessShape::Geometry) return gearMeshLaw(m, eps, 0.0, switching);
-  GearMeshLaw law = gearMeshLaw(m, eps, 0.0, true);
+  // The profile error and the backlash are the model's; the stiffness is the pair's.
+  GearMeshLaw law;
+  static_cast<GearMeshParams&>(law) = m;
   const tvms::PathOfContact path = tvms::pathOfContact(pair);
   law.eps = path.contactRatio();
-  law.k_pair.clear();
   for (int i = 0; i < kPairTableSize; ++i) {
     const double s = law.eps * i / (kPairTableSize - 1);
     law.k_pair.push_back(tvms::pairStiffness(pair, path.g_start + s * path.p_b).k);
@@ -183,10 +134,8 @@ GearMeshLaw withPlanetFaults(GearMeshLaw law, const PlanetaryParams& p,
 }
 
 ShaftCouplingLaw shaftCouplingLaw(const ShaftParams& sh, bool damping) {
-  ShaftCouplingLaw law;
-  law.k = sh.k;
-  law.c = damping ? sh.c : 0.0;
-  law.ratio = sh.ratio;
+  ShaftCouplingLaw law = sh;
+  if (!damping) law.c = 0.0;
   return law;
 }
 

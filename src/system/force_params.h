@@ -1,6 +1,7 @@
-// The parameter mapping: a loaded model's data (src/model/model.h) as the parameter structs
-// of the force elements (forces/). The only place the model's motor, drive and drum data
-// reach the force elements' parameters.
+// The parameter mapping: the force elements' parameters that a model does not hold as they
+// are (src/model/model.h holds the machine, the DTC drive, the grid, the ideal drive and the
+// shafts' and meshes' own parameter structs): the drum's load law from the drum and the coal,
+// and the mesh laws with what the train's geometry derives.
 #pragma once
 
 #include "forces/dtc_controller.h"
@@ -18,17 +19,6 @@
 
 namespace shearer {
 
-/// The induction machine data of a model's motor element (resistances in ohm, inductances
-/// in H, pole pairs).
-InductionMachineParams machineParams(const MotorParams& motor);
-/// The DTC inverter data of a model's drive element (type dtc), SI units as in DtcParams.
-DtcParams dtcParams(const DtcDriveParams& drive);
-/// The grid supply of a model's drive element (type dol): line voltage (V RMS), frequency
-/// (Hz), connection and switch-on time (s); the meter period keeps its default.
-GridSupply gridSupply(const DolDriveParams& drive);
-/// The ideal speed drive's law: the drive element's ideal gains (N m s/rad, N m/rad) and its
-/// torque limit T_max (N m).
-IdealDriveLaw idealDriveLaw(const IdealDriveParams& ideal);
 /// GoktanParams of a model's drum (dimensions in m, angles in rad).
 GoktanParams goktanParams(const DrumParams& drum);
 /// GoktanParams of a model's drum and cutting law, with the Evans law's compressive strength

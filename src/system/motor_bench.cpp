@@ -54,7 +54,7 @@ SimTK::Body::Rigid rotorBody(double J) {
 }  // namespace
 
 bool motorBenchUsesDtc(const Model& model, const MotorBenchOverrides& o) {
-  return o.dtc.value_or(model.drive.type() != DriveType::Dol);
+  return o.dtc.value_or(model.drive.type != DriveType::Dol);
 }
 
 MotorBenchSpec resolveMotorBench(const Model& m, const MotorBenchOverrides& o) {
@@ -62,7 +62,7 @@ MotorBenchSpec resolveMotorBench(const Model& m, const MotorBenchOverrides& o) {
   sc.model_name = m.name;
   const MotorParams& mo = m.motor;
   InductionMachineParams& mp = sc.machine;
-  mp = machineParams(mo);
+  mp = mo;
   mp.R_s = o.R_s.value_or(mp.R_s);
   mp.R_r = o.R_r.value_or(mp.R_r);
   mp.L_ls = o.L_ls.value_or(mp.L_ls);
@@ -81,17 +81,17 @@ MotorBenchSpec resolveMotorBench(const Model& m, const MotorBenchOverrides& o) {
   sc.T_rated = mo.P_rated > 0 && w_sync_rated > 0 ? mo.P_rated / w_sync_rated : 0.0;
 
   sc.dtc = motorBenchUsesDtc(m, o);
-  const DolDriveParams* dol = m.drive.dol();
+  const GridSupply* dol = m.drive.selectedGrid();
   sc.t_on = o.t_on.value_or(dol && !sc.dtc ? dol->t_on : 0.0);
   double w_max = 0;  // largest speed the scenario asks for, rad/s
   if (sc.dtc) {
-    const DtcDriveParams* dtc = m.drive.dtc();
+    const DtcParams* dtc = m.drive.selectedDtc();
     if (!dtc)
       throw std::invalid_argument(
           "motor data: the DTC supply needs the DTC parameters of a type=\"dtc\" shearer:drive; "
           "the model's drive is type=\"dol\" (use --supply dol, or a model with a DTC drive)");
     DtcParams& dp = sc.drive;
-    dp = dtcParams(*dtc);
+    dp = *dtc;
     dp.ramp_max = o.ramp_max.value_or(dp.ramp_max);
     dp.validate();
     sc.w_ref = o.w_ref.value_or(m.op.w_m);
@@ -101,7 +101,7 @@ MotorBenchSpec resolveMotorBench(const Model& m, const MotorBenchOverrides& o) {
     GridSupply& gs = sc.grid;
     // A model whose drive is not dol: the grid at the motor's rated voltage and frequency.
     if (dol) {
-      gs = gridSupply(*dol);
+      gs = *dol;
     } else {
       gs.V_line_rms = mo.V_rated;
       gs.f = mo.f_rated;

@@ -92,8 +92,7 @@ TEST_CASE("Model parameters are found by their schema names and set through thei
     CHECK(f.lo_open);
     CHECK(f.unit == "ohm");
   }
-  SECTION("an attribute without a field binding is set through the model's text") {
-    // The written value is the shortest text that reads back to the same double.
+  SECTION("an attribute of any single element is set through its field binding") {
     const ModelParameter s = findModelParameter("sigma_t_hard");
     CHECK(s.element == "shearer:coal");
     CHECK(s.unit() == "Pa");
@@ -104,7 +103,7 @@ TEST_CASE("Model parameters are found by their schema names and set through thei
     alpha.set(m, 0.7);
     CHECK(m.drum.alpha_a == 0.7);
     CHECK(alpha.get(m) == 0.7);
-    // Out of its range the model checks refuse it, naming the element and attribute.
+    // Out of its range it is refused, naming the element and attribute.
     CHECK_THROWS_WITH(alpha.set(m, 2.0), Contains("<shearer:drum> attack_angle"));
   }
   SECTION("an unknown name lists the valid ones and the nearest") {

@@ -176,7 +176,7 @@ TEST_CASE("Drive train with the DTC motor holds 1350 rpm from the steady state",
   const double ripple = rmsFluctAfter(tr, 2, kSettle) / T_mean;
   const double f_sw = motor.getMeanSwitchingFrequency(s);
   const MachineSteadyState ss =
-      calcSteadyStateAtFlux(machineOf(model), model.drive.dtc()->psi_ref, T_load, w_op);
+      calcSteadyStateAtFlux(machineOf(model), model.drive.selectedDtc()->psi_ref, T_load, w_op);
   INFO("worst speed deviation " << worst * 100 << " %, i_rms " << i_rms << " A, mean T_e " << T_mean
                                 << " N m, ripple " << ripple * 100 << " %, f_sw " << f_sw << " Hz");
   CHECK(worst < kSpeedTol);

@@ -104,6 +104,19 @@ const char* const kEdgeValues[] = {
     "external",
     "sun_planet",
     "ring_planet",
+    "geometry",
+    "root_crack",
+    "spall",
+    "missing",
+    "linear",
+    "picks",
+    "power",
+    "evans",
+    "30 %",
+    "100 %",
+    "0 %",
+    "-5 %",
+    "1e9 %",
 };
 
 }  // namespace

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Builds the model-loader fuzz target with clang (libFuzzer, ASan, UBSan) in a build folder of
 # its own and runs it for a set time on its corpus: the shipped models, the test models, the
-# invalid-model files and the fuzz regressions, copied into BUILD_DIR/corpus, where the inputs
+# seeds with faults, geometry meshes, a grid drive and a rear drum, the invalid-model files and the fuzz regressions, copied into BUILD_DIR/corpus, where the inputs
 # libFuzzer finds interesting accumulate from run to run. Exits 0 when the time ran out with no
 # finding, non-zero when the build fails or the target crashed, hung, leaked or tripped a
 # sanitizer; the finding is then in BUILD_DIR/artifacts/ (tests/fuzz/README.md says what to do
@@ -41,8 +41,8 @@ cmake --build "$build" -j "${JOBS:-2}" --target fuzz_model_loader
 
 corpus=$build/corpus
 mkdir -p "$corpus" "$build/artifacts"
-cp "$root"/models/*.urdf "$root"/tests/data/*.urdf "$root"/tests/data/invalid/*.urdf \
-  "$root"/tests/data/fuzz_regressions/*.urdf "$corpus"/
+cp "$root"/models/*.urdf "$root"/tests/data/*.urdf "$root"/tests/data/seeds/*.urdf \
+  "$root"/tests/data/invalid/*.urdf "$root"/tests/data/fuzz_regressions/*.urdf "$corpus"/
 
 log=$build/last_run.log
 # -max_len: the shipped models are about 12 kB; leave room to grow them.

@@ -110,10 +110,10 @@ TEST_CASE("The full-scale model loads with the docs/parameters.md values", "[mod
     CHECK_THAT(m.motor.body.J, WithinRel(8.0, kUnitRel));
   }
   SECTION("drive") {
-    CHECK(m.drive.type() == DriveType::Dtc);
-    REQUIRE(m.drive.dtc());
-    CHECK_FALSE(m.drive.dol());
-    const DtcDriveParams& d = *m.drive.dtc();
+    CHECK(m.drive.type == DriveType::Dtc);
+    REQUIRE(m.drive.selectedDtc());
+    CHECK_FALSE(m.drive.selectedGrid());
+    const DtcParams& d = *m.drive.selectedDtc();
     CHECK_THAT(d.V_dc, WithinRel(1600, kUnitRel));
     CHECK_THAT(d.T_s, WithinRel(20e-6, kUnitRel));
     CHECK_THAT(d.T_speed, WithinRel(100e-6, kUnitRel));
@@ -234,9 +234,9 @@ TEST_CASE("The test rig model loads with its documented values", "[model]") {
   CHECK(totalRatio(m) > 0);
   CHECK_THAT(totalRatio(m), WithinRel(68.0 / 21 * 68.0 / 25 * (1 + 58.0 / 14), kUnitRel));
   CHECK_THAT(m.op.w_m, WithinRel(1349.83 * kRpm, kUnitRel));
-  REQUIRE(m.drive.dtc());
-  CHECK(1.1 * m.op.w_m < m.drive.dtc()->w_base);
-  CHECK_THAT(m.drive.dtc()->V_dc, WithinRel(600, kUnitRel));
+  REQUIRE(m.drive.selectedDtc());
+  CHECK(1.1 * m.op.w_m < m.drive.selectedDtc()->w_base);
+  CHECK_THAT(m.drive.selectedDtc()->V_dc, WithinRel(600, kUnitRel));
   CHECK_THAT(m.op.w_m / totalRatio(m), WithinAbs(29.8 * kRpm, kDrumSpeedAbs));
 
   // 15 kW, 400 V, p = 2: the 200 hp preset scaled by 149.14 / 15 at constant per-unit
@@ -277,8 +277,8 @@ TEST_CASE("The drive keeps the selected type's parameters, and the writer writes
     const Model m = loadModelFromString(
         replaceOnce(base, "type=\"dtc\"", std::string("type=\"") + type + "\""), "type.urdf");
     const bool dtc = std::string(type) == "dtc", dol = std::string(type) == "dol";
-    CHECK((m.drive.dtc() != nullptr) == dtc);
-    CHECK((m.drive.dol() != nullptr) == dol);
+    CHECK((m.drive.selectedDtc() != nullptr) == dtc);
+    CHECK((m.drive.selectedGrid() != nullptr) == dol);
     // The ideal source is always there, with the file's gains and torque limit.
     CHECK_THAT(m.drive.ideal.Kp, WithinRel(2000, kUnitRel));
     CHECK_THAT(m.drive.ideal.T_max, WithinRel(3900, kUnitRel));
@@ -303,7 +303,7 @@ TEST_CASE("sameModel sees a change in any part of the model", "[model]") {
   c.shafts[0].J += 1e-9;
   CHECK_FALSE(sameModel(m, c));
   Model d = m;
-  d.drive.kind = IdealDriveKind{};
+  d.drive.type = DriveType::Ideal;
   CHECK_FALSE(sameModel(m, d));
   Model d2 = m;
   d2.drive.ideal.Ki *= 2;
@@ -395,8 +395,8 @@ TEST_CASE("The base model of the invalid files is valid and loads without warnin
   CHECK(warnings.empty());
   // Defaults documented in models/README.md, applied where the base leaves them out.
   CHECK_THAT(m.motor.f_rated, WithinRel(50, kUnitRel));
-  REQUIRE(m.drive.dtc());
-  const DtcDriveParams& dtc = *m.drive.dtc();
+  REQUIRE(m.drive.selectedDtc());
+  const DtcParams& dtc = *m.drive.selectedDtc();
   CHECK_THAT(dtc.T_speed, WithinRel(100e-6, kUnitRel));
   CHECK_THAT(dtc.ramp_max, WithinRel(1000 * kRpm, kUnitRel));
   CHECK_THAT(m.drive.ideal.Kp, WithinRel(2000, kUnitRel));
@@ -409,11 +409,11 @@ TEST_CASE("The base model of the invalid files is valid and loads without warnin
   const Model g = loadModelFromString(
       replaceOnce(readFileText(dataPath("model_base.urdf")), "type=\"dtc\"", "type=\"dol\""),
       "dol.urdf");
-  REQUIRE(g.drive.dol());
-  CHECK_THAT(g.drive.dol()->V_line, WithinRel(400, kUnitRel));
-  CHECK_THAT(g.drive.dol()->f_grid, WithinRel(50, kUnitRel));
-  CHECK(g.drive.dol()->connection == Connection::Star);
-  CHECK(g.drive.dol()->t_on == 0);
+  REQUIRE(g.drive.selectedGrid());
+  CHECK_THAT(g.drive.selectedGrid()->V_line_rms, WithinRel(400, kUnitRel));
+  CHECK_THAT(g.drive.selectedGrid()->f, WithinRel(50, kUnitRel));
+  CHECK(g.drive.selectedGrid()->connection == WindingConnection::Star);
+  CHECK(g.drive.selectedGrid()->t_on == 0);
   CHECK_THAT(m.planetary.alpha, WithinRel(20 * kDeg, kUnitRel));
   CHECK(m.planetary.addendum == 1.0);
   CHECK(m.planetary.gamma_rs == 0.0);
@@ -701,81 +701,80 @@ TEST_CASE("validateModel applies the file rules to a model built in code", "[mod
 }
 
 TEST_CASE("models README documents every extension element and attribute", "[model]") {
+  // The sections are the schema's own text (referenceSection); after a change of the schema
+  // build/tests/model_reference models/README.md writes them again.
   const std::string readme = readFileText(modelPath("README.md"));
   for (const ElementSpec& e : modelSchema()) {
-    INFO(e.name);
-    const std::string heading = "### `" + e.name + "`";
-    const auto start = readme.find(heading);
-    REQUIRE(start != std::string::npos);
-    const auto next = readme.find("\n### ", start + heading.size());
-    const std::string section =
-        readme.substr(start, next == std::string::npos ? next : next - start);
-    for (const AttributeSpec& a : e.attributes) {
-      INFO(a.name);
-      const auto row = section.find("| `" + a.name + "` |");
-      REQUIRE(row != std::string::npos);
-      const std::string line = section.substr(row, section.find('\n', row) - row);
-      if (a.required) {
-        CHECK_THAT(line, Contains("| required |"));
-      } else if (!a.default_doc.empty()) {
-        CHECK_THAT(line, Contains(a.default_doc));
-      } else {
-        CHECK_THAT(line, Contains("`" + a.default_value + "`"));
-      }
-      if (a.kind == AttrKind::Number && a.quantity != Quantity::Dimensionless)
-        CHECK_THAT(line, Contains(allowedUnitsText(a.quantity)));
-    }
+    INFO(e.name << ": run build/tests/model_reference models/README.md");
+    CHECK(readme.find(referenceSection(e)) != std::string::npos);
   }
 }
 
-TEST_CASE("Every attribute of a bound element is read, written and compared through its field",
-          "[model]") {
-  const Model m = loadModel(modelPath("shearer.urdf"));
-  int bound_elements = 0;
-  for (const ElementSpec& e : modelSchema()) {
-    if (!e.isBound()) continue;
-    ++bound_elements;
-    for (const AttributeSpec& a : e.attributes) {
-      INFO(e.name + " " + a.name);
-      REQUIRE(a.field);
-      // The loader fills a bound attribute from the file or the schema's default alone.
-      CHECK((a.required || !a.default_value.empty()));
-      CHECK(a.default_doc.empty());
-      const AttrValue now = a.field.get(m);
-      AttrValue next = now;
-      switch (a.kind) {
-        case AttrKind::Number: {
-          const double x = std::get<double>(now);
-          next = x != 0 ? 1.25 * x : 1.0;
-          REQUIRE(a.range.contains(std::get<double>(next)));
-          break;
+TEST_CASE("Every attribute is read, written and compared through its field", "[model]") {
+  // The models cover every element and every kind: the test rig has stages; the seeds add
+  // the faults of each type, the geometry meshes, a grid drive and a rear drum.
+  std::vector<Model> models = {loadModel(modelPath("shearer.urdf")),
+                               loadModel(modelPath("test_rig.urdf")),
+                               loadModel(dataPath("seeds/shearer_faulted_geometry.urdf")),
+                               loadModel(dataPath("seeds/rig_dol_rear_picks.urdf"))};
+  std::set<std::string> elements_seen;
+  int round_trips = 0, changes = 0;
+  for (const Model& m : models) {
+    const auto records = modelRecords(m);
+    for (std::size_t i = 0; i < records.size(); ++i) {
+      const ElementSpec& e = *records[i].spec;
+      elements_seen.insert(e.name);
+      for (const AttributeSpec& a : e.attributes) {
+        INFO(e.name + " " + a.name);
+        if (!a.field) continue;  // structural: where the record sits (mesh kind, shaft name)
+        if (!a.appliesTo(records[i].record)) continue;
+        const AttrValue now = a.field.get(records[i].record);
+        AttrValue next = now;
+        switch (a.kind) {
+          case AttrKind::Number: {
+            const double x = std::get<double>(now);
+            next = x != 0 ? 1.25 * x : 1.0;
+            if (!a.range.contains(std::get<double>(next))) next = 0.8 * x;
+            REQUIRE(a.range.contains(std::get<double>(next)));
+            break;
+          }
+          case AttrKind::Integer:
+            next = std::get<int>(now) + 1;
+            break;
+          case AttrKind::NumberList:
+            next = std::vector<double>{1.0, 2.0};
+            break;
+          case AttrKind::Text:
+            next = std::get<std::string>(now) + "_renamed";
+            break;
+          case AttrKind::Choice:
+            for (const std::string& word : a.choices)
+              if (word != std::get<std::string>(now)) next = word;
+            break;
         }
-        case AttrKind::Integer:
-          next = std::get<int>(now) + 1;
-          break;
-        case AttrKind::NumberList:
-          next = std::vector<double>{1.0, 2.0};
-          break;
-        case AttrKind::Text:
-          next = std::get<std::string>(now) + "_renamed";
-          break;
-        case AttrKind::Choice:
-          for (const std::string& word : a.choices)
-            if (word != std::get<std::string>(now)) next = word;
-          break;
+        if (next == now) continue;  // a choice with one word
+        Model changed = m;
+        void* rec = modelRecords(changed)[i].record;
+        a.field.set(rec, next);
+        CHECK(a.field.get(rec) == next);
+        CHECK_FALSE(sameModel(m, changed));
+        ++changes;
+        // A renamed link must be renamed in the URDF part too, and many changes break a
+        // cross-field rule (ring_teeth = sun_teeth + 2 planet_teeth): those cannot load.
+        Model back;
+        try {
+          back = loadModelFromString(writeModel(changed), "changed.urdf");
+        } catch (const ModelError&) {
+          continue;
+        }
+        CHECK(a.field.get(modelRecords(back)[i].record) == next);
+        CHECK(sameModel(changed, back));
+        ++round_trips;
       }
-      if (next == now) continue;  // a choice with one word
-      Model changed = m;
-      a.field.set(changed, next);
-      CHECK(a.field.get(changed) == next);
-      CHECK_FALSE(sameModel(m, changed));
-      // A renamed link must be renamed in the URDF part too: the value alone cannot load.
-      if (a.kind == AttrKind::Text) continue;
-      const Model back = loadModelFromString(writeModel(changed), "changed.urdf");
-      CHECK(a.field.get(back) == next);
-      CHECK(sameModel(changed, back));
     }
   }
-  // The operating point and the motor are bound.
-  CHECK(bound_elements >= 2);
+  // Every element has a record in the models; most single changes load back.
+  CHECK(elements_seen.size() == modelSchema().size());
+  INFO(round_trips << " of " << changes << " changes loaded back");
+  CHECK(round_trips * 2 > changes);
 }

@@ -49,7 +49,7 @@ Model defaultModel() {
   m.motor.P_rated = 300e3;
   m.motor.V_rated = 1140;
   // Ideal drive: docs/parameters.md gives no separate ideal-drive gains; use the speed PI's.
-  m.drive.kind = shearer::IdealDriveKind{};
+  m.drive.type = shearer::DriveType::Ideal;
   m.drive.ideal.Kp = 540;
   m.drive.ideal.Ki = 6800;
   m.drive.ideal.T_max = 3900;

@@ -36,16 +36,16 @@ struct Steady {
 
 // The model with its drive on the grid at the motor's rated voltage and frequency, star.
 void useGrid(Model& m, double t_on) {
-  DolDriveParams g;
-  g.V_line = m.motor.V_rated;
-  g.f_grid = m.motor.f_rated;
-  g.t_on = t_on;
-  m.drive.kind = g;
+  m.drive.type = DriveType::Dol;
+  m.drive.grid = GridSupply{};
+  m.drive.grid.V_line_rms = m.motor.V_rated;
+  m.drive.grid.f = m.motor.f_rated;
+  m.drive.grid.t_on = t_on;
 }
 
 void useDrive(Model& m, DriveType type) {
   if (type == DriveType::Dol) useGrid(m, 0);
-  if (type == DriveType::Ideal) m.drive.kind = IdealDriveKind{};
+  if (type == DriveType::Ideal) m.drive.type = DriveType::Ideal;
 }
 
 }  // namespace
@@ -94,7 +94,7 @@ TEST_CASE("The overspeed guard trips above its limit and defaults to 1.3 x the o
 TEST_CASE("The flux guard sees collapse and runaway against the DTC reference", "[reliability]") {
   Steady st(shearerModel());
   const InductionMotorElement& motor = *st.train.getInductionMotor();
-  const DtcDriveParams& d = *shearerModel().drive.dtc();
+  const DtcParams& d = *shearerModel().drive.selectedDtc();
   // 1350 r/min is below the 1500 r/min base speed: the reference is psi_ref itself.
   CHECK_THAT(fluxReference(st.train, st.s), WithinRel(d.psi_ref, kFormulaRel));
   const MachineFluxes psi = motor.getFluxes(st.s);
@@ -123,8 +123,8 @@ TEST_CASE("On the grid the flux reference is the winding voltage over the grid f
   useGrid(m, 0);
   Steady st(m);
   // Star: sqrt(2) V_line / sqrt(3) / (2 pi f).
-  const double expected =
-      std::sqrt(2.0 / 3.0) * m.drive.dol()->V_line / (kTwoPi * m.drive.dol()->f_grid);
+  const double expected = std::sqrt(2.0 / 3.0) * m.drive.selectedGrid()->V_line_rms /
+                          (kTwoPi * m.drive.selectedGrid()->f);
   CHECK_THAT(fluxReference(st.train, st.s), WithinRel(expected, kFormulaRel));
 }
 

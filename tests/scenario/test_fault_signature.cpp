@@ -154,12 +154,12 @@ TEST_CASE("a cracked planet tooth shows at the harmonics of its order and in the
   Model healthy = shearerModel();
   healthy.planetary.sun_planet.shape = StiffnessShape::Geometry;
   healthy.planetary.ring_planet.shape = StiffnessShape::Geometry;
-  DolDriveParams grid;
-  grid.V_line = healthy.motor.V_rated;
-  grid.f_grid = healthy.motor.f_rated;
-  grid.connection = Connection::Star;
-  grid.t_on = 0;
-  healthy.drive.kind = grid;
+  healthy.drive.type = DriveType::Dol;
+  healthy.drive.grid = GridSupply{};
+  healthy.drive.grid.V_line_rms = healthy.motor.V_rated;
+  healthy.drive.grid.f = healthy.motor.f_rated;
+  healthy.drive.grid.connection = WindingConnection::Star;
+  healthy.drive.grid.t_on = 0;
   Model faulted = healthy;
   faulted.planetary.faults = {planetCrack()};
   const Signature h = steadySignature(healthy, "healthy");

@@ -9,8 +9,8 @@ using shearer::stepProblem;
 TEST_CASE("A step longer than the DTC period is refused and one that does not divide it is flagged",
           "[sim][step]") {
   const shearer::Model& m = shearer::test::shearerModel();
-  REQUIRE(m.drive.type() == shearer::DriveType::Dtc);
-  const double T_s = m.drive.dtc()->T_s;  // 20 us in the default model
+  REQUIRE(m.drive.type == shearer::DriveType::Dtc);
+  const double T_s = m.drive.selectedDtc()->T_s;  // 20 us in the default model
   bool uneven = true;
 
   SECTION("the period itself and its whole fractions fit, with equal steps") {

@@ -5,6 +5,7 @@
 // load, the motor at rest and demagnetized.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <type_traits>
 
 #include "forces/constants.h"
 #include "support/test_models.h"
@@ -21,31 +22,24 @@ namespace {
 constexpr double kExact = 1e-12;
 }  // namespace
 
-TEST_CASE("The parameter mapping copies the model's motor and grid data", "[system]") {
+TEST_CASE("The model holds the force elements' own parameter structs, no copies", "[system]") {
+  // One declaration per parameter: the motor is the machine's parameters, the drive holds the
+  // DTC, grid and ideal drive structs the force elements take, the meshes and shafts their
+  // laws' parameters.
+  static_assert(std::is_base_of_v<InductionMachineParams, MotorParams>);
+  static_assert(std::is_same_v<decltype(DriveParams::dtc), DtcParams>);
+  static_assert(std::is_same_v<decltype(DriveParams::grid), GridSupply>);
+  static_assert(std::is_same_v<decltype(DriveParams::ideal), IdealDriveLaw>);
+  static_assert(std::is_base_of_v<GearMeshParams, MeshParams>);
+  static_assert(std::is_base_of_v<ShaftCouplingLaw, ShaftParams>);
   const Model& m = shearerModel();
-  const InductionMachineParams mp = machineParams(m.motor);
-  CHECK(mp.R_s == m.motor.R_s);
-  CHECK(mp.L_m == m.motor.L_m);
-  CHECK(mp.p == m.motor.p);
-  DolDriveParams d;
-  d.V_line = 1000;
-  d.f_grid = 60;
-  d.connection = Connection::Delta;
-  d.t_on = 0.25;
-  const GridSupply g = gridSupply(d);
-  CHECK(g.V_line_rms == d.V_line);
-  CHECK(g.f == d.f_grid);
-  CHECK(g.connection == WindingConnection::Delta);
-  CHECK(g.t_on == 0.25);
-  REQUIRE(m.drive.dtc());
-  const DtcParams dp = dtcParams(*m.drive.dtc());
-  CHECK(dp.T_s == m.drive.dtc()->T_s);
-  CHECK(dp.ramp_max == m.drive.dtc()->ramp_max);
-  CHECK(dp.T_max == m.drive.dtc()->T_max);
-  const IdealDriveLaw law = idealDriveLaw(m.drive.ideal);
-  CHECK(law.Kp == m.drive.ideal.Kp);
-  CHECK(law.Ki == m.drive.ideal.Ki);
-  CHECK(law.T_max == m.drive.ideal.T_max);
+  REQUIRE(m.drive.selectedDtc() == &m.drive.dtc);
+  CHECK(m.drive.selectedGrid() == nullptr);
+  // The mesh law takes the model's values as they are.
+  const GearMeshLaw law = gearMeshLaw(m.planetary.sun_planet, 1.6, 0.0, true);
+  CHECK(law.k_single == m.planetary.sun_planet.k_single);
+  CHECK(law.e_a == m.planetary.sun_planet.e_a);
+  CHECK(law.backlash == m.planetary.sun_planet.backlash);
 }
 
 TEST_CASE("The motor bench takes the grid from the rated values when the model's drive is not dol",
@@ -53,7 +47,7 @@ TEST_CASE("The motor bench takes the grid from the rated values when the model's
   MotorBenchOverrides o;
   o.dtc = false;
   const Model& m = shearerModel();
-  REQUIRE(m.drive.dtc());
+  REQUIRE(m.drive.selectedDtc());
   const MotorBenchSpec sc = resolveMotorBench(m, o);
   CHECK(sc.grid.V_line_rms == m.motor.V_rated);
   CHECK(sc.grid.f == m.motor.f_rated);
@@ -61,10 +55,9 @@ TEST_CASE("The motor bench takes the grid from the rated values when the model's
   CHECK(sc.t_on == 0);
   // The inverter needs the DTC data a dol model does not hold: a clear refusal.
   Model dol = m;
-  DolDriveParams g;
-  g.V_line = 1000;
-  g.f_grid = 60;
-  dol.drive.kind = g;
+  dol.drive.type = DriveType::Dol;
+  dol.drive.grid.V_line_rms = 1000;
+  dol.drive.grid.f = 60;
   o.dtc = true;
   CHECK_THROWS_WITH(resolveMotorBench(dol, o), Contains("type=\"dtc\" shearer:drive"));
   o.dtc.reset();
