@@ -25,6 +25,10 @@
 
 namespace shearer {
 
+/// The DTC sampling period a model gets when its drive does not give one (T_s), s; the
+/// default fixed integrator step is the same, one step per controller sample.
+inline constexpr double kDefaultDtcPeriod = 20e-6;
+
 /// Parameters of the DTC drive (docs/theory.md section 6). Every value must be set: the
 /// defaults of a model are the schema's (models/README.md, shearer:drive), and validate()
 /// rejects the zeros a field starts at.

@@ -153,11 +153,7 @@ double GearMeshLaw::maxStiffness() const {
 }
 
 double GearMeshLaw::meanStiffness() const {
-  if (k_pair.empty()) {
-    if (eps >= 2.0) return k_double;
-    const double duty = eps - 1.0;
-    return duty * k_double + (1.0 - duty) * k_single;
-  }
+  if (k_pair.empty()) return rectangularMeanStiffness(k_single, k_double, eps);
   // Each pair is in contact for eps cycles and a new one enters every cycle: the mean over a
   // cycle is the integral of k_pair over the path (trapezoids: exact for the interpolant).
   double sum = 0;

@@ -11,6 +11,15 @@ namespace shearer {
 /// contact ratios 1 <= eps < 2; from 2 on, two and three pairs alternate.
 constexpr double kMaxRectangularContactRatio = 2.0;
 
+/// Mean of the rectangular law's stiffness over one mesh cycle, N/m: d k_double +
+/// (1 - d) k_single with d = eps - 1 the share of the cycle two pairs are in contact, k_double
+/// from eps >= 2 on; k_single itself for a constant law (k_single == k_double), exactly.
+inline double rectangularMeanStiffness(double k_single, double k_double, double eps) {
+  if (eps >= 2.0 || k_single == k_double) return k_double;
+  const double duty = eps - 1.0;
+  return duty * k_double + (1.0 - duty) * k_single;
+}
+
 /// What a model declares of a mesh's law (models/README.md, shearer:mesh): the stiffnesses of
 /// the rectangular law, the profile error and the backlash. The contact ratio, the damping and
 /// the geometry law's tables are derived when the train is built (GearMeshLaw).

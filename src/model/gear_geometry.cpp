@@ -210,9 +210,7 @@ double faultOrder(const PlanetaryParams& p, FaultGear gear) {
 }
 
 double meanMeshStiffness(const MeshParams& m, double eps) {
-  if (eps >= 2.0) return m.k_double;
-  const double duty = eps - 1.0;
-  return duty * m.k_double + (1.0 - duty) * m.k_single;
+  return rectangularMeanStiffness(m.k_single, m.k_double, eps);
 }
 
 double meshDamping(const MeshParams& m, double eps, double J1, double r_b1, double J2,

@@ -101,8 +101,8 @@ int faultGearTeeth(const PlanetaryParams& p, FaultGear gear);
 /// times, cycles/rev.
 double faultOrder(const PlanetaryParams& p, FaultGear gear);
 
-/// Duty-cycle mean stiffness (eps - 1) k_double + (2 - eps) k_single, N/m (1 <= eps <= 2);
-/// for eps >= 2 the double-tooth value.
+/// The rectangular law's mean stiffness of a model mesh, N/m: rectangularMeanStiffness
+/// (forces/gear_mesh_law.h) of its k_single and k_double at contact ratio eps.
 double meanMeshStiffness(const MeshParams& m, double eps);
 
 /// Mesh damping c = 2 zeta sqrt(k_mean m_e), m_e = J1 J2 / (J1 r_b2^2 + J2 r_b1^2), N s/m.

@@ -1241,26 +1241,27 @@ std::string writeModel(const Model& m) {
     << writeJoint(p.carrier.link, p.planet.link, exactOffset(p.carrier.x, p.planet.x),
                   exactOffset(p.carrier.y, p.planet.y));
 
+  // The elements in schema order: a single element from its record, the stages and the
+  // shafts from their lists, the meshes and faults inside their elements.
   const std::string in1 = "  ", in2 = "    ";
-  auto single = [&](const char* name) {
-    const ElementSpec& e = specOf(name);
-    return writeRecord(e, e.recordIn(m), in1);
-  };
   const ElementSpec& mesh = specOf("shearer:mesh");
-  o << single("shearer:operating_point") << single("shearer:motor") << single("shearer:drive");
-  for (const auto& s : m.stages)
-    o << writeRecord(specOf("shearer:parallel_stage"), &s, in1, {},
-                     writeRecord(mesh, &s.mesh, in2, {{"kind", "external"}}));
-  const std::pair<const char*, const ShaftParams*> shafts[] = {{"input", &m.input_shaft},
-                                                               {"output", &m.output_shaft}};
-  for (const auto& [name, s] : shafts)
-    o << writeRecord(specOf("shearer:shaft"), s, in1, {{"name", name}});
-  std::string children = writeRecord(mesh, &p.sun_planet, in2, {{"kind", "sun_planet"}}) +
-                         writeRecord(mesh, &p.ring_planet, in2, {{"kind", "ring_planet"}});
-  for (const ToothFaultParams& f : p.faults)
-    children += writeRecord(specOf("shearer:fault"), &f, in2);
-  o << writeRecord(specOf("shearer:planetary"), &p, in1, {}, children);
-  o << single("shearer:drum") << single("shearer:coal");
+  for (const ElementSpec& e : modelSchema()) {
+    if (e.name == "shearer:parallel_stage") {
+      for (const auto& s : m.stages)
+        o << writeRecord(e, &s, in1, {}, writeRecord(mesh, &s.mesh, in2, {{"kind", "external"}}));
+    } else if (e.name == "shearer:shaft") {
+      o << writeRecord(e, &m.input_shaft, in1, {{"name", "input"}})
+        << writeRecord(e, &m.output_shaft, in1, {{"name", "output"}});
+    } else if (e.name == "shearer:planetary") {
+      std::string children = writeRecord(mesh, &p.sun_planet, in2, {{"kind", "sun_planet"}}) +
+                             writeRecord(mesh, &p.ring_planet, in2, {{"kind", "ring_planet"}});
+      for (const ToothFaultParams& f : p.faults)
+        children += writeRecord(specOf("shearer:fault"), &f, in2);
+      o << writeRecord(e, &p, in1, {}, children);
+    } else if (e.single) {
+      o << writeRecord(e, e.recordIn(m), in1);
+    }
+  }
   o << "</robot>\n";
   return o.str();
 }

@@ -338,7 +338,8 @@ ElementSpec driveElement() {
                       [](const void*, const Model& m) -> AttrValue {
                         return 3 * std::sqrt(2.0) / kPi * m.motor.V_rated;
                       }),
-          dtcAttr(optional("T_s", Quantity::Time, "20 us", positive(), "DTC sampling period"),
+          dtcAttr(optional("T_s", Quantity::Time, formatNumber(kDefaultDtcPeriod * 1e6) + " us",
+                           positive(), "DTC sampling period"),
                   &DtcParams::T_s),
           dtcAttr(optional("speed_period", Quantity::Time, "100 us", positive(),
                            "speed-loop period of the DTC drive"),
@@ -761,12 +762,13 @@ ElementSpec coalElement() {
 }
 
 std::vector<ElementSpec> buildSchema() {
+  // The order of the resolved file (writeModel) and of the single elements' reading.
   return {operatingPointElement(),
           motorElement(),
           driveElement(),
+          parallelStageElement(),
           shaftElement(),
           planetaryElement(),
-          parallelStageElement(),
           {"shearer:mesh", "shearer:planetary, shearer:parallel_stage",
            "one per kind in shearer:planetary; one in shearer:parallel_stage",
            "Stiffness, damping, error and backlash of a gear mesh (docs/theory.md "

@@ -163,7 +163,8 @@ struct ElementSpec {
   std::vector<std::string> attributeNames() const;
 };
 
-/// Every extension element, in the order the tag reference lists them.
+/// Every extension element, in the order the writer writes them (a single element is read in
+/// this order too, so a derived default may use the elements before it).
 const std::vector<ElementSpec>& modelSchema();
 
 /// One record of a model: its element's schema and the struct it fills.

@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 
+#include "forces/dtc_controller.h"
 #include "sim/run_monitor.h"
 #include "system/operator_rhs.h"
 
@@ -36,8 +37,8 @@ namespace shearer {
 /// RungeKutta2, SemiExplicitEuler), reports interpolated inside a step: the reference the
 /// benchmark measures the loop against.
 struct IntegratorSettings {
-  std::string method = "rk4";  ///< see above
-  double step = 2e-5;          ///< fixed step, s, > 0
+  std::string method = "rk4";       ///< see above
+  double step = kDefaultDtcPeriod;  ///< fixed step, s, > 0 (one per default DTC sample)
   /// The fixed-step loop evaluates the stage derivatives with this operator-form right-hand
   /// side (system/operator_rhs.h) instead of realize(Acceleration); null: realize. Steps
   /// that start where a triggered event is watched still realize Acceleration (its

@@ -15,11 +15,7 @@ namespace {
 GearMeshLaw dampedMeshLaw(const MeshParams& m, double eps, const tvms::GearPair& pair,
                           bool switching, double J1, double r_b1, double J2, double r_b2) {
   GearMeshLaw law = gearMeshLaw(m, eps, pair, switching);
-  // Without switching the geometry law is the constant k_mean itself.
-  const double k_mean = m.shape != StiffnessShape::Geometry ? meanMeshStiffness(m, eps)
-                        : switching                         ? law.meanStiffness()
-                                                            : law.k_single;
-  law.c = meshDamping(m.zeta, k_mean, J1, r_b1, J2, r_b2);
+  law.c = meshDamping(m.zeta, law.meanStiffness(), J1, r_b1, J2, r_b2);
   return law;
 }
 
