@@ -410,6 +410,10 @@ ElementSpec driveElement() {
           dolAttr(optional("switch_on", Quantity::Time, "0 s", nonNegative(),
                            "time the dol supply is switched on"),
                   field<R>(&R::grid, &GridSupply::t_on)),
+          dolAttr(optional("switch_on_phase", Quantity::Angle, "0 deg", anyValue(),
+                           "angle of the line-a voltage at switch-on; it sets the DC part of "
+                           "the inrush current"),
+                  field<R>(&R::grid, &GridSupply::phase_on)),
       },
       whereOf<R>(),
       singleOf(&Model::drive)};

@@ -778,3 +778,22 @@ TEST_CASE("Every attribute is read, written and compared through its field", "[m
   INFO(round_trips << " of " << changes << " changes loaded back");
   CHECK(round_trips * 2 > changes);
 }
+
+TEST_CASE("shearer:drive switch_on_phase sets the grid's voltage angle at switch-on", "[model]") {
+  const std::string base = readFileText(dataPath("model_base.urdf"));
+  const std::string dol =
+      replaceOnce(base, "type=\"dtc\"", "type=\"dol\" switch_on_phase=\"30 deg\"");
+  const Model m = loadModelFromString(dol, "dol.urdf");
+  REQUIRE(m.drive.selectedGrid());
+  CHECK_THAT(m.drive.grid.phase_on, WithinRel(kPi / 6, kUnitRel));
+  // Star: the winding voltage starts at the line voltage's angle (delta adds 30 deg).
+  CHECK_THAT(m.drive.grid.calcWindingVoltageAngleAtSwitchOn(), WithinRel(kPi / 6, kUnitRel));
+  const Model back = loadModelFromString(writeModel(m), "written.urdf");
+  CHECK(back.drive.grid.phase_on == m.drive.grid.phase_on);
+  CHECK(sameModel(m, back));
+  // Absent, the supply switches on at angle 0; a DTC drive does not write it.
+  CHECK(loadModelFromString(replaceOnce(base, "type=\"dtc\"", "type=\"dol\""), "d.urdf")
+            .drive.grid.phase_on == 0);
+  CHECK(writeModel(loadModelFromString(base, "dtc.urdf")).find("switch_on_phase") ==
+        std::string::npos);
+}
