@@ -155,11 +155,21 @@ std::function<void*(Model&)> singleOf(R Model::*part) {
   return [=](Model& m) -> void* { return &(m.*part); };
 }
 
-// The tooth and steel attributes of the mesh stiffness from the geometry (docs/tvms.md) of a
-// record R with a ToothBodyParams `teeth`: shearer:planetary and shearer:parallel_stage.
+// The teeth of a gear pair or stage, shared by shearer:planetary and shearer:parallel_stage:
+// module, pressure angle, face width and addendum of a record R, then the root and steel of
+// the mesh stiffness from the geometry (docs/tvms.md) in its ToothBodyParams `teeth`.
 template <class R>
-std::vector<AttributeSpec> toothBodyAttributes() {
+std::vector<AttributeSpec> toothAttributes() {
   return {
+      bind(required("module", Quantity::Length, positive(), "module m"), field<R>(&R::module)),
+      bind(optional("pressure_angle", Quantity::Angle, "20 deg", openDegrees(45),
+                    "pressure angle alpha"),
+           field<R>(&R::alpha)),
+      bind(required("face_width", Quantity::Length, positive(), "face width b"),
+           field<R>(&R::face_width)),
+      bind(optional("addendum", Quantity::Dimensionless, "1", positive(),
+                    "addendum coefficient h_a* (tip radius r + h_a* m)"),
+           field<R>(&R::addendum)),
       bind(optional("dedendum", Quantity::Dimensionless, "1.25", dedendumRange(),
                     "dedendum coefficient h_f* (root radius r - h_f* m; ring r + h_f* m)"),
            field<R>(&R::teeth, &ToothBodyParams::dedendum)),
@@ -480,17 +490,8 @@ ElementSpec planetaryElement() {
       bind(integer("sun_teeth", atLeastOne(), "sun teeth z_s"), field<R>(&R::z_s)),
       bind(integer("planet_teeth", atLeastOne(), "planet teeth z_p"), field<R>(&R::z_p)),
       bind(integer("ring_teeth", atLeastOne(), "ring teeth z_r = z_s + 2 z_p"), field<R>(&R::z_r)),
-      bind(required("module", Quantity::Length, positive(), "module m"), field<R>(&R::module)),
-      bind(optional("pressure_angle", Quantity::Angle, "20 deg", openDegrees(45),
-                    "pressure angle alpha"),
-           field<R>(&R::alpha)),
-      bind(required("face_width", Quantity::Length, positive(), "face width b"),
-           field<R>(&R::face_width)),
-      bind(optional("addendum", Quantity::Dimensionless, "1", positive(),
-                    "addendum coefficient h_a* (tip radius r + h_a* m)"),
-           field<R>(&R::addendum)),
   };
-  for (AttributeSpec& t : toothBodyAttributes<R>()) a.push_back(std::move(t));
+  for (AttributeSpec& t : toothAttributes<R>()) a.push_back(std::move(t));
   a.push_back(boreRadius<R>("sun_bore_radius", &R::z_s, &R::r_bore_sun,
                             "half the sun's root radius",
                             "bore (hub) radius of the sun, below its root circle"));
@@ -545,17 +546,8 @@ ElementSpec parallelStageElement() {
       bind(text("driven", "", "URDF link of the driven gear's body"), field<R>(&R::driven)),
       bind(integer("driver_teeth", atLeastOne(), "driver teeth z_1"), field<R>(&R::z_1)),
       bind(integer("driven_teeth", atLeastOne(), "driven teeth z_2"), field<R>(&R::z_2)),
-      bind(required("module", Quantity::Length, positive(), "module m"), field<R>(&R::module)),
-      bind(optional("pressure_angle", Quantity::Angle, "20 deg", openDegrees(45),
-                    "pressure angle alpha"),
-           field<R>(&R::alpha)),
-      bind(required("face_width", Quantity::Length, positive(), "face width b"),
-           field<R>(&R::face_width)),
-      bind(optional("addendum", Quantity::Dimensionless, "1", positive(),
-                    "addendum coefficient h_a*"),
-           field<R>(&R::addendum)),
   };
-  for (AttributeSpec& t : toothBodyAttributes<R>()) a.push_back(std::move(t));
+  for (AttributeSpec& t : toothAttributes<R>()) a.push_back(std::move(t));
   a.push_back(boreRadius<R>("driver_bore_radius", &R::z_1, &R::r_bore_1,
                             "half the driver's root radius",
                             "bore radius of the driving gear, below its root circle"));
