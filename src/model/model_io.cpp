@@ -575,6 +575,7 @@ class Loader {
                "element <" + name + "> is neither URDF nor in the shearer: namespace; ignored");
         rejectNested(e);
         rejectNamespacedAttributes(e);
+        rejectFormatCharacters(e);
       }
     }
     rejectJointLoops();
@@ -665,6 +666,20 @@ class Loader {
     }
     for (const auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
       rejectNamespacedAttributes(c);
+  }
+
+  // urdfdom hands some of the text it cannot parse (an origin's xyz, say) to console_bridge
+  // as a printf format: a '%' there reads or writes memory it has no arguments for (fuzzing
+  // found a crash with "%n"). No URDF value needs one, so a '%' in a URDF element is refused
+  // before urdfdom reads the file.
+  void rejectFormatCharacters(const tinyxml2::XMLElement* e) {
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next())
+      if (std::string(a->Value()).find('%') != std::string::npos)
+        fail(e->GetLineNum(), e->Name(), a->Name(),
+             "value " + quoted(a->Value()) + " has a '%' (urdfdom reads it as a format)",
+             "a URDF value without '%' (a percentage is only for shearer: attributes)");
+    for (const auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+      rejectFormatCharacters(c);
   }
 
   // A shearer: element anywhere inside a URDF element is misplaced.

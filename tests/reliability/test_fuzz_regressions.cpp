@@ -26,6 +26,7 @@ const Regression kRegressions[] = {
     {"libfuzzer_leak_9058a1f2.urdf",
      "link 'shaft1' is the child of joint 'shaft1_joint' (line 28) and of joint 'planet'"},
     {"libfuzzer_crash_63d7fc9c.urdf", "link name 'motor&&&"},
+    {"libfuzzer_crash_f2e57ce5.urdf", "<origin> xyz: value 'na%n' has a '%'"},
     {"libfuzzer_crash_ef5084ec.urdf",
      "rated_voltage: '4.9e-324' is below the smallest normal double (2.2e-308)"},
     {"izz_smallest_double.urdf", "of link 'shaft2' is smaller than any body's"},
