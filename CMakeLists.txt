@@ -88,7 +88,7 @@ set_target_properties(shearer_forces PROPERTIES POSITION_INDEPENDENT_CODE ON
 
 # ---- src/: model loading, system assembly, simulation, analyses ---------------------------
 file(GLOB_RECURSE SHEARER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-list(FILTER SHEARER_SOURCES EXCLUDE REGEX "/runtime/startup_check\\.cpp$")
+list(FILTER SHEARER_SOURCES EXCLUDE REGEX "/runtime/startup_check\\.cpp$|/src/app/")
 add_library(shearer ${SHEARER_SOURCES})
 target_include_directories(shearer PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shearer PUBLIC shearer_forces Eigen3::Eigen nlohmann_json::nlohmann_json
@@ -113,22 +113,30 @@ if(SHEARER_BUILD_VIZ)
   add_subdirectory(viz)
 endif()
 
-# ---- scenarios/: one executable per scenario ----------------------------------------------
-file(GLOB SHEARER_SCENARIO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.cpp)
-list(FILTER SHEARER_SCENARIO_SOURCES EXCLUDE REGEX "(_common|/cli)\\.cpp$")
-add_library(shearer_scenario_common STATIC ${PROJECT_SOURCE_DIR}/scenarios/cli.cpp
-  ${PROJECT_SOURCE_DIR}/scenarios/scenario_common.cpp ${PROJECT_SOURCE_DIR}/scenarios/scheme_common.cpp)
-target_link_libraries(shearer_scenario_common PUBLIC shearer CLI11::CLI11)
-target_include_directories(shearer_scenario_common PUBLIC ${PROJECT_SOURCE_DIR}/scenarios)
-target_compile_options(shearer_scenario_common PRIVATE ${SHEARER_WARNINGS})
+# ---- src/app/: what the executables and the Python module share above the simulation: the
+# option declarations (the CLI11 flags and the Python keywords come from them), the run
+# wiring, metrics, verdicts and figure calls, and each executable's program. It never sees
+# viz/: the video comes in through RunExtension (src/app/run_options.h).
+file(GLOB SHEARER_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
+add_library(shearer_app STATIC ${SHEARER_APP_SOURCES})
+target_link_libraries(shearer_app PUBLIC shearer CLI11::CLI11)
+target_compile_options(shearer_app PRIVATE ${SHEARER_WARNINGS})
+
+# ---- scenarios/: one executable per scenario (scenarios/*.cpp, each a main()), and the video
+# extension they hand their runs (scenarios/video/, the one piece that sees viz/).
+add_library(shearer_scenario_video STATIC ${PROJECT_SOURCE_DIR}/scenarios/video/video_extension.cpp)
+target_link_libraries(shearer_scenario_video PUBLIC shearer_app)
+target_include_directories(shearer_scenario_video PUBLIC ${PROJECT_SOURCE_DIR}/scenarios)
+target_compile_options(shearer_scenario_video PRIVATE ${SHEARER_WARNINGS})
 if(SHEARER_BUILD_VIZ)
-  # The video flags of every scenario (SHEARER_HAVE_VIZ comes with the library).
-  target_link_libraries(shearer_scenario_common PUBLIC shearer_viz)
+  # The video flags and observer (SHEARER_HAVE_VIZ comes with the library).
+  target_link_libraries(shearer_scenario_video PRIVATE shearer_viz)
 endif()
+file(GLOB SHEARER_SCENARIO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.cpp)
 foreach(src ${SHEARER_SCENARIO_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE shearer_scenario_common shearer_startup_check)
+  target_link_libraries(${name} PRIVATE shearer_scenario_video shearer_startup_check)
   target_compile_options(${name} PRIVATE ${SHEARER_WARNINGS})
 endforeach()
 
@@ -152,10 +160,7 @@ if(SHEARER_PYTHON)
                         "pybind11-dev and python3-dev, or configure with -DSHEARER_PYTHON=OFF")
   endif()
   # The static libraries go into a shared module: position-independent code.
-  set_target_properties(shearer shearer_scenario_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  if(SHEARER_BUILD_VIZ)
-    set_target_properties(shearer_viz PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  endif()
+  set_target_properties(shearer shearer_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_subdirectory(python)
 else()
   message(STATUS "Python module not built (SHEARER_PYTHON=OFF; pybind11 found: ${pybind11_FOUND}, "

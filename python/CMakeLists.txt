@@ -5,7 +5,7 @@ set(SHEARER_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
 
 file(GLOB SHEARER_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_shearer NO_EXTRAS ${SHEARER_PYTHON_SOURCES})
-target_link_libraries(_shearer PRIVATE shearer_scenario_common)
+target_link_libraries(_shearer PRIVATE shearer_app)
 target_compile_options(_shearer PRIVATE ${SHEARER_WARNINGS})
 set_target_properties(_shearer PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/shearer

@@ -15,36 +15,14 @@
 // The verdict of a closed-loop run is the control objective's: i_rms below the allowable
 // value (less a margin) from some time on to the end, for at least the last second; with it
 // the time above the allowable value, the peak, and whether the speed reference ran to its
-// limit (scheme_common.h).
-#include <cstdio>
-#include <iostream>
-
-#include "scheme_common.h"
-#include "sim/output_folder.h"
+// limit (src/app/scheme_run.h).
+#include "app/scheme_run.h"
+#include "video/video_extension.h"
 
 int main(int argc, char** argv) {
   using namespace shearer;
-  CLI::App app{"closed_loop: the seam hardens and a current-feedback controller reacts"};
-  CommonOptions o;
-  SchemeFlags f;
-  addCommonFlags(app, o, "closed_loop", 6.0);
-  addSchemeFlags(app, f);
-  ClosedLoopFlags c;
-  addClosedLoopFlags(app, c);
-  if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
-  return guardedMain("closed_loop", [&] {
-    // The output folder is this run's alone until it ends (src/sim/output_folder.h).
-    const OutputFolder folder(o.out, outputSetOf("closed_loop"));
-    SchemeMetrics m;
-    const nlohmann::json j = runClosedLoop(o, f, c, &m);
-    printMetrics("closed loop, scheme " + c.scheme, m);
-    if (!j["run"]["completed"].get<bool>()) return kExitStopped;
-    const nlohmann::json& cl = j["closed_loop"];
-    std::printf(
-        "  speed the load requires   %8.1f r/min; highest reached %.1f r/min (limit %.0f)\n",
-        cl["n_required_rpm"].get<double>(), cl["n_max_reached_rpm"].get<double>(),
-        cl["n_limit_rpm"].get<double>());
-    std::cout << "results in " << o.out << "/\n";
-    return kExitCompleted;
-  });
+  ClosedLoopOptions o;
+  const std::unique_ptr<RunExtension> video = makeVideoExtension();
+  o.run.extension = video.get();
+  return optionsMain(argc, argv, o, video.get(), [&] { return closedLoopProgram(o); });
 }

@@ -4,7 +4,7 @@ include(Catch)
 file(GLOB_RECURSE SHEARER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER SHEARER_TEST_SOURCES EXCLUDE REGEX "/consumer/|/fuzz/|/viz/")
 add_executable(shearer_tests ${SHEARER_TEST_SOURCES})
-target_link_libraries(shearer_tests PRIVATE shearer shearer_scenario_common shearer_startup_check
+target_link_libraries(shearer_tests PRIVATE shearer shearer_app shearer_startup_check
   Catch2::Catch2)
 target_include_directories(shearer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(shearer_tests PRIVATE ${SHEARER_WARNINGS})
@@ -12,6 +12,12 @@ target_compile_definitions(shearer_tests PRIVATE
   SHEARER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SHEARER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_definitions(shearer_tests PRIVATE SHEARER_BIN_DIR="${PROJECT_BINARY_DIR}")
+# Whether the executables offer the video flags (tests/app: the options each one offers).
+if(SHEARER_BUILD_VIZ)
+  target_compile_definitions(shearer_tests PRIVATE SHEARER_TEST_HAVE_VIZ=1)
+else()
+  target_compile_definitions(shearer_tests PRIVATE SHEARER_TEST_HAVE_VIZ=0)
+endif()
 # -w NoTests: a discovered name that matches nothing must fail, not pass (docs/pitfalls.md #8).
 catch_discover_tests(shearer_tests EXTRA_ARGS -w NoTests
   PROPERTIES TIMEOUT 600)

@@ -26,7 +26,7 @@ import figures  # noqa: E402  (the figure set's readers and STFT definition)
 
 plt = figures.plt
 # A peak within this fraction of a natural frequency is at that mode (the match tolerance
-# of the scheme summaries, scenarios/scheme_common.cpp).
+# of the scheme summaries, src/app/scheme_run.cpp).
 MODE_REL = 0.02
 # The reference band of the prominence, as fractions of the lowest and highest top mode.
 BAND_LO, BAND_HI = 0.70, 1.30

@@ -1,11 +1,13 @@
 """shearer-sim from Python: models, the executables' runs, a supervisor in Python, analyses.
 
 A run function has the name of its executable (steady_cut, scheme1, scheme2, closed_loop,
-coordinated) and takes the executable's flags as keyword arguments, dashes turned into
-underscores, with the same defaults and range checks (``flags("scheme1")`` lists them):
-``scheme1(duration=2.0, no_figures=True)`` runs ``scheme1 --duration 2.0 --no-figures``
-through the same library code and writes the same output folder. A bad flag raises
-ValueError, a bad model ModelError (file, line, element, attribute, message, expected).
+coordinated) and takes the options its scenario declares as keyword arguments: the flag's
+name with underscores, the same default, unit and checks (``inspect.signature(scheme1)``
+and ``help(scheme1)`` list them, ``flags("scheme1")`` too): ``scheme1(duration=2.0,
+no_figures=True)`` runs as ``scheme1 --duration 2.0 --no-figures`` does, through the same
+library code, and writes the same output folder. A value of the wrong type raises
+TypeError, one out of range ValueError, both before the run; a bad model raises ModelError
+(file, line, element, attribute, message, expected).
 
 A run releases the GIL. Ctrl-C (SIGINT) or SIGTERM during a run stops it as it stops an
 executable: the data up to the stop are kept and written, and the result says
@@ -14,6 +16,8 @@ A runtime guard that stops a run says so in ``ended`` ("guard: ...").
 """
 
 # Imported under private names: the package's namespace holds only its own API.
+import difflib as _difflib
+import inspect as _inspect
 import json as _json
 import os as _os
 import tempfile as _tempfile
@@ -127,26 +131,85 @@ def _check_callback(on_output, signals):
     return signals
 
 
-def _run(name, model, keep_columns, on_output, signals, call, flag_values):
-    """Runs executable `name`; `model` is a path or a Model (written to a temporary file)."""
+def _run(name, model, keep_columns, on_output, signals, call, options):
+    """Runs scenario `name`; `model` is a path or a Model (written to a temporary file)."""
     signals = _check_callback(on_output, signals)
-    flag_values = dict(flag_values)
+    options = dict(options)
     with _tempfile.TemporaryDirectory(prefix="shearer-model-") as tmp:
         written = None
         if isinstance(model, Model):
             written = _os.path.join(tmp, "model.urdf")
             model.write(written)
-            flag_values["model"] = written
+            options["model"] = written
         elif model is not None:
-            flag_values["model"] = _os.fspath(model)
-        out = flag_values.get("out", flags(name)["out"][0])
+            options["model"] = model
+        out = options.get("out") or flags(name)["out"][0]
         try:
-            raw = call(flag_values, keep_columns, on_output, signals)
+            raw = call(options, keep_columns, on_output, signals)
         except ModelError as e:
             if written is None:
                 raise
             raise _renamed(e, written) from None
     return RunResult(raw, _os.path.abspath(_os.fspath(out)))
+
+
+# The Python type of each declared option type (src/app/option.h, OptionInfo::type).
+_TYPES = {"bool": bool, "int": int, "uint": int, "float": float, "str": str,
+          "list[float]": list, "list[str]": list}
+# The arguments of every run function besides the options: (name, default).
+_RUN_ARGUMENTS = (("keep_columns", True), ("on_output", None), ("signals", None))
+
+
+def _option_line(o):
+    """One option of a run function's docstring: keyword (type, unit, default): help, and
+    its range or choices."""
+    unit = ", " + o["unit"] if o["unit"] else ""
+    limits = ""
+    if o["range"] is not None:
+        limits = " Range [%g, %g]." % tuple(o["range"])
+    elif o["choices"]:
+        limits = " One of %s." % ", ".join(o["choices"])
+    return "    %s (%s%s, default %r): %s [%s]%s" % (o["keyword"], o["type"], unit, o["default"],
+                                                     o["help"], o["flag"], limits)
+
+
+def _run_function(name, doc, call, extra=()):
+    """The run function `name`: its signature and docstring made from the options its
+    scenario declares (_shearer._options(name)), `extra` ((name, default) pairs) after them."""
+    options = _shearer._options(name)
+    P = _inspect.Parameter
+    params = [P("model", P.POSITIONAL_OR_KEYWORD, default=None)]
+    for o in options:
+        if o["keyword"] != "model":
+            params.append(P(o["keyword"], P.KEYWORD_ONLY, default=o["default"],
+                            annotation=_TYPES[o["type"]]))
+    for arg, default in _RUN_ARGUMENTS + tuple(extra):
+        params.append(P(arg, P.KEYWORD_ONLY, default=default))
+    signature = _inspect.Signature(params)
+    model_default = next(o["default"] for o in options if o["keyword"] == "model")
+
+    def run(*args, **kwargs):
+        try:
+            given = dict(signature.bind(*args, **kwargs).arguments)
+        except TypeError as e:
+            near = _difflib.get_close_matches(str(e).rpartition("'")[0].rpartition("'")[2],
+                                              list(signature.parameters), n=1)
+            raise TypeError("%s(): %s%s" % (name, e, "; did you mean %r?" % near[0] if near
+                                            else "")) from None
+        model = given.pop("model", None)
+        rest = {arg: given.pop(arg, default) for arg, default in _RUN_ARGUMENTS + tuple(extra)}
+        more = {arg: rest[arg] for arg, _ in extra}
+        return _run(name, model, rest["keep_columns"], rest["on_output"], rest["signals"],
+                    lambda opts, keep, cb, sig: call(opts, keep, cb, sig, **more), given)
+
+    run.__name__ = run.__qualname__ = name
+    run.__module__ = __name__
+    run.__signature__ = signature
+    run.__doc__ = (doc + "\n\nmodel: a path or a Model (None: the option's default, %s).\n"
+                   "Options (keyword (type, unit, default): help [the executable's flag]):\n%s"
+                   % (model_default,
+                      "\n".join(_option_line(o) for o in options if o["keyword"] != "model")))
+    return run
 
 
 def _renamed(error, path):
@@ -159,57 +222,41 @@ def _renamed(error, path):
     return e
 
 
-def steady_cut(model=None, *, keep_columns=True, on_output=None, signals=None, **flag_values):
-    """The model at its operating point (the steady_cut executable; flags("steady_cut")).
+steady_cut = _run_function("steady_cut", """The model at its operating point (the steady_cut executable).
 
-    model: a path or a Model (None: the flag's default, models/shearer.urdf).
-    on_output(t, values): called at every output row (t in s) with {signal: value} for the
-    names in `signals` (CSV headers or optional signals such as "alpha_s_rad_s2"; default
-    every CSV column). It holds the GIL at each row, which makes a run several times slower
-    at the default 25 kHz output rate: ask for few signals or a lower output_rate.
-    """
-    return _run("steady_cut", model, keep_columns, on_output, signals, _shearer._steady_cut,
-                flag_values)
+on_output(t, values): called at every output row (t in s) with {signal: value} for the
+names in `signals` (CSV headers or optional signals such as "alpha_s_rad_s2"; default
+every CSV column). It holds the GIL at each row, which makes a run several times slower
+at the default 25 kHz output rate: ask for few signals or a lower output_rate.
+keep_columns: keep every row in memory (RunResult.columns).""",
+                           lambda o, k, cb, sig: _shearer._run("steady_cut", o, k, cb, sig))
 
+scheme1 = _run_function("scheme1", "The paper's scheme 1 (the scheme1 executable). See steady_cut.",
+                        lambda o, k, cb, sig: _shearer._run("scheme1", o, k, cb, sig))
 
-def scheme1(model=None, *, keep_columns=True, on_output=None, signals=None, **flag_values):
-    """The paper's scheme 1 (the scheme1 executable; flags("scheme1")). See steady_cut."""
-    return _run("scheme1", model, keep_columns, on_output, signals, _shearer._scheme1,
-                flag_values)
+scheme2 = _run_function("scheme2", "The paper's scheme 2 (the scheme2 executable). See steady_cut.",
+                        lambda o, k, cb, sig: _shearer._run("scheme2", o, k, cb, sig))
 
+coordinated = _run_function(
+    "coordinated", "The coordinated scheme (the coordinated executable). See steady_cut.",
+    lambda o, k, cb, sig: _shearer._run("coordinated", o, k, cb, sig))
 
-def scheme2(model=None, *, keep_columns=True, on_output=None, signals=None, **flag_values):
-    """The paper's scheme 2 (the scheme2 executable; flags("scheme2")). See steady_cut."""
-    return _run("scheme2", model, keep_columns, on_output, signals, _shearer._scheme2,
-                flag_values)
+closed_loop = _run_function("closed_loop", """The seam hardens and a supervisor reacts (the closed_loop executable).
 
-
-def coordinated(model=None, *, keep_columns=True, on_output=None, signals=None, **flag_values):
-    """The coordinated scheme (the coordinated executable; flags("coordinated"))."""
-    return _run("coordinated", model, keep_columns, on_output, signals, _shearer._coordinated,
-                flag_values)
-
-
-def closed_loop(model=None, *, supervisor=None, supervisor_period=1e-3, keep_columns=True,
-                on_output=None, signals=None, **flag_values):
-    """The seam hardens and a supervisor reacts (the closed_loop executable).
-
-    supervisor: None (the flag scheme decides: "1", "2" or "c"), or a law in Python,
-    supervisor(params, state, inputs) -> commands, called every supervisor_period (s) from
-    t_harden on by the same event handler as the C++ laws, with the same arguments:
-    params (SupervisorLawParams: settings I_allow A, w_max rad/s, phase_s s, v_low m/s, ...),
-    state (SupervisorState: triggered, w_cmd rad/s, cycles; the memory kept in the Simbody
-    State, valid during the call only) and inputs (SupervisorInputs: t s, i_rms A,
-    w_ref rad/s, v_haul m/s, w_m rad/s, T_e N m, theta_d rad, w_d rad/s). It returns None or
-    a dict with any of speed_reference (rad/s), speed_ramp and haul_ramp, each a tuple
-    (t0 s, t1 s, target rad/s or m/s). shearer.schemes.NaiveScheme2 is the C++ scheme 2
-    written this way. An exception in the law stops the run and is raised after the results
-    are written.
-    """
-    def call(fv, keep, cb, sig):
-        return _shearer._closed_loop(fv, keep, cb, sig, supervisor, supervisor_period)
-
-    return _run("closed_loop", model, keep_columns, on_output, signals, call, flag_values)
+supervisor: None (the option scheme decides: "1", "2" or "c"), or a law in Python,
+supervisor(params, state, inputs) -> commands, called every supervisor_period (s) from
+t_harden on by the same event handler as the C++ laws, with the same arguments:
+params (SupervisorLawParams: settings I_allow A, w_max rad/s, phase_s s, v_low m/s, ...),
+state (SupervisorState: triggered, w_cmd rad/s, cycles; the memory kept in the Simbody
+State, valid during the call only) and inputs (SupervisorInputs: t s, i_rms A,
+w_ref rad/s, v_haul m/s, w_m rad/s, T_e N m, theta_d rad, w_d rad/s). It returns None or
+a dict with any of speed_reference (rad/s), speed_ramp and haul_ramp, each a tuple
+(t0 s, t1 s, target rad/s or m/s). shearer.schemes.NaiveScheme2 is the C++ scheme 2
+written this way. An exception in the law stops the run and is raised after the results
+are written. See steady_cut for on_output, signals and keep_columns.""",
+                            lambda o, k, cb, sig, supervisor, supervisor_period:
+                            _shearer._closed_loop(o, k, cb, sig, supervisor, supervisor_period),
+                            extra=(("supervisor", None), ("supervisor_period", 1e-3)))
 
 
 def modal(model=None, stiffness="analytic", mesh_form="generalized", combinations=True):

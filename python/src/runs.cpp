@@ -1,21 +1,22 @@
-// The runs of the executables from Python: the keyword arguments become the executable's
-// flags and are parsed by the same CLI definition (defaults and range checks included), and
-// the run goes through the same library glue (scenarios/scheme_common.h,
-// scenarios/scenario_common.h). The GIL is released while the run goes; Ctrl-C (SIGINT)
-// stops it as it stops an executable. A supervisory law may be a Python callable.
+// The runs of the executables from Python: the keyword arguments are the options the
+// scenario declares (src/app/run_options.h), converted to their declared types (TypeError
+// otherwise) and checked as the executable checks its flags, and the run goes through the
+// same library code (src/app/scheme_run.h). The GIL is released while the run goes; Ctrl-C
+// (SIGINT) stops it as it stops an executable. A supervisory law may be a Python callable.
 #include <pybind11/numpy.h>
 #include <signal.h>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "app/scheme_run.h"
 #include "bindings.h"
 #include "model/model_io.h"
-#include "scheme_common.h"
 #include "sim/columns.h"
 #include "sim/output_folder.h"
 #include "sim/simulation.h"
@@ -51,68 +52,79 @@ class SignalHandlersRestored {
   struct sigaction term_ {};
 };
 
-/// The keyword arguments as command-line arguments of `app`: name -> --name (underscores to
-/// dashes). A switch (a flag without a value) takes True (given) or False (left out); a flag
-/// with a value takes a number, a string or a path (a float in its shortest exact form);
-/// None leaves a flag out. Another type raises TypeError, "help" ValueError (it is no run
-/// flag); a name that is no flag is left for the parser, which names the nearest.
-std::vector<std::string> flagArgs(const CLI::App& app, const std::string& fn,
-                                  const py::dict& flags) {
-  std::vector<std::string> args;
-  for (const auto& [key, item] : flags) {
-    const py::object value = py::reinterpret_borrow<py::object>(item);
-    const std::string keyword = py::str(key);
-    std::string name = keyword;
-    for (char& ch : name)
-      if (ch == '_') ch = '-';
-    if (name == "help")
-      throw py::value_error(fn + "(): help is not a run flag; flags(\"" + fn +
-                            "\") lists the flags, help(shearer." + fn + ") the function");
-    if (value.is_none()) continue;
-    const CLI::Option* opt = app.get_option_no_throw("--" + name);
-    const std::string given = keyword + "=" + std::string(py::repr(value));
-    const bool is_bool = py::isinstance<py::bool_>(value);
-    if (opt && opt->get_expected_max() == 0) {
-      if (!is_bool)
-        throw py::type_error(fn + "(): " + given + ": --" + name +
-                             " is a switch; give True or False");
-      if (value.cast<bool>()) args.push_back("--" + name);
-      continue;
-    }
-    if (is_bool)
-      throw py::type_error(fn + "(): " + given + ": --" + name +
-                           " takes a value (a number or a string), not True or False");
-    std::string text;
-    if (py::isinstance<py::str>(value)) {
-      text = value.cast<std::string>();
-    } else if (py::hasattr(value, "__fspath__")) {
-      text = py::str(py::module_::import("os").attr("fspath")(value));
-    } else if (PyIndex_Check(value.ptr())) {
-      text = py::str(py::int_(value));
-    } else if (PyNumber_Check(value.ptr()) && PyObject_HasAttrString(value.ptr(), "__float__")) {
-      text = py::repr(py::float_(value));
-    } else {
-      throw py::type_error(fn + "(): " + given + ": --" + name +
-                           " takes a number or a string, not " +
-                           std::string(py::str(value.get_type().attr("__name__"))));
-    }
-    args.push_back("--" + name);
-    args.push_back(text);
+/// `value` of keyword `info.keyword` as the option's declared type; TypeError, naming the
+/// function, the keyword and the type expected, when it is not one (a bool is no number).
+OptionValue optionValue(const std::string& fn, const OptionInfo& info, const py::handle& value) {
+  const bool is_bool = py::isinstance<py::bool_>(value);
+  const bool is_int = !is_bool && PyIndex_Check(value.ptr());
+  const bool is_number = is_int || (!is_bool && PyFloat_Check(value.ptr()));
+  const bool is_text = py::isinstance<py::str>(value) || py::hasattr(value, "__fspath__");
+  auto text = [&](const py::handle& h) {
+    return py::isinstance<py::str>(h)
+               ? h.cast<std::string>()
+               : std::string(py::str(py::module_::import("os").attr("fspath")(h)));
+  };
+  auto wrong = [&](const char* expected) {
+    return py::type_error(fn + "(): " + info.keyword + "=" + std::string(py::repr(value)) +
+                          ": expected " + expected + ", not " +
+                          std::string(py::str(value.get_type().attr("__name__"))));
+  };
+  const std::string& t = info.type;
+  if (t == "bool") {
+    if (!is_bool) throw wrong("True or False (a switch)");
+    return value.cast<bool>();
   }
-  return args;
+  if (t == "float") {
+    if (!is_number) throw wrong("a number");
+    return value.cast<double>();
+  }
+  if (t == "int" || t == "uint") {
+    if (!is_int) throw wrong("a whole number");
+    const py::int_ n = py::reinterpret_borrow<py::int_>(value);
+    if (t == "int") return n.cast<int>();
+    if (n < py::int_(0))
+      throw py::value_error(fn + "(): " + info.keyword + "=" + std::string(py::repr(value)) +
+                            ": expected a whole number >= 0");
+    return n.cast<unsigned long long>();
+  }
+  if (t == "str") {
+    if (!is_text) throw wrong("a string or a path");
+    return text(value);
+  }
+  if (is_text || !py::isinstance<py::sequence>(value)) throw wrong("a list");
+  if (t == "list[float]") {
+    std::vector<double> v;
+    for (const py::handle& e : value) {
+      if (py::isinstance<py::bool_>(e) || !(PyIndex_Check(e.ptr()) || PyFloat_Check(e.ptr())))
+        throw wrong("a list of numbers");
+      v.push_back(e.cast<double>());
+    }
+    return v;
+  }
+  std::vector<std::string> v;
+  for (const py::handle& e : value) {
+    if (!py::isinstance<py::str>(e)) throw wrong("a list of strings");
+    v.push_back(e.cast<std::string>());
+  }
+  return v;
 }
 
-/// Parses `args` with `app`; a bad or unknown flag raises ValueError naming the function.
-void parseFlags(CLI::App& app, const std::string& fn, const std::vector<std::string>& args) {
-  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 pops from the back
-  try {
-    app.parse(reversed);
-  } catch (const CLI::ExtrasError&) {
-    throw py::value_error(fn + "(): " + unknownFlagMessage(app, app.remaining()) +
-                          " (keyword arguments are the flags with underscores)");
-  } catch (const CLI::ParseError& e) {
-    throw py::value_error(fn + "(): " + std::string(e.what()));
+/// The keyword arguments `kwargs` of run function `fn` as option values by keyword (None:
+/// the default). TypeError for a keyword that names no option of `table` or a value of
+/// another type.
+std::map<std::string, OptionValue> optionValues(const std::string& fn,
+                                                const std::vector<OptionInfo>& table,
+                                                const py::dict& kwargs) {
+  std::map<std::string, OptionValue> values;
+  for (const auto& [key, item] : kwargs) {
+    const std::string k = py::str(key);
+    const auto at = std::find_if(table.begin(), table.end(),
+                                 [&k](const OptionInfo& i) { return i.keyword == k; });
+    if (at == table.end())
+      throw py::type_error(fn + "() got an unexpected keyword argument '" + k + "'");
+    if (!item.is_none()) values[k] = optionValue(fn, *at, item);
   }
+  return values;
 }
 
 /// Raises ValueError before a run when a name in `signals` is neither a CSV column nor an
@@ -153,28 +165,33 @@ struct OutputSignals {
   std::vector<const Column*> evaluated;  ///< per requested name, when csv < 0
 };
 
-/// Runs `body` with the flags of executable `name` (its own registered by `add_flags`),
-/// collecting every row (keep_columns) and calling on_output(t, {signal: value}) at every
-/// output row when given.
-RunOutput runExecutable(const std::string& name, double default_duration, const py::dict& flags,
-                        const std::function<void(CLI::App&)>& add_flags,
-                        const std::function<nlohmann::json(const CommonOptions&)>& body,
-                        bool keep_columns, const py::object& on_output,
-                        const std::vector<std::string>& signals,
-                        const std::shared_ptr<PendingError>& pending) {
-  CLI::App app{name};
-  CommonOptions o;
-  addCommonFlags(app, o, name, default_duration);
-  add_flags(app);
-  parseFlags(app, name, flagArgs(app, name, flags));
-  checkSignals(name, o, signals);
+/// Runs `body` on the options of Options set from `kwargs` (optionValues(); a value the
+/// executable would refuse raises ValueError naming the keyword), collecting every row
+/// (keep_columns) and calling on_output(t, {signal: value}) at every output row when given.
+template <class Options>
+RunOutput runOptions(const py::dict& kwargs, Options& o,
+                     const std::function<nlohmann::json(const Options&)>& body, bool keep_columns,
+                     const py::object& on_output, const std::vector<std::string>& signals,
+                     const std::shared_ptr<PendingError>& pending) {
+  const std::string name = Options::kName;
+  const std::map<std::string, OptionValue> values =
+      optionValues(name, optionTable<Options>(), kwargs);
+  try {
+    assignOptions(o, values);
+  } catch (const InputError& e) {
+    throw py::value_error(name + "(): " + e.what());
+  } catch (const CLI::Error& e) {
+    throw py::value_error(name + "(): " + std::string(e.what()));
+  }
+  CommonOptions& run = o.run;
+  checkSignals(name, run, signals);
   RunOutput out;
   auto sig = std::make_shared<OutputSignals>();
   sig->requested = signals;
   const bool call_back = !on_output.is_none();
-  o.on_row = [&out, keep_columns, call_back, &on_output, sig, pending](
-                 const ScenarioRun& run, const SimTK::State& s,
-                 const std::vector<std::string>& names, const std::vector<double>& row) {
+  run.on_row = [&out, keep_columns, call_back, &on_output, sig, pending](
+                   const ScenarioRun& run, const SimTK::State& s,
+                   const std::vector<std::string>& names, const std::vector<double>& row) {
     if (out.names.empty()) out.names = names;
     if (keep_columns) out.rows.insert(out.rows.end(), row.begin(), row.end());
     if (!call_back) return;
@@ -209,7 +226,7 @@ RunOutput runExecutable(const std::string& name, double default_duration, const 
   };
   // The output folder is this run's alone until it returns (src/sim/output_folder.h): a
   // second run into it, from another thread too, raises ValueError naming the holder.
-  const OutputFolder folder(o.out, outputSetOf(name));
+  const OutputFolder folder(run.out, outputSetOf(name));
   nlohmann::json summary;
   {
     SignalHandlersRestored restore;
@@ -285,49 +302,56 @@ SupervisorLawFunction pythonLaw(py::object fn, const std::shared_ptr<PendingErro
   };
 }
 
-/// The flags (with underscores), their defaults and help of executable `name`.
+/// The options of run `name` as a list of dicts: keyword, flag, type, default, unit, help,
+/// range (None or (low, high)), choices, changes_results.
+template <class Options>
+py::list optionList() {
+  py::list l;
+  for (const OptionInfo& i : optionTable<Options>()) {
+    py::dict d;
+    d["keyword"] = i.keyword;
+    d["flag"] = i.spec.flag;
+    d["type"] = i.type;
+    d["default"] = std::visit([](const auto& v) { return py::cast(v); }, i.default_value);
+    d["default_text"] = i.default_text;
+    d["unit"] = i.spec.unit;
+    d["help"] = i.spec.help;
+    d["range"] = i.spec.has_range ? py::object(py::make_tuple(i.spec.lo, i.spec.hi)) : py::none();
+    d["choices"] = i.spec.choices;
+    d["changes_results"] = i.spec.changes_results;
+    l.append(d);
+  }
+  return l;
+}
+
+/// Calls `f` with a default Options of run `name` (steady_cut, scheme1, scheme2, coordinated,
+/// closed_loop); ValueError for another name.
+template <class F>
+auto withRun(const std::string& name, F&& f) {
+  if (name == SteadyCutOptions::kName) return f(SteadyCutOptions{});
+  if (name == Scheme1Options::kName) return f(Scheme1Options{});
+  if (name == Scheme2Options::kName) return f(Scheme2Options{});
+  if (name == CoordinatedOptions::kName) return f(CoordinatedOptions{});
+  if (name == ClosedLoopOptions::kName) return f(ClosedLoopOptions{});
+  throw py::value_error("no run '" + name +
+                        "'; expected steady_cut, scheme1, scheme2, closed_loop or coordinated");
+}
+
+/// The options of run `name`: {keyword: (default as --help shows it, help)}.
 py::dict flagTable(const std::string& name) {
-  if (name != "steady_cut" && name != "scheme1" && name != "scheme2" && name != "closed_loop" &&
-      name != "coordinated")
-    throw py::value_error("flags(): no run '" + name +
-                          "'; expected steady_cut, scheme1, scheme2, closed_loop or coordinated");
-  CLI::App app{name};
-  CommonOptions o;
-  SchemeFlags f;
-  SteadyCutFlags sf;
-  ClosedLoopFlags cf;
-  CoordinatedFlags co;
-  double duration = 6.0;
-  if (name == "steady_cut") duration = 1.0;
-  addCommonFlags(app, o, name, duration);
-  if (name == "steady_cut") {
-    addSteadyCutFlags(app, sf);
-  } else {
-    addSchemeFlags(app, f);
-    if (name == "closed_loop") addClosedLoopFlags(app, cf);
-    if (name == "coordinated") addCoordinatedFlags(app, co);
-    // Scheme 1 and the coordinated scheme keep the haul speed: no reduced haul speed.
-    if (name == "scheme1" || name == "coordinated") removeFlags(app, {"--haul-low"});
-  }
-  py::dict d;
-  for (const CLI::Option* opt : app.get_options()) {
-    std::string flag = opt->get_name(false, true);
-    if (flag.rfind("--", 0) != 0) continue;
-    flag = flag.substr(2);
-    if (flag == "help") continue;
-    for (char& ch : flag)
-      if (ch == '-') ch = '_';
-    d[py::str(flag)] = py::make_tuple(opt->get_default_str(), opt->get_description());
-  }
-  return d;
+  return withRun(name, [](auto o) {
+    py::dict d;
+    for (const OptionInfo& i : optionTable<decltype(o)>())
+      d[py::str(i.keyword)] = py::make_tuple(i.default_text, i.spec.help);
+    return d;
+  });
 }
 
 const char* kRunDoc =
-    "Runs the executable of the same name. Keyword arguments are its flags with underscores "
-    "(flags(name) lists them with their defaults); a flag without a value takes True. "
-    "keep_columns: keep every row in memory; on_output(t, values): called at every output row "
-    "with {signal: value} of `signals` (default every CSV column), holding the GIL (slow: "
-    "about a Python call per row). Returns {'names', 'data', 'summary'}.";
+    "Runs the scenario `name` with the options `options` ({keyword: value}, the keywords of "
+    "options(name)). keep_columns: keep every row in memory; on_output(t, values): called at "
+    "every output row with {signal: value} of `signals` (default every CSV column), holding "
+    "the GIL (slow: about a Python call per row). Returns {'names', 'data', 'summary'}.";
 
 }  // namespace
 
@@ -372,94 +396,70 @@ void bindRuns(py::module_& m) {
           "first trigger time, s (-1: never)");
 
   m.def("flags", &flagTable, py::arg("name"),
-        "The keyword arguments of run `name`: {flag: (default, help)}");
+        "The keyword arguments of run `name`: {keyword: (default, help)}");
+  m.def(
+      "_options",
+      [](const std::string& name) {
+        return withRun(name, [](auto o) { return optionList<decltype(o)>(); });
+      },
+      py::arg("name"), "The options of run `name`, as declared (src/app/run_options.h)");
 
   m.def(
-      "_steady_cut",
-      [](const py::dict& flags, bool keep, const py::object& on_output,
+      "_run",
+      [](const std::string& name, const py::dict& options, bool keep, const py::object& on_output,
          const std::vector<std::string>& signals) {
         auto pending = std::make_shared<PendingError>();
-        SteadyCutFlags f;
-        return toPython(runExecutable(
-            "steady_cut", 1.0, flags, [&](CLI::App& app) { addSteadyCutFlags(app, f); },
-            [&](const CommonOptions& o) { return runSteadyCut(o, f); }, keep, on_output, signals,
-            pending));
+        auto run = [&](auto o, auto body) {
+          using O = decltype(o);
+          return toPython(runOptions<O>(options, o, body, keep, on_output, signals, pending));
+        };
+        if (name == SteadyCutOptions::kName)
+          return run(SteadyCutOptions{},
+                     [](const SteadyCutOptions& o) { return runSteadyCut(o.run, o.steady); });
+        if (name == Scheme1Options::kName)
+          return run(Scheme1Options{},
+                     [](const Scheme1Options& o) { return runScheme1(o.run, o.scheme); });
+        if (name == Scheme2Options::kName)
+          return run(Scheme2Options{},
+                     [](const Scheme2Options& o) { return runScheme2(o.run, o.scheme); });
+        if (name == CoordinatedOptions::kName)
+          return run(CoordinatedOptions{}, [](const CoordinatedOptions& o) {
+            return runCoordinated(o.run, o.scheme, o.coordinated);
+          });
+        throw py::value_error("_run(): no run '" + name +
+                              "'; expected steady_cut, scheme1, scheme2 or coordinated");
       },
-      py::arg("flags"), py::arg("keep_columns"), py::arg("on_output"), py::arg("signals"), kRunDoc);
-
-  auto scheme = [&m](const char* name, auto run) {
-    m.def((std::string("_") + name).c_str(),
-          [name, run](const py::dict& flags, bool keep, const py::object& on_output,
-                      const std::vector<std::string>& signals) {
-            auto pending = std::make_shared<PendingError>();
-            SchemeFlags f;
-            return toPython(runExecutable(
-                name, 6.0, flags,
-                [&](CLI::App& app) {
-                  addSchemeFlags(app, f);
-                  if (std::string(name) == "scheme1") removeFlags(app, {"--haul-low"});
-                },
-                [&](const CommonOptions& o) { return run(o, f); }, keep, on_output, signals,
-                pending));
-          },
-          py::arg("flags"), py::arg("keep_columns"), py::arg("on_output"), py::arg("signals"),
-          kRunDoc);
-  };
-  scheme("scheme1", [](const CommonOptions& o, const SchemeFlags& f) { return runScheme1(o, f); });
-  scheme("scheme2", [](const CommonOptions& o, const SchemeFlags& f) { return runScheme2(o, f); });
-
-  m.def(
-      "_coordinated",
-      [](const py::dict& flags, bool keep, const py::object& on_output,
-         const std::vector<std::string>& signals) {
-        auto pending = std::make_shared<PendingError>();
-        SchemeFlags f;
-        CoordinatedFlags c;
-        return toPython(runExecutable(
-            "coordinated", 6.0, flags,
-            [&](CLI::App& app) {
-              addSchemeFlags(app, f);
-              removeFlags(app, {"--haul-low"});
-              addCoordinatedFlags(app, c);
-            },
-            [&](const CommonOptions& o) { return runCoordinated(o, f, c); }, keep, on_output,
-            signals, pending));
-      },
-      py::arg("flags"), py::arg("keep_columns"), py::arg("on_output"), py::arg("signals"), kRunDoc);
+      py::arg("name"), py::arg("options"), py::arg("keep_columns"), py::arg("on_output"),
+      py::arg("signals"), kRunDoc);
 
   m.def(
       "_closed_loop",
-      [](const py::dict& flags, bool keep, const py::object& on_output,
+      [](const py::dict& options, bool keep, const py::object& on_output,
          const std::vector<std::string>& signals, const py::object& supervisor,
          double supervisor_period) {
         auto pending = std::make_shared<PendingError>();
-        SchemeFlags f;
-        ClosedLoopFlags c;
+        ClosedLoopOptions o;
         if (!supervisor.is_none()) {
           if (!(supervisor_period > 0) || !std::isfinite(supervisor_period))
             throw py::value_error("closed_loop(): supervisor_period must be > 0 s, got " +
                                   std::string(py::str(py::float_(supervisor_period))));
-          c.custom_law = pythonLaw(supervisor, pending);
-          c.custom_period = supervisor_period;
+          o.closed_loop.custom_law = pythonLaw(supervisor, pending);
+          o.closed_loop.custom_period = supervisor_period;
         }
-        RunOutput r = runExecutable(
-            "closed_loop", 6.0, flags,
-            [&](CLI::App& app) {
-              addSchemeFlags(app, f);
-              addClosedLoopFlags(app, c);
+        RunOutput r = runOptions<ClosedLoopOptions>(
+            options, o,
+            [](const ClosedLoopOptions& c) {
+              return runClosedLoop(c.run, c.scheme, c.closed_loop);
             },
-            [&](const CommonOptions& o) { return runClosedLoop(o, f, c); }, keep, on_output,
-            signals, pending);
+            keep, on_output, signals, pending);
         // The law holds a Python object: drop it while the GIL is held.
-        c.custom_law = nullptr;
+        o.closed_loop.custom_law = nullptr;
         return toPython(std::move(r));
       },
-      py::arg("flags"), py::arg("keep_columns"), py::arg("on_output"), py::arg("signals"),
+      py::arg("options"), py::arg("keep_columns"), py::arg("on_output"), py::arg("signals"),
       py::arg("supervisor"), py::arg("supervisor_period"),
-      (std::string(kRunDoc) +
-       " supervisor(params, state, inputs): a supervisory law called every supervisor_period "
-       "(s) from t_harden on, in place of --scheme.")
-          .c_str());
+      "Runs closed_loop as _run does; supervisor(params, state, inputs): a supervisory law "
+      "called every supervisor_period (s) from t_harden on, in place of the option scheme.");
 
   py::register_exception_translator([](std::exception_ptr p) {
     try {

@@ -69,17 +69,16 @@ def test_bad_signals_and_callbacks_raise_before_the_run(tmp_path):
     assert not out.exists()  # nothing ran
 
 
-def test_bad_flag_types_raise_before_the_run(tmp_path):
+def test_bad_option_types_raise_before_the_run(tmp_path):
     out = tmp_path / "never"
-    with pytest.raises(TypeError, match="--duration takes a value"):
+    with pytest.raises(TypeError, match=r"duration=True: expected a number, not bool"):
         shearer.steady_cut(duration=True, out=str(out), no_progress=True)
-    with pytest.raises(TypeError, match="--no-progress is a switch"):
+    with pytest.raises(TypeError, match=r"no_progress=1: expected True or False"):
         shearer.steady_cut(duration=0.01, out=str(out), no_progress=1)
-    with pytest.raises(TypeError, match="takes a number or a string"):
+    with pytest.raises(TypeError, match=r"duration=\[1.2\]: expected a number, not list"):
         shearer.scheme1(duration=[1.2], out=str(out), no_progress=True)
-    with pytest.raises(ValueError, match="help is not a run flag") as info:
+    with pytest.raises(TypeError, match="unexpected keyword argument 'help'"):
         shearer.steady_cut(help=True, out=str(out))
-    assert "caught in your main" not in str(info.value)
     assert not out.exists()
     assert "help" not in shearer.flags("steady_cut")
 

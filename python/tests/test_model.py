@@ -32,7 +32,7 @@ def test_a_run_of_a_bad_model_raises_model_error(source_dir, tmp_path):
 
 
 def test_a_mistyped_flag_names_the_nearest(tmp_path):
-    with pytest.raises(ValueError, match="did you mean --duration"):
+    with pytest.raises(TypeError, match="did you mean 'duration'"):
         shearer.steady_cut(duraton=0.01, out=str(tmp_path / "x"))
     with pytest.raises(ValueError, match="--duration"):
         shearer.steady_cut(duration=-1.0, out=str(tmp_path / "x"))

@@ -25,7 +25,7 @@ namespace {
 const OutputSet kRunFiles = {"timeseries.csv",      "summary.json",       "summary.json.tmp",
                              "model_resolved.urdf", "order_spectrum.csv", "order_map.csv",
                              "current_spectrum.csv"};
-/// What a scheme run adds: its time-frequency maps (scenarios/scheme_common.cpp) and the
+/// What a scheme run adds: its time-frequency maps (src/app/scheme_run.cpp) and the
 /// figures of viz/figures.py.
 const OutputSet kSchemeFiles = {
     "stft_alpha_d_8k.stft",  "stft_alpha_s_8k.stft", "stft_alpha_d_600.stft",

@@ -1,7 +1,7 @@
 // A recorded run of a drive train: the model loaded and built, the start state, the run to
 // its end time streaming timeseries.csv with statistics, in-memory traces chosen by name,
 // the drive-follow check, and summary.json. What every scenario executable and the
-// benchmark share; the command line that fills RunOptions lives in scenarios/cli.h.
+// benchmark share; the options that fill RunOptions are declared in src/app/run_options.h.
 #pragma once
 
 #include <functional>

@@ -86,7 +86,7 @@ def video_flags():
 
 
 def run_flags(figures):
-    """The common flags of a time-domain run (scenarios/cli.h, kRunFlags)."""
+    """The common flags of a time-domain run (src/app/run_options.h, declareRun)."""
     t = {
         "--help": HELP,
         "--out": OUT,
@@ -119,7 +119,7 @@ def run_flags(figures):
 
 
 # The video settings are one code path for every run through runScheme (viz/video_flags.h,
-# scenarios/scenario_common.cpp): tested in full on steady_cut, scheme1 and compare (one video
+# scenarios/video/video_extension.cpp): tested in full on steady_cut, scheme1 and compare (one video
 # per scheme); the other scheme executables run --video and --snapshot themselves.
 VIDEO_SHARED = shared("the video settings of runScheme's video, tested on scheme1 and compare")
 
@@ -143,7 +143,7 @@ def scheme_flags(haul_low=True, schedule=True, video=True):
     return t
 
 
-# fault_study (scenarios/fault_study.cpp) takes the scheme flags but for these, which it does
+# fault_study (src/app/fault_study_app.cpp) takes the scheme flags but for these, which it does
 # not offer: --drive (it compares the stator current's sidebands, so it runs the model's
 # drive), --current-signature (always computed), --stft-window (it writes no time-frequency
 # map) and the video flags (it attaches no video).

@@ -39,7 +39,7 @@ import time
 # A block must finish within this wall time (s): the test runs the quick blocks only, and
 # marks the rest as skipped in the README itself.
 BLOCK_TIMEOUT_S = 60
-# Messages of an unknown or mistyped flag (scenarios/cli.h, unknownFlagMessage; CLI11).
+# Messages of an unknown or mistyped flag (src/app/cli.h, unknownFlagMessage; CLI11).
 UNKNOWN_FLAG = re.compile(r"unknown flag|did you mean|The following argument was not expected")
 MARKER = re.compile(r"<!--\s*docs-test:\s*(skip|not shell):\s*(.*?)\s*-->")
 FLAGS_MARKER = "<!-- docs-test: flags -->"

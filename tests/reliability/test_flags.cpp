@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-#include "scenario_common.h"
+#include "app/run_options.h"
 
 using Catch::Matchers::Contains;
 using namespace shearer;
@@ -16,8 +16,8 @@ namespace {
 /// The message CLI11 gives for `args` on an app with the common flags, "" when they parse.
 std::string parseError(const std::string& args) {
   CLI::App app{"test"};
-  CommonOptions o;
-  addCommonFlags(app, o, "test", 1.0);
+  SteadyCutOptions o;
+  addOptions(app, o);
   try {
     app.parse(args, false);
   } catch (const CLI::ParseError& e) {
@@ -64,9 +64,10 @@ TEST_CASE("Out-of-range flag values are rejected with a message naming the flag"
 
 TEST_CASE("Valid flag values parse and set the options", "[reliability]") {
   CLI::App app{"test"};
-  CommonOptions o;
-  addCommonFlags(app, o, "test", 1.0);
+  SteadyCutOptions s;
+  addOptions(app, s);
   app.parse("--duration 0.5 --seed 42 --overspeed 1600 --step 5e-6 --output-rate 200000", false);
+  const CommonOptions& o = s.run;
   CHECK(o.duration == 0.5);
   CHECK(o.seed == 42);
   CHECK(o.overspeed_rpm == 1600);
@@ -86,10 +87,8 @@ TEST_CASE("An output folder that is a file is rejected", "[reliability]") {
 
 TEST_CASE("Unknown flags get the nearest valid flag as a suggestion", "[reliability]") {
   CLI::App app{"test"};
-  CommonOptions o;
-  addCommonFlags(app, o, "test", 1.0);
-  double settle = 0;
-  app.add_option("--settle", settle, "a scenario's own flag");
+  SteadyCutOptions o;  // the run's options and a scenario's own, --settle
+  addOptions(app, o);
   CHECK(suggestFlag(app, "--duraton") == "--duration");
   CHECK(suggestFlag(app, "--duraton=5") == "--duration");
   CHECK(suggestFlag(app, "--outputrate") == "--output-rate");

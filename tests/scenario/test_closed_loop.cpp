@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <string>
 
+#include "app/scheme_run.h"
 #include "forces/constants.h"
-#include "scheme_common.h"
 #include "support/test_models.h"
 
 using namespace shearer;

@@ -10,7 +10,7 @@
 #include <map>
 #include <string>
 
-#include "scheme_common.h"
+#include "app/scheme_run.h"
 #include "support/test_models.h"
 
 using namespace shearer;

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "app/scheme_run.h"
 #include "forces/constants.h"
-#include "scheme_common.h"
 #include "support/test_models.h"
 
 using namespace shearer;

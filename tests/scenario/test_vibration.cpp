@@ -14,7 +14,7 @@
 
 #include "analysis/modal.h"
 #include "analysis/stft.h"
-#include "scheme_common.h"
+#include "app/scheme_run.h"
 #include "support/test_models.h"
 
 using namespace shearer;

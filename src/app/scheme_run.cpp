@@ -1,4 +1,4 @@
-#include "scheme_common.h"
+#include "app/scheme_run.h"
 
 #include <algorithm>
 #include <cmath>
@@ -176,30 +176,6 @@ void analysis(nlohmann::json& j, const std::string& key, F&& f) {
 
 }  // namespace
 
-void addSchemeFlags(CLI::App& app, SchemeFlags& f) {
-  app.add_option("--rise", f.rise_pct, "motor (drum) speed rise, % of the operating speed")
-      ->check(CLI::Range(0.0, 50.0))
-      ->capture_default_str();
-  app.add_option("--t-change", f.t_change, "start of the scheme, s")
-      ->check(CLI::Range(0.0, 600.0))
-      ->capture_default_str();
-  app.add_option("--ramp-time", f.ramp_s, "duration of each ramp, s")
-      ->check(CLI::Range(0.01, 60.0))
-      ->capture_default_str();
-  app.add_option("--haul-low", f.haul_low,
-                 "reduced haul speed of scheme 2, m/min (0: 2/3 of the operating haul speed)")
-      ->check(CLI::Range(0.0, 30.0))
-      ->capture_default_str();
-  app.add_option("--allowable-current", f.I_allow,
-                 "allowable filtered RMS current, A (0: the motor's rated current)")
-      ->check(CLI::Range(0.0, 1e5))
-      ->capture_default_str();
-  addDiagnosticsFlags(app, f.diagnostics);
-  app.add_option("--stft-window", f.stft_window, "window of the 0-8000 Hz map, s")
-      ->check(CLI::Range(1e-3, 1.0))
-      ->capture_default_str();
-}
-
 nlohmann::json toJson(const FigureOutcome& f) {
   return {{"asked", f.asked},
           {"made", f.made},
@@ -268,7 +244,8 @@ void printMetrics(const std::string& title, const SchemeMetrics& m) {
 }
 
 nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
-                         const ScenarioFactory& factory, SchemeMetrics* metrics_out) {
+                         const ScenarioFactory& factory, SchemeMetrics* metrics_out,
+                         const std::string& tag) {
   Scenario sc;
   std::optional<AttachedScenario> attached;
   double I_allow = f.I_allow;
@@ -324,7 +301,7 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
   const TimeFrequencyPlan maps = planTimeFrequencyMaps(run.model, f, o, o.duration);
   noteSkippedMaps(maps.skipped);
   RecordedRun rec = runAndRecord(run, o, sc.t_settle, windows, traces, ramp_ends,
-                                 scenarioObservers(o), schemeSamples(have_current));
+                                 scenarioObservers(o, tag), schemeSamples(have_current));
   // What the supervisor did, from the state the run ended in.
   std::optional<SupervisorLog> log;
   if (attached) log = attached->log(run.state);
@@ -378,16 +355,18 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
   return j;
 }
 
-nlohmann::json runScheme1(const CommonOptions& o, const SchemeFlags& f, SchemeMetrics* metrics) {
+nlohmann::json runScheme1(const CommonOptions& o, const SchemeFlags& f, SchemeMetrics* metrics,
+                          const std::string& tag) {
   return runScheme(
       o, f,
       [&](const DriveTrain& t, double) {
         return makeScheme1(t.getModel(), f.rise_pct / 100, f.t_change, f.ramp_s, o.duration);
       },
-      metrics);
+      metrics, tag);
 }
 
-nlohmann::json runScheme2(const CommonOptions& o, const SchemeFlags& f, SchemeMetrics* metrics) {
+nlohmann::json runScheme2(const CommonOptions& o, const SchemeFlags& f, SchemeMetrics* metrics,
+                          const std::string& tag) {
   return runScheme(
       o, f,
       [&](const DriveTrain& t, double) {
@@ -395,17 +374,12 @@ nlohmann::json runScheme2(const CommonOptions& o, const SchemeFlags& f, SchemeMe
                            f.haul_low > 0 ? f.haul_low / 60 / t.getModel().op.v_q : 2.0 / 3.0,
                            f.t_change, f.ramp_s, o.duration);
       },
-      metrics);
-}
-
-void addCoordinatedFlags(CLI::App& app, CoordinatedFlags& c) {
-  app.add_option("--rate", c.rate_rpm_s, "speed-reference rate, r/min/s (0: scheme 1's)")
-      ->check(CLI::Range(0.0, 5000.0))
-      ->capture_default_str();
+      metrics, tag);
 }
 
 nlohmann::json runCoordinated(const CommonOptions& o, const SchemeFlags& f,
-                              const CoordinatedFlags& c, SchemeMetrics* metrics) {
+                              const CoordinatedFlags& c, SchemeMetrics* metrics,
+                              const std::string& tag) {
   return runScheme(
       o, f,
       [&](const DriveTrain& t, double I_allow) {
@@ -415,40 +389,7 @@ nlohmann::json runCoordinated(const CommonOptions& o, const SchemeFlags& f,
         return makeCoordinated(t.getModel(), I_allow, rate, t.calcEquivalentInertia(), f.t_change,
                                f.rise_pct / 100, o.duration);
       },
-      metrics);
-}
-
-void addClosedLoopFlags(CLI::App& app, ClosedLoopFlags& c) {
-  app.add_option("--scheme", c.scheme, "1: naive scheme 1, 2: scheme 2, c: coordinated")
-      ->check(CLI::IsMember({"1", "2", "c"}))
-      ->capture_default_str();
-  app.add_option("--rate", c.rate_rpm_s,
-                 "scheme 1: speed-reference rate while i_rms is high, r/min/s")
-      ->check(CLI::Range(1.0, 5000.0))
-      ->capture_default_str();
-  // The seam change is the closed loop's start: after the start-up transient, like a
-  // scheme's --t-change, which the closed loop does not take (nor --ramp-time, --haul-low).
-  for (const char* scheduled : {"--t-change", "--ramp-time", "--haul-low"})
-    if (CLI::Option* opt = app.get_option_no_throw(scheduled)) app.remove_option(opt);
-  const double t_settle = Scenario{}.t_settle;
-  app.add_option("--t-harden", c.t_harden, "time the seam hardens, s (after the start-up)")
-      ->check(CLI::Range(0.0, 600.0))
-      ->check(CLI::Validator(
-          [t_settle](std::string& v) -> std::string {
-            if (std::strtod(v.c_str(), nullptr) > t_settle) return {};
-            return v + " s lies inside the start-up transient, which ends at " +
-                   formatFixed(t_settle, 2) + " s; give a later --t-harden";
-          },
-          ""))
-      ->capture_default_str();
-  app.add_option("--sigma-soft", c.sigma_soft_MPa,
-                 "tensile strength of the soft seam cut before --t-harden, MPa (0: the model's)")
-      ->check(CLI::Range(0.0, 100.0))
-      ->capture_default_str();
-  app.add_option("--sigma-hard", c.sigma_hard_MPa,
-                 "tensile strength of the hard seam cut from --t-harden on, MPa (0: the model's)")
-      ->check(CLI::Range(0.0, 100.0))
-      ->capture_default_str();
+      metrics, tag);
 }
 
 nlohmann::json runClosedLoop(const CommonOptions& o, const SchemeFlags& f, const ClosedLoopFlags& c,
@@ -514,6 +455,104 @@ nlohmann::json runClosedLoop(const CommonOptions& o, const SchemeFlags& f, const
       {"n_m_final_rpm", m.n_m_after.has() ? nlohmann::json(*m.n_m_after) : nullptr}};
   writeSummary(j, o);
   return j;
+}
+
+std::vector<RunObserverFactory> scenarioObservers(const CommonOptions& o, const std::string& tag) {
+  if (!o.extension) return {};
+  return o.extension->observers(o, tag);
+}
+
+nlohmann::json runSteadyCut(const CommonOptions& o, const SteadyCutFlags& f) {
+  ScenarioRun run = prepareRun(o);
+  // No traces in memory unless a diagnostic asks for them: memory stays flat however long
+  // the run.
+  const double stats_from = std::min(f.settle, 0.5 * o.duration);
+  const std::vector<std::string> traces = runDiagnosticsTraces(f.diagnostics);
+  // Every input is checked before the folder's first write.
+  if (const std::string why = runDiagnosticsProblem(f.diagnostics, run.model, o.output_rate, 1.0);
+      !why.empty())
+    throw InputError(why);
+  checkTraceNames(*run.train, traces);
+  prepareOutputFolder(o.out);
+  writeResolvedModel(run, o);
+  RecordedRun rec = runAndRecord(run, o, stats_from, {}, traces, {}, scenarioObservers(o));
+  nlohmann::json j = summaryBase("steady_cut", o, run, rec);
+  if (!traces.empty())
+    j["diagnostics"] = writeRunDiagnostics(rec, run.model, f.diagnostics, o.out, stats_from);
+  j["operating_point"] = {{"n_m_rpm", run.model.op.w_m * 60 / (2 * kPi)},
+                          {"v_q_m_min", run.model.op.v_q * 60},
+                          {"seam", run.model.op.hard ? "hard" : "soft"},
+                          {"M_d_goktan_Nm", run.train->calcOperatingLoad()}};
+  writeSummary(j, o);
+  return j;
+}
+
+int steadyCutProgram(const SteadyCutOptions& so) {
+  const CommonOptions& o = so.run;
+  // The output folder is this run's alone until it ends (src/sim/output_folder.h).
+  const OutputFolder folder(o.out, outputSetOf(SteadyCutOptions::kName));
+  const nlohmann::json j = runSteadyCut(o, so.steady);
+  const auto& r = j["run"];
+  const auto& st = j["statistics"];
+  std::cout << "steady_cut on " << j["model"]["name"].get<std::string>() << " ("
+            << r["ended_by"].get<std::string>() << ", " << r["t_end_s"].get<double>()
+            << " s simulated in " << r["wall_s"].get<double>() << " s)\n";
+  for (const char* k : {"n_m_rpm", "n_d_rpm", "M_d_Nm", "T_cd_Nm", "T_sun_Nm", "F_sp1_N"})
+    if (st.contains(k) && st[k]["mean"].is_number())
+      std::cout << "  " << k << ": mean " << st[k]["mean"].get<double>() << ", rms fluct "
+                << st[k]["rms_fluct"].get<double>() << "\n";
+    else if (st.contains(k))
+      std::cout << "  " << k << ": no data (" << st[k]["why"].get<std::string>() << ")\n";
+  std::cout << "results in " << o.out << "/ (timeseries.csv, summary.json)\n";
+  return r["completed"].get<bool>() ? kExitCompleted : kExitStopped;
+}
+
+namespace {
+
+/// A scheme executable once its options are parsed: `run` into the locked output folder of
+/// executable `name`, its metrics printed under `title`.
+int schemeProgram(const char* name, const std::string& title, const CommonOptions& o,
+                  const std::function<nlohmann::json(SchemeMetrics*)>& run) {
+  // The output folder is this run's alone until it ends (src/sim/output_folder.h).
+  const OutputFolder folder(o.out, outputSetOf(name));
+  SchemeMetrics m;
+  const nlohmann::json j = run(&m);
+  printMetrics(title, m);
+  std::cout << "results in " << o.out << "/\n";
+  return j["run"]["completed"].get<bool>() ? kExitCompleted : kExitStopped;
+}
+
+}  // namespace
+
+int scheme1Program(const Scheme1Options& o) {
+  return schemeProgram(Scheme1Options::kName, "scheme 1", o.run,
+                       [&](SchemeMetrics* m) { return runScheme1(o.run, o.scheme, m); });
+}
+
+int scheme2Program(const Scheme2Options& o) {
+  return schemeProgram(Scheme2Options::kName, "scheme 2", o.run,
+                       [&](SchemeMetrics* m) { return runScheme2(o.run, o.scheme, m); });
+}
+
+int coordinatedProgram(const CoordinatedOptions& o) {
+  return schemeProgram(CoordinatedOptions::kName, "coordinated", o.run, [&](SchemeMetrics* m) {
+    return runCoordinated(o.run, o.scheme, o.coordinated, m);
+  });
+}
+
+int closedLoopProgram(const ClosedLoopOptions& o) {
+  // The output folder is this run's alone until it ends (src/sim/output_folder.h).
+  const OutputFolder folder(o.run.out, outputSetOf(ClosedLoopOptions::kName));
+  SchemeMetrics m;
+  const nlohmann::json j = runClosedLoop(o.run, o.scheme, o.closed_loop, &m);
+  printMetrics("closed loop, scheme " + o.closed_loop.scheme, m);
+  if (!j["run"]["completed"].get<bool>()) return kExitStopped;
+  const nlohmann::json& cl = j["closed_loop"];
+  std::printf("  speed the load requires   %8.1f r/min; highest reached %.1f r/min (limit %.0f)\n",
+              cl["n_required_rpm"].get<double>(), cl["n_max_reached_rpm"].get<double>(),
+              cl["n_limit_rpm"].get<double>());
+  std::cout << "results in " << o.run.out << "/\n";
+  return kExitCompleted;
 }
 
 }  // namespace shearer

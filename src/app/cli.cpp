@@ -1,24 +1,15 @@
-#include "cli.h"
+#include "app/cli.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "model/model_io.h"
-#include "runtime/data_path.h"
 #include "sim/format.h"
-#ifdef SHEARER_HAVE_VIZ
-#include "viz/video_flags.h"
-#endif
 
 namespace shearer {
 namespace {
-/// The output period may undercut the step by round-off of 1 / rate.
-constexpr double kPeriodRel = 1e-9;
-
 // Edit distance of two names, case-insensitive (insertions, deletions, substitutions).
 std::size_t editDistance(const std::string& a, const std::string& b) {
   auto lower = [](char c) {
@@ -144,130 +135,6 @@ const std::vector<std::string>& outputFailures() {
   return failureNotes();
 }
 
-unsigned commonFlagsOf(const std::string& name) {
-  if (name == "steady_cut") return kRunFlags;
-  if (name == "modal") return kModalFlags;
-  return kRunFlagsWithFigures;
-}
-
-void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
-                    double default_duration) {
-  addCommonFlags(app, o, name, default_duration, commonFlagsOf(name));
-}
-
-void addCommonFlags(CLI::App& app, CommonOptions& o, const std::string& name,
-                    double default_duration, unsigned flags) {
-  o.scenario = name;
-  o.model_path = dataFile("models/shearer.urdf");
-  o.out = "results/" + name;
-  o.duration = default_duration;
-  o.figures = (flags & kFlagFigures) != 0;
-  auto has = [flags](CommonFlag f) { return (flags & f) != 0; };
-  if (has(kFlagModel))
-    app.add_option("--model", o.model_path, "model file (URDF with shearer: extensions)")
-        ->check(CLI::ExistingFile)
-        ->capture_default_str();
-  if (has(kFlagOut)) app.add_option("--out", o.out, "output folder")->capture_default_str();
-  if (has(kFlagDuration))
-    app.add_option("--duration", o.duration, "simulated time, s")
-        ->check(finiteNumber())
-        ->check(CLI::Range(1e-4, 600.0))
-        ->capture_default_str();
-  if (has(kFlagSeed))
-    app.add_option("--seed", o.seed,
-                   "seed of every random process (the load fluctuation of a model with "
-                   "fluctuation > 0; without one the results do not depend on it)")
-        ->check(wholeNumber())
-        ->capture_default_str();
-  if (has(kFlagOutputRate))
-    app.add_option("--output-rate", o.output_rate, "output rows per simulated second, Hz")
-        ->check(finiteNumber())
-        ->check(CLI::Range(1.0, 200000.0))
-        ->capture_default_str();
-  if (has(kFlagStep))
-    app.add_option("--step", o.step, "fixed integrator step, s")
-        ->check(finiteNumber())
-        ->check(CLI::Range(1e-7, 1e-4))
-        ->capture_default_str();
-  if (has(kFlagOverspeed))
-    app.add_option("--overspeed", o.overspeed_rpm,
-                   "motor speed that stops the run, r/min (default: 1.3 x the larger of the "
-                   "operating speed and the speed reference)")
-        ->check(finiteNumber())
-        ->check(CLI::Range(1.0, 1e5));
-  if (has(kFlagDrumSpeed))
-    app.add_option("--drum-speed", o.drum_speed_rpm,
-                   "operating drum speed, r/min (default: the model's operating point)")
-        ->check(finiteNumber())
-        ->check(CLI::Range(1.0, 200.0));
-  if (has(kFlagHaulSpeed))
-    app.add_option("--haul-speed", o.haul_speed_m_min,
-                   "operating haul speed, m/min (default: the model's operating point)")
-        ->check(finiteNumber())
-        ->check(CLI::Range(0.01, 30.0));
-  if (has(kFlagIntegrator))
-    app.add_option("--integrator", o.integrator,
-                   "rk3, rk4 (classic), rkm (Runge-Kutta-Merson) or rk2 (src/sim/simulation.h)")
-        ->check(CLI::IsMember({"rk3", "rk4", "rkm", "rk2"}))
-        ->capture_default_str();
-  if (has(kFlagStart))
-    app.add_option("--start", o.start, "steady: consistent steady cutting; rest: from standstill")
-        ->check(CLI::IsMember({"steady", "rest"}))
-        ->capture_default_str();
-  if (has(kFlagMeshForm))
-    app.add_option("--mesh-form", o.mesh_form,
-                   flags == kModalFlags
-                       ? "mesh force as generalized or spatial forces (the finite-difference "
-                         "stiffness, --stiffness fd, is taken from them; the analytic one "
-                         "does not depend on it)"
-                       : "mesh force as generalized or spatial forces")
-        ->check(CLI::IsMember({"generalized", "spatial"}))
-        ->capture_default_str();
-  if (has(kFlagDrive))
-    app.add_option("--drive", o.drive,
-                   "model: the drive the file declares; ideal: ideal speed source")
-        ->check(CLI::IsMember({"model", "ideal"}))
-        ->capture_default_str();
-  if (has(kFlagRhs))
-    app.add_option("--rhs", o.rhs,
-                   "operator: derivatives from the force elements and a constant M^-1, no "
-                   "kinematics (Simbody's operators after realize(Velocity) for --mesh-form "
-                   "spatial); realize: from realize(Acceleration) (the same numbers, slower)")
-        ->check(CLI::IsMember({"operator", "realize"}))
-        ->capture_default_str();
-  if (has(kFlagProgress))
-    app.add_flag("!--no-progress", o.progress, "no progress lines (the results do not change)");
-  if (has(kFlagFigures)) app.add_flag("!--no-figures", o.figures, "do not draw the PNG figures");
-#ifdef SHEARER_HAVE_VIZ
-  if (has(kFlagVideo)) viz::addVideoFlags(app, o.video);
-#endif
-  // Checks of the combination, once every flag has its value.
-  app.parse_complete_callback([&o] {
-    if (o.step * o.output_rate > 1.0 + kPeriodRel)
-      throw CLI::ValidationError(
-          "--output-rate", shortNumber(o.output_rate) + " Hz gives rows closer than the step " +
-                               shortNumber(o.step) + " s, expected at most 1 / --step = " +
-                               shortNumber(1.0 / o.step) + " Hz");
-    if (o.out.empty()) throw CLI::ValidationError("--out", "empty, expected a folder name");
-    std::error_code ec;
-    if (std::filesystem::exists(o.out, ec) && !std::filesystem::is_directory(o.out, ec))
-      throw CLI::ValidationError("--out", "'" + o.out + "' is a file, expected a folder");
-#ifdef SHEARER_HAVE_VIZ
-    // A video or snapshot whose folder does not exist could not be written: refuse it
-    // before anything is simulated.
-    for (const auto& [flag, path] :
-         {std::pair<const char*, const std::string*>{"--video", &o.video.file},
-          {"--snapshot", &o.video.snapshot}}) {
-      if (path->empty()) continue;
-      const std::filesystem::path dir = std::filesystem::path(*path).parent_path();
-      if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
-        throw CLI::ValidationError(
-            flag, "'" + *path + "': the folder '" + dir.string() + "' does not exist");
-    }
-#endif
-  });
-}
-
 std::string suggestFlag(const CLI::App& app, const std::string& arg) {
   const std::string name = stripDashes(arg.substr(0, arg.find('=')));
   if (name.empty()) return {};
@@ -354,30 +221,17 @@ int exitCodeOf(const RecordedRun& rec) {
   return rec.result.completed ? kExitCompleted : kExitStopped;
 }
 
-void removeFlags(CLI::App& app, const std::vector<std::string>& flags) {
-  for (const std::string& f : flags)
-    if (CLI::Option* opt = app.get_option_no_throw(f)) app.remove_option(opt);
-}
-
-void addDiagnosticsFlags(CLI::App& app, RunDiagnosticsOptions& d) {
-  app.add_option("--orders", d.order_shaft,
-                 "order tracking of --order-signal at the angle of this shaft (drum or motor): "
-                 "order_spectrum.csv, order_map.csv")
-      ->check(CLI::IsMember({"drum", "motor"}));
-  app.add_option("--order-signal", d.order_signal,
-                 "column resampled at the shaft angle (a column of timeseries.csv)")
-      ->capture_default_str();
-  app.add_option("--order-samples", d.samples_per_rev,
-                 "samples per shaft revolution of the order tracking")
-      ->check(CLI::Range(4, 1 << 16))
-      ->capture_default_str();
-  app.add_option("--order-frame", d.frame_revs, "revolutions per frame of the order map")
-      ->check(finiteNumber())
-      ->check(CLI::Range(0.01, 1e6))
-      ->capture_default_str();
-  app.add_flag("--current-signature", d.current,
-               "stator-current spectrum around the supply line and its sidebands at the "
-               "planetary stage's frequencies: current_spectrum.csv");
+bool refuseNotOffered(const std::string& name, int argc, char** argv,
+                      const std::vector<NotOffered>& refused) {
+  for (int i = 1; i < argc; ++i)
+    for (const NotOffered& r : refused) {
+      const std::string a = argv[i];
+      if (a == r.flag || a.rfind(r.flag + "=", 0) == 0) {
+        std::cerr << name << ": " << r.flag << " is not offered: " << r.why << "\n";
+        return true;
+      }
+    }
+  return false;
 }
 
 }  // namespace shearer

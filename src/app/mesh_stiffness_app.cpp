@@ -1,0 +1,108 @@
+#include "app/mesh_stiffness_app.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <numeric>
+
+#include "app/scheme_run.h"
+#include "model/gear_geometry.h"
+#include "model/model_io.h"
+#include "model/tvms.h"
+#include "sim/output_folder.h"
+
+namespace shearer {
+
+namespace {
+
+/// One mesh of the model: its tooth pair and the model's rectangular stiffness.
+struct NamedMesh {
+  std::string name;
+  tvms::GearPair pair;
+  const MeshParams* params = nullptr;
+};
+
+std::vector<NamedMesh> meshesOf(const Model& model) {
+  const PlanetaryParams& p = model.planetary;
+  std::vector<NamedMesh> out = {{"sun_planet", sunPlanetPair(p), &p.sun_planet},
+                                {"ring_planet", ringPlanetPair(p), &p.ring_planet}};
+  for (const SpurStageParams& s : model.stages) out.push_back({s.name, stagePair(s), &s.mesh});
+  return out;
+}
+
+/// Mean of k over the samples with xi in [lo, hi), N/m (NaN when none).
+double zoneMean(const std::vector<double>& k, double lo, double hi) {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    const double xi = static_cast<double>(i) / k.size();
+    if (xi >= lo && xi < hi) {
+      sum += k[i];
+      ++n;
+    }
+  }
+  return n > 0 ? sum / n : std::nan("");
+}
+
+std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3e", v);
+  return b;
+}
+
+}  // namespace
+
+void declare(OptionVisitor& v, MeshStiffnessOptions& o) {
+  v.visit(o.model_path, option("--model", "", "model file (URDF with shearer: extensions)"));
+  v.visit(o.out, option("--out", "", "output folder (created)"));
+  v.visit(o.samples, option("--samples", "", "samples per mesh cycle").range(10, 100000));
+  v.visit(o.figures, option("--no-figures", "", "do not draw tvms.png"));
+}
+
+void checkOptions(const MeshStiffnessOptions&) {}
+
+int meshStiffnessProgram(const MeshStiffnessOptions& o) {
+  const std::string& out = o.out;
+  const int samples = o.samples;
+  const bool figures = o.figures;
+  // The output folder is this run's alone until it ends (src/sim/output_folder.h).
+  OutputFolder folder(out, outputSetOf(MeshStiffnessOptions::kName));
+  std::vector<std::string> warnings;
+  const Model model = loadModel(o.model_path, &warnings);
+  for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
+  if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
+    throw InputError("--out " + out + " is a file, expected a folder");
+  folder.prepare();
+  std::filesystem::create_directories(out);
+  std::ofstream csv(out + "/tvms.csv");
+  csv << "mesh,xi,k_N_per_m\n";
+  csv.precision(12);
+  std::cout << "mesh stiffness from the tooth geometry of " << model.name << " (N/m)\n";
+  for (const NamedMesh& m : meshesOf(model)) {
+    const tvms::PathOfContact path = tvms::pathOfContact(m.pair);
+    const double eps = path.contactRatio();
+    const std::vector<double> k = tvms::meshCycle(m.pair, samples);
+    for (int i = 0; i < samples; ++i)
+      csv << m.name << "," << static_cast<double>(i) / samples << "," << k[i] << "\n";
+    const auto [lo, hi] = std::minmax_element(k.begin(), k.end());
+    const double mean = std::accumulate(k.begin(), k.end(), 0.0) / k.size();
+    const double dbl = zoneMean(k, 0.0, eps - 1.0), sgl = zoneMean(k, eps - 1.0, 1.0);
+    std::cout << "  " << m.name << ": contact ratio " << eps << "; min " << sci(*lo) << ", max "
+              << sci(*hi) << ", mean " << sci(mean) << " (model's rectangular mean "
+              << sci(meanMeshStiffness(*m.params, eps)) << ")\n"
+              << "    double contact xi in [0, " << std::min(eps - 1.0, 1.0) << "): mean "
+              << sci(dbl) << " against k_double " << sci(m.params->k_double) << "\n"
+              << "    single contact xi in [" << std::min(eps - 1.0, 1.0) << ", 1): mean "
+              << sci(sgl) << " against k_single " << sci(m.params->k_single) << "\n";
+  }
+  csv.close();
+  if (!csv) throw std::runtime_error("cannot write " + out + "/tvms.csv");
+  if (figures) runFigureScript("mesh_stiffness.py", {"--", out + "/tvms.csv", out + "/tvms.png"});
+  std::cout << "results in " << out << "/ (tvms.csv" << (figures ? ", tvms.png" : "") << ")\n";
+  return kExitCompleted;
+}
+
+}  // namespace shearer

@@ -1,0 +1,268 @@
+// One declaration per run option. An option is declared once, in a function that visits the
+// fields of a typed options struct (its flag, unit, help, range or choices, whether it
+// changes results; the field's initial value is the default). The command line (CLI11, by
+// addOptions()) and the Python keyword arguments (optionTable(), assignOptions()) are both
+// made from that declaration, with the same checks.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <map>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "app/cli.h"
+
+namespace shearer {
+
+/// Flags that a layer above src/ adds to a command line (the video flags of viz/, which
+/// src/ may not see): registered where a declaration calls OptionVisitor::extension().
+class FlagExtension {
+ public:
+  virtual ~FlagExtension() = default;
+  /// Registers the flags on `app`, bound to the extension's own options.
+  virtual void addFlags(CLI::App& app) = 0;
+  /// Checks their values once every flag is parsed; throws CLI::ValidationError.
+  virtual void check() const = 0;
+};
+
+/// How one option is declared: everything but its value, which is a field of the options
+/// struct. Made by option() and its setters: option("--duration", "s", "simulated time, s")
+/// .decimal().range(1e-4, 600).
+struct OptionSpec {
+  /// "--duration"; a switch that turns something off starts "--no-" ("--no-figures"); a
+  /// name without dashes is a positional argument ("args").
+  std::string flag;
+  std::string unit;            ///< unit of the value ("s", "Hz", "r/min", "A", ...); "" for none
+  std::string help;            ///< the --help text
+  bool has_range = false;      ///< lo and hi hold
+  double lo = 0, hi = 0;       ///< inclusive range of the value, in `unit`
+  bool decimal_only = false;   ///< finiteNumber() before the range
+  bool whole_only = false;     ///< wholeNumber(): a whole number >= 0 in decimal digits
+  bool existing_file = false;  ///< the value names a file that exists
+  std::vector<std::string> choices;  ///< the values allowed (empty: any)
+  bool show_default = true;          ///< --help shows the default
+  bool required = false;             ///< the option must be given
+  char delimiter = '\0';             ///< a list option's separator ('\0': one value a time)
+  /// Whether a changed value changes the results (false: documented as leaving them alone,
+  /// tests/contract/flag_contract.py checks both).
+  bool changes_results = true;
+  /// A further check of the value as given (text): "" when it passes, else why not.
+  std::function<std::string(const std::string&)> extra_check;
+
+  /// Limits the value to [lo, hi] (in `unit`).
+  OptionSpec& range(double low, double high);
+  /// Accepts finite decimal numbers only (finiteNumber(); CLI::Range lets "nan" through).
+  OptionSpec& decimal();
+  /// Accepts whole numbers >= 0 in decimal digits (wholeNumber()).
+  OptionSpec& whole();
+  /// Accepts the name of an existing file only.
+  OptionSpec& existingFile();
+  /// Accepts these values only.
+  OptionSpec& oneOf(std::vector<std::string> values);
+  /// --help shows no default (the default is a rule the help text states).
+  OptionSpec& noDefault();
+  /// The option must be given.
+  OptionSpec& mandatory();
+  /// A list option: the values given once, separated by `c`.
+  OptionSpec& separatedBy(char c);
+  /// The results do not depend on the value (progress lines, parallel jobs, a recorded seed).
+  OptionSpec& resultsUnchanged();
+  /// Adds a check of the value as text: `why(text)` returns "" when it passes.
+  OptionSpec& check(std::function<std::string(const std::string&)> why);
+};
+
+/// Declares the option `flag` with its unit ("" for none) and help text.
+OptionSpec option(std::string flag, std::string unit, std::string help);
+
+/// Visits the options of an options struct, one call per option with its field and spec. A
+/// declaration function (e.g. declare(OptionVisitor&, SteadyCutOptions&)) calls it in --help
+/// order.
+class OptionVisitor {
+ public:
+  virtual ~OptionVisitor() = default;
+  /// A number.
+  virtual void visit(double& value, const OptionSpec& spec) = 0;
+  /// A whole number.
+  virtual void visit(int& value, const OptionSpec& spec) = 0;
+  /// A whole number >= 0 (a seed).
+  virtual void visit(unsigned long long& value, const OptionSpec& spec) = 0;
+  /// A text, a choice or a path.
+  virtual void visit(std::string& value, const OptionSpec& spec) = 0;
+  /// A switch: given, it sets the field to the opposite of its default.
+  virtual void visit(bool& value, const OptionSpec& spec) = 0;
+  /// A list of numbers.
+  virtual void visit(std::vector<double>& value, const OptionSpec& spec) = 0;
+  /// A list of texts.
+  virtual void visit(std::vector<std::string>& value, const OptionSpec& spec) = 0;
+  /// The place, in --help order, of the flags a RunExtension adds (the video flags).
+  virtual void extension() {}
+};
+
+/// An OptionVisitor whose calls all go to Derived::each(field, spec), a template.
+template <class Derived>
+class EachOptionVisitor : public OptionVisitor {
+ public:
+  /// Forwards to Derived::each.
+  void visit(double& v, const OptionSpec& s) override { self().each(v, s); }
+  /// Forwards to Derived::each.
+  void visit(int& v, const OptionSpec& s) override { self().each(v, s); }
+  /// Forwards to Derived::each.
+  void visit(unsigned long long& v, const OptionSpec& s) override { self().each(v, s); }
+  /// Forwards to Derived::each.
+  void visit(std::string& v, const OptionSpec& s) override { self().each(v, s); }
+  /// Forwards to Derived::each.
+  void visit(bool& v, const OptionSpec& s) override { self().each(v, s); }
+  /// Forwards to Derived::each.
+  void visit(std::vector<double>& v, const OptionSpec& s) override { self().each(v, s); }
+  /// Forwards to Derived::each.
+  void visit(std::vector<std::string>& v, const OptionSpec& s) override { self().each(v, s); }
+
+ private:
+  Derived& self() { return static_cast<Derived&>(*this); }
+};
+
+/// The value of one option outside its struct (a Python keyword argument, a default).
+using OptionValue = std::variant<bool, int, unsigned long long, double, std::string,
+                                 std::vector<double>, std::vector<std::string>>;
+
+/// One option as the Python keyword arguments see it.
+struct OptionInfo {
+  OptionSpec spec;
+  std::string keyword;        ///< the flag without its dashes, '-' as '_' ("no_figures")
+  std::string type;           ///< bool, int, uint, float, str, list[float] or list[str]
+  OptionValue default_value;  ///< a switch: false (not given)
+  std::string default_text;   ///< the default as --help shows it ("" when it shows none)
+};
+
+/// The Python keyword of `flag`: no dashes, '-' as '_' ("--t-change" -> "t_change").
+std::string keywordOf(const std::string& flag);
+
+namespace detail {
+
+/// The checks of an option of field type T, in the order CLI11 applies them.
+template <class T>
+std::vector<CLI::Validator> optionChecks(const OptionSpec& s) {
+  using E = std::conditional_t<
+      std::is_same_v<T, std::vector<double>>, double,
+      std::conditional_t<std::is_same_v<T, std::vector<std::string>>, std::string, T>>;
+  std::vector<CLI::Validator> c;
+  if (s.existing_file) c.push_back(CLI::ExistingFile);
+  if (s.decimal_only) c.push_back(finiteNumber());
+  if (s.whole_only) c.push_back(wholeNumber());
+  if constexpr (std::is_same_v<E, int>) {
+    if (s.has_range) c.push_back(CLI::Range(static_cast<int>(s.lo), static_cast<int>(s.hi)));
+    if (!s.choices.empty()) {
+      std::vector<int> values;
+      for (const std::string& v : s.choices) values.push_back(std::stoi(v));
+      c.push_back(CLI::IsMember(values));
+    }
+  } else {
+    if constexpr (std::is_same_v<E, double>)
+      if (s.has_range) c.push_back(CLI::Range(s.lo, s.hi));
+    if (!s.choices.empty()) c.push_back(CLI::IsMember(s.choices));
+  }
+  if (s.extra_check)
+    c.push_back(CLI::Validator([f = s.extra_check](std::string& v) { return f(v); }, ""));
+  return c;
+}
+
+/// Registers each visited option on a CLI11 app, bound to its field.
+class CliRegistrar : public EachOptionVisitor<CliRegistrar> {
+ public:
+  /// Registers on `app`; `extension` (may be null) adds its flags at extension().
+  CliRegistrar(CLI::App& app, FlagExtension* extension) : app_(app), extension_(extension) {}
+  /// Registers one option.
+  template <class T>
+  void each(T& v, const OptionSpec& s) {
+    if constexpr (std::is_same_v<T, bool>) {
+      app_.add_flag((v ? "!" : "") + s.flag, v, s.help);
+    } else {
+      CLI::Option* o = app_.add_option(s.flag, v, s.help);
+      for (const CLI::Validator& c : optionChecks<T>(s)) o->check(c);
+      if (s.required) o->required();
+      if (s.delimiter != '\0') o->delimiter(s.delimiter);
+      if (s.show_default) o->capture_default_str();
+    }
+  }
+  /// Registers the extension's flags, if there is an extension.
+  void extension() override;
+  /// Whether the declaration had a place for the extension's flags and they were added.
+  bool extended() const { return extended_; }
+
+ private:
+  CLI::App& app_;
+  FlagExtension* extension_;
+  bool extended_ = false;
+};
+
+}  // namespace detail
+
+/// Registers the options of `o` (declare(OptionVisitor&, Options&)) on `app`, and, where the
+/// declaration places them, the flags of `extension` (may be null). Once parsing is
+/// complete, checkOptions(o) and the extension's check() test the combination (the app's
+/// parse-complete callback: a caller must not set its own). `o` must outlive parsing.
+template <class Options>
+void addOptions(CLI::App& app, Options& o, FlagExtension* extension = nullptr) {
+  detail::CliRegistrar r(app, extension);
+  declare(r, o);
+  FlagExtension* const used = r.extended() ? extension : nullptr;
+  app.parse_complete_callback([&o, used] {
+    checkOptions(o);
+    if (used) used->check();
+  });
+}
+
+/// The flags an Options refuses with a reason before parsing (refuseNotOffered()): none,
+/// unless an overload for the Options says otherwise.
+template <class Options>
+std::vector<NotOffered> notOffered(const Options&) {
+  return {};
+}
+/// Called once the command line is parsed: nothing, unless an overload for the Options reads
+/// something of `app` (e.g. which flags were given).
+template <class Options>
+void afterParse(Options&, const CLI::App&) {}
+
+/// The main() of an executable with options `o`: registers them (addOptions(), with
+/// `extension`, may be null), refuses the flags notOffered(o) names, parses
+/// (parseOrExplain()), and runs `program` under guardedMain(). Returns the exit code.
+template <class Options>
+int optionsMain(int argc, char** argv, Options& o, FlagExtension* extension,
+                const std::function<int()>& program) {
+  CLI::App app{Options::kTitle};
+  addOptions(app, o, extension);
+  if (refuseNotOffered(Options::kName, argc, argv, notOffered(o))) return kExitBadInput;
+  if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
+  afterParse(o, app);
+  return guardedMain(Options::kName, program);
+}
+
+/// The options `declare` visits, in order, as the Python keywords see them.
+std::vector<OptionInfo> optionTable(const std::function<void(OptionVisitor&)>& declare);
+
+/// The options of Options (its default-constructed value), as the Python keywords see them.
+template <class Options>
+std::vector<OptionInfo> optionTable() {
+  Options o;
+  return optionTable([&o](OptionVisitor& v) { declare(v, o); });
+}
+
+/// Sets the fields `declare` visits from `values` (by keyword): each value is checked as the
+/// flag's value is on the command line (the same validators, applied to its decimal text), a
+/// switch given true takes the opposite of its default. Throws InputError naming the keyword
+/// and the value ("duration=700: ..."); a keyword that names no option is an InputError too.
+void assignOptions(const std::function<void(OptionVisitor&)>& declare,
+                   const std::map<std::string, OptionValue>& values);
+
+/// assignOptions() on the options of `o`, then checkOptions(o).
+template <class Options>
+void assignOptions(Options& o, const std::map<std::string, OptionValue>& values) {
+  assignOptions([&o](OptionVisitor& v) { declare(v, o); }, values);
+  checkOptions(o);
+}
+
+}  // namespace shearer

@@ -1,0 +1,206 @@
+// The options of the runs in time (steady_cut, the schemes, compare, fault_study), declared
+// once (app/option.h): the groups of options the runs share, the options struct of each
+// scenario and the groups it has, so that an executable and its Python run function offer
+// exactly the options the scenario honours.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/run_diagnostics.h"
+#include "app/option.h"
+#include "scenario/supervisor_law.h"
+#include "sim/run.h"
+
+namespace shearer {
+
+struct CommonOptions;
+
+/// What a layer above src/ adds to a run (the video and snapshot of viz/, which src/ may not
+/// see; scenarios/video_extension.h): its flags (FlagExtension) and the observers of a run.
+class RunExtension : public FlagExtension {
+ public:
+  /// The observers of the run with options `o`; `tag` tells one of several runs of one
+  /// executable apart ("" for a single run; compare: "scheme1", "scheme2", "coordinated").
+  virtual std::vector<RunObserverFactory> observers(const CommonOptions& o,
+                                                    const std::string& tag) const = 0;
+};
+
+/// The options every run in time takes (src/sim/run.h's, declared by declareRun()) and what
+/// only an executable does with them.
+struct CommonOptions : RunOptions {
+  bool figures = true;  ///< --no-figures turns them off
+  /// The video and snapshot (the executable's RunExtension, null: none; never owned).
+  const RunExtension* extension = nullptr;
+};
+
+/// The option groups a scenario may have besides its own options (its options struct's
+/// kGroups): which of the shared options its executable and Python function offer.
+enum OptionGroup : unsigned {
+  kGroupDrive = 1u << 0,             ///< --drive model|ideal
+  kGroupFigures = 1u << 1,           ///< --no-figures
+  kGroupVideo = 1u << 2,             ///< the RunExtension's flags (--video, --snapshot, ...)
+  kGroupSchedule = 1u << 3,          ///< --t-change, --ramp-time: a scheduled scheme
+  kGroupHaulLow = 1u << 4,           ///< --haul-low: scheme 2's reduced haul speed
+  kGroupCurrentSignature = 1u << 5,  ///< --current-signature
+  kGroupMaps = 1u << 6,              ///< --stft-window: the time-frequency maps
+  /// Order tracking always on (fault_study): --orders names the shaft and has a default.
+  kGroupOrdersAlways = 1u << 7,
+};
+
+/// The groups of a scheme executable that draws figures and a video (scheme2).
+constexpr unsigned kSchemeGroups = kGroupDrive | kGroupFigures | kGroupVideo | kGroupSchedule |
+                                   kGroupHaulLow | kGroupCurrentSignature | kGroupMaps;
+
+/// The defaults of a run named `name` (its summary.json "scenario", results/<name>) of
+/// `duration` s; figures on when `groups` has kGroupFigures.
+CommonOptions runDefaults(const std::string& name, double duration, unsigned groups);
+
+/// Declares the options of a run in time: --model, --out, --duration, --seed, --output-rate,
+/// --step, --overspeed, --drum-speed, --haul-speed, --integrator, --start, --mesh-form,
+/// --drive (kGroupDrive), --rhs, --no-progress, --no-figures (kGroupFigures) and the place of
+/// the extension's flags (kGroupVideo).
+void declareRun(OptionVisitor& v, CommonOptions& o, unsigned groups);
+/// The combination of a run's options, once all are known: an output period not shorter
+/// than the step, --out not an existing file. Throws CLI::ValidationError naming the flag.
+void checkRunOptions(const RunOptions& o);
+
+/// Checks an output folder's name: not empty, not an existing file. Throws
+/// CLI::ValidationError naming --out.
+void checkOutFolder(const std::string& out);
+
+/// The spec of --model: the model file, which must exist.
+OptionSpec modelOption();
+/// The spec of --drum-speed: the operating drum speed, r/min (0: the model's).
+OptionSpec drumSpeedOption();
+/// The spec of --no-figures.
+OptionSpec figuresOption();
+
+/// Declares the diagnostics of a run (--orders, --order-signal, --order-samples,
+/// --order-frame, --current-signature with kGroupCurrentSignature;
+/// src/analysis/run_diagnostics.h).
+void declareDiagnostics(OptionVisitor& v, RunDiagnosticsOptions& d, unsigned groups);
+
+/// Options shared by the scheme executables.
+struct SchemeFlags {
+  double rise_pct = 10;   ///< --rise: motor speed rise, % of the operating speed
+  double t_change = 1.0;  ///< --t-change: start of the scheme, s
+  double ramp_s = 1.0;    ///< --ramp-time: duration of each ramp, s
+  double haul_low = 0;    ///< --haul-low: scheme 2 haul speed, m/min (0: 2/3 of the operating one)
+  double I_allow = 0;     ///< --allowable-current: A (0: the motor's rated current)
+  double stft_window = 0.02;  ///< --stft-window: s, 0-8000 Hz map
+  /// --orders (over the run from the end of the start-up), --current-signature (over the
+  /// "after" window, where the supply frequency is steady), and their settings.
+  RunDiagnosticsOptions diagnostics;
+};
+/// Declares the scheme options: --rise, --t-change and --ramp-time (kGroupSchedule),
+/// --haul-low (kGroupHaulLow), --allowable-current, the diagnostics, --stft-window
+/// (kGroupMaps).
+void declareScheme(OptionVisitor& v, SchemeFlags& f, unsigned groups);
+
+/// Options of steady_cut besides the run's.
+struct SteadyCutFlags {
+  double settle = 0.2;  ///< --settle: statistics are taken after this time, s
+  /// --orders, --current-signature and their settings (src/analysis/run_diagnostics.h).
+  RunDiagnosticsOptions diagnostics;
+};
+
+/// Options of coordinated besides the scheme's.
+struct CoordinatedFlags {
+  double rate_rpm_s = 0;  ///< --rate: speed-reference rate, r/min/s (0: scheme 1's)
+};
+
+/// Options of closed_loop besides the scheme's, and a law given in code.
+struct ClosedLoopFlags {
+  std::string scheme = "1";   ///< --scheme: 1 (naive scheme 1), 2 (scheme 2), c (coordinated)
+  double rate_rpm_s = 200;    ///< --rate: scheme 1's speed-reference rate, r/min/s
+  double t_harden = 1.0;      ///< --t-harden: time the seam hardens, s
+  double sigma_soft_MPa = 0;  ///< --sigma-soft: soft seam tensile strength, MPa (0: model's)
+  double sigma_hard_MPa = 0;  ///< --sigma-hard: hard seam tensile strength, MPa (0: model's)
+  /// A supervisory law that replaces --scheme (Supervisor::Custom; summary.json
+  /// "closed_loop" "scheme" is "custom"); null: --scheme decides. Not an option: code only.
+  SupervisorLawFunction custom_law;
+  double custom_period = 1e-3;  ///< period of custom_law, s (code only)
+};
+
+/// steady_cut: the drive train cutting at the model's operating point.
+struct SteadyCutOptions {
+  static constexpr const char* kName = "steady_cut";  ///< executable and Python function
+  /// The first line of --help.
+  static constexpr const char* kTitle =
+      "steady_cut: the drive train cutting at the model's operating point";
+  /// Its groups: no figures, no scheme.
+  static constexpr unsigned kGroups = kGroupDrive | kGroupVideo | kGroupCurrentSignature;
+  CommonOptions run = runDefaults(kName, 1.0, kGroups);  ///< the run's options
+  SteadyCutFlags steady;                                 ///< --settle, the diagnostics
+};
+
+/// scheme1: the paper's scheme 1 (no reduced haul speed).
+struct Scheme1Options {
+  static constexpr const char* kName = "scheme1";  ///< executable and Python function
+  /// The first line of --help.
+  static constexpr const char* kTitle =
+      "scheme1: raise the drum speed at constant haul speed (Liu, Qin & Liao 2017)";
+  static constexpr unsigned kGroups = kSchemeGroups & ~kGroupHaulLow;  ///< its groups
+  CommonOptions run = runDefaults(kName, 6.0, kGroups);                ///< the run's options
+  SchemeFlags scheme;                                                  ///< the scheme's
+};
+
+/// scheme2: the paper's scheme 2.
+struct Scheme2Options {
+  static constexpr const char* kName = "scheme2";  ///< executable and Python function
+  /// The first line of --help.
+  static constexpr const char* kTitle =
+      "scheme2: haul down, drum speed up, haul back (Liu, Qin & Liao 2017)";
+  static constexpr unsigned kGroups = kSchemeGroups;     ///< its groups
+  CommonOptions run = runDefaults(kName, 6.0, kGroups);  ///< the run's options
+  SchemeFlags scheme;                                    ///< the scheme's
+};
+
+/// coordinated: drum and haul speed adjusted together (no reduced haul speed of its own).
+struct CoordinatedOptions {
+  static constexpr const char* kName = "coordinated";  ///< executable and Python function
+  /// The first line of --help.
+  static constexpr const char* kTitle =
+      "coordinated: drum and haul speed adjusted together (beyond the paper)";
+  static constexpr unsigned kGroups = kSchemeGroups & ~kGroupHaulLow;  ///< its groups
+  CommonOptions run = runDefaults(kName, 6.0, kGroups);                ///< the run's options
+  SchemeFlags scheme;                                                  ///< the scheme's
+  CoordinatedFlags coordinated;                                        ///< --rate
+};
+
+/// closed_loop: the seam hardens and a supervisor reacts (no schedule: --t-harden starts it).
+struct ClosedLoopOptions {
+  static constexpr const char* kName = "closed_loop";  ///< executable and Python function
+  /// The first line of --help.
+  static constexpr const char* kTitle =
+      "closed_loop: the seam hardens and a current-feedback controller reacts";
+  /// Its groups.
+  static constexpr unsigned kGroups = kSchemeGroups & ~(kGroupSchedule | kGroupHaulLow);
+  CommonOptions run = runDefaults(kName, 6.0, kGroups);  ///< the run's options
+  SchemeFlags scheme;                                    ///< the scheme's
+  ClosedLoopFlags closed_loop;                           ///< --scheme, --rate, the seam
+};
+
+/// Declares steady_cut's options.
+void declare(OptionVisitor& v, SteadyCutOptions& o);
+/// Declares scheme1's options.
+void declare(OptionVisitor& v, Scheme1Options& o);
+/// Declares scheme2's options.
+void declare(OptionVisitor& v, Scheme2Options& o);
+/// Declares coordinated's options.
+void declare(OptionVisitor& v, CoordinatedOptions& o);
+/// Declares closed_loop's options.
+void declare(OptionVisitor& v, ClosedLoopOptions& o);
+/// Checks steady_cut's options once all are known (checkRunOptions()).
+void checkOptions(const SteadyCutOptions& o);
+/// Checks scheme1's options once all are known (checkRunOptions()).
+void checkOptions(const Scheme1Options& o);
+/// Checks scheme2's options once all are known (checkRunOptions()).
+void checkOptions(const Scheme2Options& o);
+/// Checks coordinated's options once all are known (checkRunOptions()).
+void checkOptions(const CoordinatedOptions& o);
+/// Checks closed_loop's options once all are known (checkRunOptions()).
+void checkOptions(const ClosedLoopOptions& o);
+
+}  // namespace shearer
