@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "analysis/scheme_metrics.h"
 #include "runtime/data_path.h"
 #include "scenario/scenario.h"
 #include "sim/format.h"
@@ -153,6 +154,15 @@ void declareScheme(OptionVisitor& v, SchemeFlags& f, unsigned groups) {
   if (groups & kGroupMaps)
     v.visit(f.stft_window,
             option("--stft-window", "s", "window of the 0-8000 Hz map, s").range(1e-3, 1.0));
+  if (groups & kGroupAfterWindow)
+    v.visit(f.after_window_s,
+            option("--after-window", "s",
+                   "length of the \"after\" window, s: the steady figures after the change "
+                   "(i_rms, load, mesh force, speeds) and the current signature are taken over "
+                   "the run's last seconds, from " +
+                       shortNumber(kAfterSettleS) + " s after the change at the earliest")
+                .decimal()
+                .range(0.01, 600.0));
 }
 
 void declare(OptionVisitor& v, SteadyCutOptions& o) {

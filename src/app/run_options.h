@@ -46,11 +46,13 @@ enum OptionGroup : unsigned {
   kGroupMaps = 1u << 6,              ///< --stft-window: the time-frequency maps
   /// Order tracking always on (fault_study): --orders names the shaft and has a default.
   kGroupOrdersAlways = 1u << 7,
+  kGroupAfterWindow = 1u << 8,  ///< --after-window: the length of the "after" window
 };
 
 /// The groups of a scheme executable that draws figures and a video (scheme2).
 constexpr unsigned kSchemeGroups = kGroupDrive | kGroupFigures | kGroupVideo | kGroupSchedule |
-                                   kGroupHaulLow | kGroupCurrentSignature | kGroupMaps;
+                                   kGroupHaulLow | kGroupCurrentSignature | kGroupMaps |
+                                   kGroupAfterWindow;
 
 /// The defaults of a run named `name` (its summary.json "scenario", results/<name>) of
 /// `duration` s; figures on when `groups` has kGroupFigures.
@@ -89,13 +91,16 @@ struct SchemeFlags {
   double haul_low = 0;    ///< --haul-low: scheme 2 haul speed, m/min (0: 2/3 of the operating one)
   double I_allow = 0;     ///< --allowable-current: A (0: the motor's rated current)
   double stft_window = 0.02;  ///< --stft-window: s, 0-8000 Hz map
+  /// --after-window: the "after" window is the run's last after_window_s seconds, s (it
+  /// starts kAfterSettleS after the change at the earliest).
+  double after_window_s = 1.0;
   /// --orders (over the run from the end of the start-up), --current-signature (over the
   /// "after" window, where the supply frequency is steady), and their settings.
   RunDiagnosticsOptions diagnostics;
 };
 /// Declares the scheme options: --rise, --t-change and --ramp-time (kGroupSchedule),
 /// --haul-low (kGroupHaulLow), --allowable-current, the diagnostics, --stft-window
-/// (kGroupMaps).
+/// (kGroupMaps), --after-window (kGroupAfterWindow).
 void declareScheme(OptionVisitor& v, SchemeFlags& f, unsigned groups);
 
 /// Options of steady_cut besides the run's.

@@ -286,7 +286,7 @@ nlohmann::json runScheme(const CommonOptions& o, const SchemeFlags& f,
       if (t >= p.t0 && t < p.t1) return p.name;
     return std::string();
   };
-  const double t_after0 = std::max(sc.t_change_end + kAfterSettleS, o.duration - 1.0);
+  const double t_after0 = std::max(sc.t_change_end + kAfterSettleS, o.duration - f.after_window_s);
   std::vector<StatsWindow> windows = {{"before", sc.t_settle, sc.t_change},
                                       {"after", t_after0, o.duration}};
   std::vector<double> ramp_ends;

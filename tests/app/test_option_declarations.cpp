@@ -110,6 +110,11 @@ TEST_CASE("A scenario's groups leave out the options it does not honour", "[opti
   std::set<std::string> refused;
   for (const NotOffered& n : notOffered(FaultStudyOptions{})) refused.insert(n.flag);
   CHECK(refused == std::set<std::string>{"--drive", "--current-signature", "--stft-window"});
+  // The after window of runScheme: every scheme run, not fault_study (its own window).
+  CHECK(declares<Scheme1Options>("--after-window"));
+  CHECK(declares<ClosedLoopOptions>("--after-window"));
+  CHECK(declares<CompareOptions>("--after-window"));
+  CHECK_FALSE(declares<FaultStudyOptions>("--after-window"));
 }
 
 TEST_CASE("The declared options and their defaults", "[options]") {

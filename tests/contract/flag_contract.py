@@ -134,6 +134,9 @@ def scheme_flags(haul_low=True, schedule=True, video=True):
         "--rise": change(["--rise", "20"]),
         "--allowable-current": change(["--allowable-current", "150"]),
         "--stft-window": change(["--stft-window", "0.05"]),
+        # The base run ends before the change has settled (0.5 s after it): 1.5 s reach past
+        # it, and the last 0.1 s start later than the settling.
+        "--after-window": change(["--after-window", "0.1"], ["--duration", "1.5"]),
     })
     if schedule:
         t["--t-change"] = change(["--t-change", "0.54"])
@@ -146,8 +149,10 @@ def scheme_flags(haul_low=True, schedule=True, video=True):
 # fault_study (src/app/fault_study_app.cpp) takes the scheme flags but for these, which it does
 # not offer: --drive (it compares the stator current's sidebands, so it runs the model's
 # drive), --current-signature (always computed), --stft-window (it writes no time-frequency
-# map) and the video flags (it attaches no video).
-FAULT_STUDY_NOT_OFFERED = ["--drive", "--current-signature", "--stft-window"] + list(video_flags())
+# map), --after-window (its current window runs from the settling to the end) and the video
+# flags (it attaches no video).
+FAULT_STUDY_NOT_OFFERED = (["--drive", "--current-signature", "--stft-window", "--after-window"]
+                           + list(video_flags()))
 FAULT_STUDY_SCHEME_FLAGS = {f: v for f, v in scheme_flags(haul_low=False).items()
                             if f not in FAULT_STUDY_NOT_OFFERED}
 

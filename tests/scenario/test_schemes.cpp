@@ -317,3 +317,25 @@ TEST_CASE("Coordinated scheme: no i_rms excursion and faster than scheme 2", "[s
   // Faster than scheme 2, whose schedule alone spans three 1 s ramps.
   CHECK(m.t_adjust < 3.0);
 }
+
+TEST_CASE("The after window (option after-window) is the run's last seconds",
+          "[scenario][options]") {
+  // A short scheme 1 (change 0.52-0.54 s, settled 0.5 s later at 1.04 s), with the current
+  // signature, which is taken over the after window and reports where it starts.
+  auto afterStart = [](const char* name, double window) {
+    SchemeFlags f;
+    f.t_change = 0.52;
+    f.ramp_s = 0.02;
+    f.after_window_s = window;
+    f.diagnostics.current = true;
+    const nlohmann::json j = runScheme1(testOptions(name, 1.6), f);
+    return j["diagnostics"]["current_signature"]["from_s"].get<double>();
+  };
+  // Round-off of 1.6 - 0.3 and of 0.52 + 0.02 + 0.5, s.
+  constexpr double kTimeTol = 1e-12;
+  // 0.3 s: the last 0.3 s, from 1.3 s.
+  CHECK(afterStart("after_window_short", 0.3) == Approx(1.3).margin(kTimeTol));
+  // The default, 1 s, would start at 0.6 s, before the change has settled: from 1.04 s.
+  CHECK(afterStart("after_window_default", SchemeFlags{}.after_window_s) ==
+        Approx(0.52 + 0.02 + kAfterSettleS).margin(kTimeTol));
+}
