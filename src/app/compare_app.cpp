@@ -96,8 +96,7 @@ std::string table(const std::vector<SchemeColumn>& cols) {
 }  // namespace
 
 void declare(OptionVisitor& v, CompareOptions& o) {
-  declareRun(v, o.run, CompareOptions::kGroups);
-  declareScheme(v, o.scheme, CompareOptions::kGroups);
+  declare(v, static_cast<SchemeOptions<kCompare>&>(o));
   v.visit(o.schemes,
           option("--schemes", "", "which schemes: a comma list of 1, 2, c")
               .check([](const std::string& text) {
@@ -116,10 +115,6 @@ void declare(OptionVisitor& v, CompareOptions& o) {
                 if (text.back() == ',') return "'" + text + "' ends with a comma";
                 return std::string();
               }));
-}
-
-void checkOptions(const CompareOptions& o) {
-  checkRunOptions(o.run);
 }
 
 int compareProgram(const CompareOptions& co) {

@@ -11,22 +11,18 @@
 
 namespace shearer {
 
+/// compare: the schemes side by side.
+inline constexpr RunScenario kCompare{
+    "compare", "compare: the paper's two schemes (and the coordinated one) side by side", 6.0,
+    kSchemeGroups};
+
 /// The options of compare: the scheme options, given to every scheme it runs.
-struct CompareOptions {
-  static constexpr const char* kName = "compare";  ///< the executable
-  /// The first line of --help.
-  static constexpr const char* kTitle =
-      "compare: the paper's two schemes (and the coordinated one) side by side";
-  static constexpr unsigned kGroups = kSchemeGroups;     ///< its groups
-  CommonOptions run = runDefaults(kName, 6.0, kGroups);  ///< the run's options
-  SchemeFlags scheme;                                    ///< the schemes'
-  std::string schemes = "1,2,c";                         ///< --schemes: a comma list of 1, 2, c
+struct CompareOptions : SchemeOptions<kCompare> {
+  std::string schemes = "1,2,c";  ///< --schemes: a comma list of 1, 2, c
 };
 
-/// Declares compare's options.
+/// Declares compare's options: the scheme's, then --schemes.
 void declare(OptionVisitor& v, CompareOptions& o);
-/// Checks compare's options once all are known (checkRunOptions()).
-void checkOptions(const CompareOptions& o);
 
 /// The compare executable once its options are parsed: each scheme into its own folder (and
 /// video, FILE_scheme1.mp4, ...), compare.md, compare.json, the figures. Returns the exit

@@ -232,15 +232,12 @@ void writeComparison(const std::string& path, const std::vector<Row>& rows,
 
 }  // namespace
 
-SchemeFlags FaultStudyOptions::schemeDefaults() {
-  SchemeFlags f;
-  f.diagnostics.order_shaft = "drum";
-  return f;
+FaultStudyOptions::FaultStudyOptions() {
+  scheme.diagnostics.order_shaft = "drum";
 }
 
 void declare(OptionVisitor& v, FaultStudyOptions& o) {
-  declareRun(v, o.run, FaultStudyOptions::kGroups);
-  declareScheme(v, o.scheme, FaultStudyOptions::kGroups);
+  declare(v, static_cast<SchemeOptions<kFaultStudy>&>(o));
   v.visit(o.which,
           option("--scheme", "", "which scheme runs: 1 (speed rise) or 2 (haul down, speed up)")
               .oneOf({"1", "2"}));
@@ -267,10 +264,6 @@ void declare(OptionVisitor& v, FaultStudyOptions& o) {
   v.visit(ff.spall_length_mm, option("--spall-length", "mm", "spall length along the profile, mm")
                                   .decimal()
                                   .range(0.1, 100.0));
-}
-
-void checkOptions(const FaultStudyOptions& o) {
-  checkRunOptions(o.run);
 }
 
 std::vector<NotOffered> notOffered(const FaultStudyOptions&) {

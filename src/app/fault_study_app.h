@@ -24,33 +24,26 @@ struct FaultFlags {
   double spall_length_mm = 3;       ///< --spall-length, mm
 };
 
+/// fault_study: order tracking always on, at the drum by default. 20 s: about 10 drum
+/// revolutions at the default model's 30 r/min, so the order spectrum resolves 0.1 order
+/// and the current window after the change (from 2.5 s) 0.06 Hz.
+inline constexpr RunScenario kFaultStudy{
+    "fault_study",
+    "fault_study: a scheme run healthy and with a tooth fault, the fault's orders and current "
+    "sidebands compared",
+    20.0, kGroupFigures | kGroupSchedule | kGroupHaulLow | kGroupOrdersAlways};
+
 /// The options of fault_study. Not offered (notOffered()): --drive (the study compares the
 /// stator current's sidebands, so it runs the drive the model declares), the video (it
 /// attaches none), --current-signature (always computed) and --stft-window (no map).
-struct FaultStudyOptions {
-  static constexpr const char* kName = "fault_study";  ///< the executable
-  /// The first line of --help.
-  static constexpr const char* kTitle =
-      "fault_study: a scheme run healthy and with a tooth fault, the fault's orders "
-      "and current sidebands compared";
-  /// Its groups: order tracking always on, at the drum by default.
-  static constexpr unsigned kGroups =
-      kGroupFigures | kGroupSchedule | kGroupHaulLow | kGroupOrdersAlways;
-  /// The run's options. 20 s: about 10 drum revolutions at the default model's 30 r/min, so
-  /// the order spectrum resolves 0.1 order and the current window after the change (from
-  /// 2.5 s) 0.06 Hz.
-  CommonOptions run = runDefaults(kName, 20.0, kGroups);
-  SchemeFlags scheme = schemeDefaults();  ///< the scheme's, --orders drum
-  FaultFlags fault;                       ///< the --fault-* options
-  int which = 1;                          ///< --scheme 1|2
-  /// The scheme options' defaults: order tracking at the drum.
-  static SchemeFlags schemeDefaults();
+struct FaultStudyOptions : SchemeOptions<kFaultStudy> {
+  FaultStudyOptions();  ///< the scheme's defaults but order tracking at the drum
+  FaultFlags fault;     ///< the --fault-* options
+  int which = 1;        ///< --scheme 1|2
 };
 
 /// Declares fault_study's options.
 void declare(OptionVisitor& v, FaultStudyOptions& o);
-/// Checks fault_study's options once all are known (checkRunOptions()).
-void checkOptions(const FaultStudyOptions& o);
 /// The flags fault_study refuses with the reason: --drive, --current-signature, --stft-window.
 std::vector<NotOffered> notOffered(const FaultStudyOptions& o);
 

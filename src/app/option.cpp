@@ -13,43 +13,13 @@ OptionSpec& OptionSpec::range(double low, double high) {
   return *this;
 }
 
-OptionSpec& OptionSpec::decimal() {
-  decimal_only = true;
-  return *this;
-}
-
-OptionSpec& OptionSpec::whole() {
-  whole_only = true;
-  return *this;
-}
-
-OptionSpec& OptionSpec::existingFile() {
-  existing_file = true;
-  return *this;
-}
-
 OptionSpec& OptionSpec::oneOf(std::vector<std::string> values) {
   choices = std::move(values);
   return *this;
 }
 
-OptionSpec& OptionSpec::noDefault() {
-  show_default = false;
-  return *this;
-}
-
-OptionSpec& OptionSpec::mandatory() {
-  required = true;
-  return *this;
-}
-
 OptionSpec& OptionSpec::separatedBy(char c) {
   delimiter = c;
-  return *this;
-}
-
-OptionSpec& OptionSpec::resultsUnchanged() {
-  changes_results = false;
   return *this;
 }
 

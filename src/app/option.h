@@ -56,23 +56,30 @@ struct OptionSpec {
   /// Limits the value to [lo, hi] (in `unit`).
   OptionSpec& range(double low, double high);
   /// Accepts finite decimal numbers only (finiteNumber(); CLI::Range lets "nan" through).
-  OptionSpec& decimal();
+  OptionSpec& decimal() { return set(decimal_only); }
   /// Accepts whole numbers >= 0 in decimal digits (wholeNumber()).
-  OptionSpec& whole();
+  OptionSpec& whole() { return set(whole_only); }
   /// Accepts the name of an existing file only.
-  OptionSpec& existingFile();
+  OptionSpec& existingFile() { return set(existing_file); }
   /// Accepts these values only.
   OptionSpec& oneOf(std::vector<std::string> values);
   /// --help shows no default (the default is a rule the help text states).
-  OptionSpec& noDefault();
+  OptionSpec& noDefault() { return set(show_default, false); }
   /// The option must be given.
-  OptionSpec& mandatory();
+  OptionSpec& mandatory() { return set(required); }
   /// A list option: the values given once, separated by `c`.
   OptionSpec& separatedBy(char c);
   /// The results do not depend on the value (progress lines, parallel jobs, a recorded seed).
-  OptionSpec& resultsUnchanged();
+  OptionSpec& resultsUnchanged() { return set(changes_results, false); }
   /// Adds a check of the value as text: `why(text)` returns "" when it passes.
   OptionSpec& check(std::function<std::string(const std::string&)> why);
+
+ private:
+  /// Sets `field` to `value` and returns the spec (the setters above).
+  OptionSpec& set(bool& field, bool value = true) {
+    field = value;
+    return *this;
+  }
 };
 
 /// Declares the option `flag` with its unit ("" for none) and help text.

@@ -173,27 +173,15 @@ void declare(OptionVisitor& v, SteadyCutOptions& o) {
   declareDiagnostics(v, o.steady.diagnostics, SteadyCutOptions::kGroups);
 }
 
-void declare(OptionVisitor& v, Scheme1Options& o) {
-  declareRun(v, o.run, Scheme1Options::kGroups);
-  declareScheme(v, o.scheme, Scheme1Options::kGroups);
-}
-
-void declare(OptionVisitor& v, Scheme2Options& o) {
-  declareRun(v, o.run, Scheme2Options::kGroups);
-  declareScheme(v, o.scheme, Scheme2Options::kGroups);
-}
-
 void declare(OptionVisitor& v, CoordinatedOptions& o) {
-  declareRun(v, o.run, CoordinatedOptions::kGroups);
-  declareScheme(v, o.scheme, CoordinatedOptions::kGroups);
+  declare(v, static_cast<SchemeOptions<kCoordinated>&>(o));
   v.visit(o.coordinated.rate_rpm_s,
           option("--rate", "r/min/s", "speed-reference rate, r/min/s (0: scheme 1's)")
               .range(0.0, 5000.0));
 }
 
 void declare(OptionVisitor& v, ClosedLoopOptions& o) {
-  declareRun(v, o.run, ClosedLoopOptions::kGroups);
-  declareScheme(v, o.scheme, ClosedLoopOptions::kGroups);
+  declare(v, static_cast<SchemeOptions<kClosedLoop>&>(o));
   ClosedLoopFlags& c = o.closed_loop;
   v.visit(c.scheme, option("--scheme", "", "1: naive scheme 1, 2: scheme 2, c: coordinated")
                         .oneOf({"1", "2", "c"}));
@@ -223,17 +211,4 @@ void declare(OptionVisitor& v, ClosedLoopOptions& o) {
 void checkOptions(const SteadyCutOptions& o) {
   checkRunOptions(o.run);
 }
-void checkOptions(const Scheme1Options& o) {
-  checkRunOptions(o.run);
-}
-void checkOptions(const Scheme2Options& o) {
-  checkRunOptions(o.run);
-}
-void checkOptions(const CoordinatedOptions& o) {
-  checkRunOptions(o.run);
-}
-void checkOptions(const ClosedLoopOptions& o) {
-  checkRunOptions(o.run);
-}
-
 }  // namespace shearer

@@ -140,72 +140,72 @@ struct SteadyCutOptions {
   SteadyCutFlags steady;                                 ///< --settle, the diagnostics
 };
 
+/// What an executable of a run in time is besides its options' types.
+struct RunScenario {
+  const char* name;   ///< the executable's and the Python function's
+  const char* title;  ///< the first line of its --help
+  double duration;    ///< default --duration, s
+  unsigned groups;    ///< the option groups it honours (OptionGroup bits)
+};
+
+/// The options of a scheme executable `S`: the run's and the scheme's, in S's groups.
+template <const RunScenario& S>
+struct SchemeOptions {
+  static constexpr const char* kName = S.name;    ///< executable and Python function
+  static constexpr const char* kTitle = S.title;  ///< the first line of --help
+  static constexpr unsigned kGroups = S.groups;   ///< its groups
+  CommonOptions run = runDefaults(S.name, S.duration, S.groups);  ///< the run's options
+  SchemeFlags scheme;                                             ///< the scheme's
+};
+
 /// scheme1: the paper's scheme 1 (no reduced haul speed).
-struct Scheme1Options {
-  static constexpr const char* kName = "scheme1";  ///< executable and Python function
-  /// The first line of --help.
-  static constexpr const char* kTitle =
-      "scheme1: raise the drum speed at constant haul speed (Liu, Qin & Liao 2017)";
-  static constexpr unsigned kGroups = kSchemeGroups & ~kGroupHaulLow;  ///< its groups
-  CommonOptions run = runDefaults(kName, 6.0, kGroups);                ///< the run's options
-  SchemeFlags scheme;                                                  ///< the scheme's
-};
-
+inline constexpr RunScenario kScheme1{
+    "scheme1", "scheme1: raise the drum speed at constant haul speed (Liu, Qin & Liao 2017)", 6.0,
+    kSchemeGroups & ~kGroupHaulLow};
 /// scheme2: the paper's scheme 2.
-struct Scheme2Options {
-  static constexpr const char* kName = "scheme2";  ///< executable and Python function
-  /// The first line of --help.
-  static constexpr const char* kTitle =
-      "scheme2: haul down, drum speed up, haul back (Liu, Qin & Liao 2017)";
-  static constexpr unsigned kGroups = kSchemeGroups;     ///< its groups
-  CommonOptions run = runDefaults(kName, 6.0, kGroups);  ///< the run's options
-  SchemeFlags scheme;                                    ///< the scheme's
-};
-
+inline constexpr RunScenario kScheme2{
+    "scheme2", "scheme2: haul down, drum speed up, haul back (Liu, Qin & Liao 2017)", 6.0,
+    kSchemeGroups};
 /// coordinated: drum and haul speed adjusted together (no reduced haul speed of its own).
-struct CoordinatedOptions {
-  static constexpr const char* kName = "coordinated";  ///< executable and Python function
-  /// The first line of --help.
-  static constexpr const char* kTitle =
-      "coordinated: drum and haul speed adjusted together (beyond the paper)";
-  static constexpr unsigned kGroups = kSchemeGroups & ~kGroupHaulLow;  ///< its groups
-  CommonOptions run = runDefaults(kName, 6.0, kGroups);                ///< the run's options
-  SchemeFlags scheme;                                                  ///< the scheme's
-  CoordinatedFlags coordinated;                                        ///< --rate
-};
-
+inline constexpr RunScenario kCoordinated{
+    "coordinated", "coordinated: drum and haul speed adjusted together (beyond the paper)", 6.0,
+    kSchemeGroups & ~kGroupHaulLow};
 /// closed_loop: the seam hardens and a supervisor reacts (no schedule: --t-harden starts it).
-struct ClosedLoopOptions {
-  static constexpr const char* kName = "closed_loop";  ///< executable and Python function
-  /// The first line of --help.
-  static constexpr const char* kTitle =
-      "closed_loop: the seam hardens and a current-feedback controller reacts";
-  /// Its groups.
-  static constexpr unsigned kGroups = kSchemeGroups & ~(kGroupSchedule | kGroupHaulLow);
-  CommonOptions run = runDefaults(kName, 6.0, kGroups);  ///< the run's options
-  SchemeFlags scheme;                                    ///< the scheme's
-  ClosedLoopFlags closed_loop;                           ///< --scheme, --rate, the seam
+inline constexpr RunScenario kClosedLoop{
+    "closed_loop", "closed_loop: the seam hardens and a current-feedback controller reacts", 6.0,
+    kSchemeGroups & ~(kGroupSchedule | kGroupHaulLow)};
+
+/// The options of scheme1.
+using Scheme1Options = SchemeOptions<kScheme1>;
+/// The options of scheme2.
+using Scheme2Options = SchemeOptions<kScheme2>;
+/// The options of coordinated: the scheme's and --rate.
+struct CoordinatedOptions : SchemeOptions<kCoordinated> {
+  CoordinatedFlags coordinated;  ///< --rate
+};
+/// The options of closed_loop: the scheme's, the seam and the supervisor.
+struct ClosedLoopOptions : SchemeOptions<kClosedLoop> {
+  ClosedLoopFlags closed_loop;  ///< --scheme, --rate, the seam
 };
 
+/// Declares the options of a scheme executable: the run's and the scheme's, in its groups.
+template <const RunScenario& S>
+void declare(OptionVisitor& v, SchemeOptions<S>& o) {
+  declareRun(v, o.run, S.groups);
+  declareScheme(v, o.scheme, S.groups);
+}
+/// Checks a scheme executable's options once all are known (checkRunOptions()).
+template <const RunScenario& S>
+void checkOptions(const SchemeOptions<S>& o) {
+  checkRunOptions(o.run);
+}
 /// Declares steady_cut's options.
 void declare(OptionVisitor& v, SteadyCutOptions& o);
-/// Declares scheme1's options.
-void declare(OptionVisitor& v, Scheme1Options& o);
-/// Declares scheme2's options.
-void declare(OptionVisitor& v, Scheme2Options& o);
-/// Declares coordinated's options.
+/// Declares coordinated's options: the scheme's, then --rate.
 void declare(OptionVisitor& v, CoordinatedOptions& o);
-/// Declares closed_loop's options.
+/// Declares closed_loop's options: the scheme's, then --scheme, --rate and the seam.
 void declare(OptionVisitor& v, ClosedLoopOptions& o);
 /// Checks steady_cut's options once all are known (checkRunOptions()).
 void checkOptions(const SteadyCutOptions& o);
-/// Checks scheme1's options once all are known (checkRunOptions()).
-void checkOptions(const Scheme1Options& o);
-/// Checks scheme2's options once all are known (checkRunOptions()).
-void checkOptions(const Scheme2Options& o);
-/// Checks coordinated's options once all are known (checkRunOptions()).
-void checkOptions(const CoordinatedOptions& o);
-/// Checks closed_loop's options once all are known (checkRunOptions()).
-void checkOptions(const ClosedLoopOptions& o);
 
 }  // namespace shearer
