@@ -7,12 +7,14 @@ Writes OUT_DIR/<run>/ for each run (6 s scheme 1 and scheme 2, steady_cut on bot
 fault study, modal) and, with --compare, compares every file the runs are checked on with
 REF_DIR's copy byte for byte (as cmp does) and prints one line per file. A JSON file that
 differs is compared again without its wall-clock fields (TIMING_KEYS: how long a step took,
-which no two runs share) and reported as "identical but for timing" when that is all. Exit 0
+which no two runs share) and with the checkout's folder cut from the paths into models/
+(CHECKOUT_PATH), and reported as "identical but for timing" when that is all. Exit 0
 when every compared file is identical (but for timing), 1 otherwise, 2 when a run fails.
 """
 import argparse
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -37,6 +39,10 @@ RUNS = [
 
 
 TIMING_KEYS = {"wall_s"}
+# A path into the checkout's models/ folder, which a JSON file echoes (modes.json: the model
+# file): the part before models/ is the folder of the checkout the run was made in, so a
+# reference made in another checkout differs there alone.
+CHECKOUT_PATH = re.compile(r"^/.*/(models/[^/]+)$")
 
 
 def without_timing(x):
@@ -44,11 +50,13 @@ def without_timing(x):
         return {k: without_timing(v) for k, v in x.items() if k not in TIMING_KEYS}
     if isinstance(x, list):
         return [without_timing(v) for v in x]
+    if isinstance(x, str):
+        return CHECKOUT_PATH.sub(r"<checkout>/\1", x)
     return x
 
 
 def compare(mine, ref):
-    """'identical', 'identical but for timing' or 'DIFFERS'."""
+    """'identical', 'identical but for timing' (and the checkout's folder) or 'DIFFERS'."""
     with open(mine, "rb") as x, open(ref, "rb") as y:
         a, b = x.read(), y.read()
     if a == b:

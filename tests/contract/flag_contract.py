@@ -86,7 +86,7 @@ def video_flags():
 
 
 def run_flags(figures):
-    """The common flags of a time-domain run (scenarios/cli.h, kRunFlags)."""
+    """The common flags of a time-domain run (src/app/run_options.h, declareRun)."""
     t = {
         "--help": HELP,
         "--out": OUT,
@@ -119,7 +119,7 @@ def run_flags(figures):
 
 
 # The video settings are one code path for every run through runScheme (viz/video_flags.h,
-# scenarios/scenario_common.cpp): tested in full on steady_cut, scheme1 and compare (one video
+# scenarios/video/video_extension.cpp): tested in full on steady_cut, scheme1 and compare (one video
 # per scheme); the other scheme executables run --video and --snapshot themselves.
 VIDEO_SHARED = shared("the video settings of runScheme's video, tested on scheme1 and compare")
 
@@ -134,6 +134,9 @@ def scheme_flags(haul_low=True, schedule=True, video=True):
         "--rise": change(["--rise", "20"]),
         "--allowable-current": change(["--allowable-current", "150"]),
         "--stft-window": change(["--stft-window", "0.05"]),
+        # The base run ends before the change has settled (0.5 s after it): 1.5 s reach past
+        # it, and the last 0.1 s start later than the settling.
+        "--after-window": change(["--after-window", "0.1"], ["--duration", "1.5"]),
     })
     if schedule:
         t["--t-change"] = change(["--t-change", "0.54"])
@@ -143,11 +146,13 @@ def scheme_flags(haul_low=True, schedule=True, video=True):
     return t
 
 
-# fault_study (scenarios/fault_study.cpp) takes the scheme flags but for these, which it does
+# fault_study (src/app/fault_study_app.cpp) takes the scheme flags but for these, which it does
 # not offer: --drive (it compares the stator current's sidebands, so it runs the model's
 # drive), --current-signature (always computed), --stft-window (it writes no time-frequency
-# map) and the video flags (it attaches no video).
-FAULT_STUDY_NOT_OFFERED = ["--drive", "--current-signature", "--stft-window"] + list(video_flags())
+# map), --after-window (its current window runs from the settling to the end) and the video
+# flags (it attaches no video).
+FAULT_STUDY_NOT_OFFERED = (["--drive", "--current-signature", "--stft-window", "--after-window"]
+                           + list(video_flags()))
 FAULT_STUDY_SCHEME_FLAGS = {f: v for f, v in scheme_flags(haul_low=False).items()
                             if f not in FAULT_STUDY_NOT_OFFERED}
 
