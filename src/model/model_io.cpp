@@ -581,6 +581,13 @@ class Loader {
     rejectJointLoops();
   }
 
+  // The link names the file declares, in the order of their elements.
+  std::vector<std::string> linkNamesDeclared() const {
+    std::vector<std::string> names;
+    for (const auto& kv : link_elements_) names.push_back(kv.first);
+    return names;
+  }
+
   // urdfdom links a joint whose child is its own parent, a link with two parent joints, or a
   // loop of joints, into a cycle of shared pointers that it never frees (fuzzing found the
   // leaks), and the model is not a tree anyway: reject them before urdfdom sees them.
@@ -592,6 +599,15 @@ class Loader {
       const auto* ce = e->FirstChildElement("child");
       if (!pe || !ce || !pe->Attribute("link") || !ce->Attribute("link")) continue;
       const std::string parent = pe->Attribute("link"), child = ce->Attribute("link");
+      // urdfdom leaks the links it has joined when a joint names a link that does not exist
+      // (fuzzing found it): refuse that first.
+      for (const auto& [end, name] : {std::make_pair(pe, parent), std::make_pair(ce, child)})
+        if (!link_elements_.count(name))
+          fail(end->GetLineNum(), end->Name(), "link",
+               "joint " + quoted(e->Attribute("name") ? e->Attribute("name") : "") +
+                   " names link " + quoted(name) + ", which the file does not declare",
+               "a <link name=\"" + name + "\"> in the file, or one of its links: " +
+                   quoted(nearestName(name, linkNamesDeclared())));
       if (parent == child)
         fail(ce->GetLineNum(), "child", "link",
              "joint " + quoted(e->Attribute("name") ? e->Attribute("name") : "") +
