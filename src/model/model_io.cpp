@@ -597,6 +597,15 @@ class Loader {
          e = e->NextSiblingElement("joint")) {
       const auto* pe = e->FirstChildElement("parent");
       const auto* ce = e->FirstChildElement("child");
+      // A second <parent> or <child> makes urdfdom leak the links it joined (fuzzing).
+      for (const char* end : {"parent", "child"})
+        if (const auto* first = e->FirstChildElement(end))
+          if (const auto* second = first->NextSiblingElement(end))
+            fail(second->GetLineNum(), end, "",
+                 "a second <" + std::string(end) + "> in joint " +
+                     quoted(e->Attribute("name") ? e->Attribute("name") : ""),
+                 "one <parent> and one <child> per joint (the first is at line " +
+                     std::to_string(first->GetLineNum()) + ")");
       if (!pe || !ce || !pe->Attribute("link") || !ce->Attribute("link")) continue;
       const std::string parent = pe->Attribute("link"), child = ce->Attribute("link");
       // urdfdom leaks the links it has joined when a joint names a link that does not exist

@@ -23,6 +23,7 @@ const Regression kRegressions[] = {
     {"joint_loop.urdf", "the joints make a loop through link 'shaft1'"},
     {"joint_self_loop.urdf", "joint 'motor_joint' connects link 'housing' to itself"},
     {"libfuzzer_leak_3ca17381.urdf", "joint 'motor_joint' connects link 'housing' to itself"},
+    {"libfuzzer_leak_102e55af.urdf", "a second <parent> in joint 'evans'"},
     {"libfuzzer_leak_e2efbf94.urdf",
      "joint 'drum_joint' names link 'housi&ng', which the file does not declare"},
     {"libfuzzer_leak_9058a1f2.urdf",
