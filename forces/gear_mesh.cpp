@@ -45,6 +45,21 @@ double deflectionRate(const GearMeshLaw& law, const GearMeshGeometry& g, double 
          law.errorSlope(meshCycle(g, rel1)) * xi_dot;
 }
 
+/// The deflection (m), its rate (m/s) and the mesh cycle (-) together: the profile error and
+/// its slope from one sine-cosine pair, the same values as deflection() and deflectionRate().
+struct MeshKinematics {
+  double delta, delta_dot, xi;
+};
+MeshKinematics meshKinematics(const GearMeshLaw& law, const GearMeshGeometry& g, double rel1,
+                              double rel2, double rel1_dot, double rel2_dot) {
+  const double xi = meshCycle(g, rel1);
+  const double xi_dot = sign2(g) * g.z_1 * rel1_dot / kTwoPi;
+  const double arg = kTwoPi * xi + law.e_phase;
+  const double sin_e = std::sin(arg), cos_e = std::cos(arg);
+  return {g.r_b1 * rel1 + sign2(g) * g.r_b2 * rel2 - law.e_a * sin_e,
+          g.r_b1 * rel1_dot + sign2(g) * g.r_b2 * rel2_dot - kTwoPi * law.e_a * cos_e * xi_dot, xi};
+}
+
 }  // namespace
 
 void GearMeshLaw::validate() const {
@@ -268,9 +283,8 @@ double GearMesh::calcStiffness(const SimTK::State& s) const {
 }
 
 double GearMesh::calcMeshForce(const SimTK::State& s) const {
-  const double r1 = rel1(s);
-  return law_.force(deflection(law_, geom_, r1, rel2(s)),
-                    deflectionRate(law_, geom_, r1, rel1Dot(s), rel2Dot(s)), meshCycle(geom_, r1));
+  const MeshKinematics m = meshKinematics(law_, geom_, rel1(s), rel2(s), rel1Dot(s), rel2Dot(s));
+  return law_.force(m.delta, m.delta_dot, m.xi);
 }
 
 double GearMesh::calcDissipatedPower(const SimTK::State& s) const {

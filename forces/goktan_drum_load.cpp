@@ -231,27 +231,71 @@ double DrumLoad::calcAdvance(const SimTK::State& s) const {
   const std::deque<Sample>& h = hist.samples;
   // Samples up to the state's time; the current point closes the interpolation. The drum
   // angle grows monotonically in cutting (its vibration is far smaller than the pick
-  // spacing), so binary searches find the sample pair around theta(t) - spacing.
-  const auto end =
-      std::upper_bound(h.begin(), h.end(), t, [](double tt, const Sample& x) { return tt < x.t; });
-  const auto after = std::upper_bound(h.begin(), end, target,
-                                      [](double th, const Sample& x) { return th < x.theta; });
-  if (after != h.begin()) {
-    const Sample& lo = *(after - 1);
-    const double th_hi = after == end ? theta : after->theta;
-    const double X_hi = after == end ? X : after->X;
+  // spacing), so the sample pair around theta(t) - spacing is found by a search. The sampler
+  // runs at the step starts, so every sample is usually at or before t.
+  const std::size_t n_end =
+      h.empty() || h.back().t <= t
+          ? h.size()
+          : static_cast<std::size_t>(
+                std::upper_bound(h.begin(), h.end(), t,
+                                 [](double tt, const Sample& x) { return tt < x.t; }) -
+                h.begin());
+  const std::size_t i_after = firstAfter(hist, n_end, target);
+  if (i_after > 0) {
+    const Sample& lo = h[i_after - 1];
+    const double th_hi = i_after == n_end ? theta : h[i_after].theta;
+    const double X_hi = i_after == n_end ? X : h[i_after].X;
     const double span = th_hi - lo.theta;
     const double f = span > 0 ? (target - lo.theta) / span : 0.0;
     return X - (lo.X + f * (X_hi - lo.X));
   }
   // History shorter than one pick interval: extend it back at the pre-history speed.
-  const bool none = end == h.begin();
+  const bool none = n_end == 0;
   const double th_first = none ? theta : h.front().theta;
   const double X_first = none ? X : h.front().X;
   const double t_first = none ? t : h.front().t;
   double X_then = X_first;
   if (hist.w_pre > 0) X_then -= r.speed(t_first) * (th_first - target) / hist.w_pre;
   return X - X_then;
+}
+
+std::size_t DrumLoad::firstAfter(const History& hist, std::size_t end, double theta) {
+  const std::deque<Sample>& h = hist.samples;
+  const auto after = [&](std::size_t i) { return theta < h[i].theta; };
+  // Bracket the answer [lo, hi] by doubling steps from the hint, then bisect inside it: the
+  // same index as std::upper_bound over [0, end), in a few reads near the last answer.
+  std::size_t lo = 0, hi = end;
+  const std::size_t i = std::min(hist.hint, end);
+  if (i == end || after(i)) {
+    hi = i;
+    for (std::size_t step = 1; hi > 0; step *= 2) {
+      const std::size_t j = hi > step ? hi - step : 0;
+      if (!after(j)) {
+        lo = j + 1;
+        break;
+      }
+      hi = j;
+    }
+  } else {
+    lo = i + 1;
+    for (std::size_t step = 1; lo < end; step *= 2) {
+      const std::size_t j = std::min(end - 1, lo + step - 1);
+      if (after(j)) {
+        hi = j;
+        break;
+      }
+      lo = j + 1;
+    }
+  }
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (after(mid))
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  hist.hint = lo;
+  return lo;
 }
 
 double DrumLoad::calcChipDepth(const SimTK::State& s) const {

@@ -182,7 +182,14 @@ class DrumLoad : public SimTK::Force::Custom::Implementation {
   struct History {
     std::deque<Sample> samples;
     double w_pre = 0;
+    /// Where the last search for theta(t) - spacing ended (an index into samples): the next
+    /// search starts there, since the target moves on by less than a sample per step. Only a
+    /// starting point: the result does not depend on it.
+    mutable std::size_t hint = 0;
   };
+  /// The first sample in [0, end) whose angle exceeds `theta` (std::upper_bound over the
+  /// angles, which grow monotonically), searched outward from hist.hint.
+  static std::size_t firstAfter(const History& hist, std::size_t end, double theta);
   const HaulRamp& ramp(const SimTK::State& s) const;
   const History& history(const SimTK::State& s) const;
   History& updHistory(SimTK::State& s) const;

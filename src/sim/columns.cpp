@@ -1,12 +1,26 @@
 #include "sim/columns.h"
 
+#include <stdexcept>
 #include <string>
 
 #include "forces/constants.h"
 
 namespace shearer {
 
-std::vector<Column> standardColumns(const DriveTrain& t) {
+double RowAccelerations::of(const SimTK::MobilizedBody& body, const SimTK::State& s) const {
+  if (held_) {
+    const int u0 = s.getUStart(body.getMatterSubsystem().getMySubsystemIndex());
+    return udot_.at(static_cast<std::size_t>(u0 + body.getFirstUIndex(s)));
+  }
+  // Simbody's Release build reads a stale cache without complaint below Acceleration.
+  if (s.getSystemStage() < SimTK::Stage::Acceleration)
+    throw std::logic_error(
+        "an acceleration column was read from a state not realized to "
+        "Acceleration, with no row accelerations held");
+  return body.getOneUDot(s, 0);
+}
+
+std::vector<Column> standardColumns(const DriveTrain& t, const RowAccelerations* acc) {
   std::vector<Column> c;
   c.push_back({"time_s", [](const SimTK::State& s) { return s.getTime(); }});
   c.push_back(
@@ -47,13 +61,18 @@ std::vector<Column> standardColumns(const DriveTrain& t) {
   }
   c.push_back({"v_q_m_min", [&t](const SimTK::State& s) { return t.getHaulSpeed(s) * 60.0; }});
   c.push_back({"h_mm", [&t](const SimTK::State& s) { return t.calcChipDepth(s) * 1e3; }});
-  c.push_back({"alpha_d_rad_s2", [&t](const SimTK::State& s) { return t.getDrumAcceleration(s); }});
+  const RowAccelerations from_state;
+  c.push_back({"alpha_d_rad_s2", [&t, acc, from_state](const SimTK::State& s) {
+                 return (acc ? *acc : from_state).of(t.getDrumBody(), s);
+               }});
   return c;
 }
 
-std::vector<Column> optionalColumns(const DriveTrain& t) {
-  return {
-      {"alpha_s_rad_s2", [&t](const SimTK::State& s) { return t.getSunBody().getOneUDot(s, 0); }}};
+std::vector<Column> optionalColumns(const DriveTrain& t, const RowAccelerations* acc) {
+  const RowAccelerations from_state;
+  return {{"alpha_s_rad_s2", [&t, acc, from_state](const SimTK::State& s) {
+             return (acc ? *acc : from_state).of(t.getSunBody(), s);
+           }}};
 }
 
 }  // namespace shearer

@@ -141,8 +141,17 @@ RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_fro
                          const std::vector<RunObserverFactory>& observers,
                          const SampleRequest& sample) {
   // Each trace is a CSV column (its index in the row) or an optional column (evaluated).
-  const std::vector<Column> columns = standardColumns(*run.train);
-  const std::vector<Column> optional = optionalColumns(*run.train);
+  // With the constant-mass operator form the rows take their accelerations from it (one
+  // evaluation of the force elements) instead of realizing the State to Acceleration; an
+  // observer or a row callback may read anything of the State, so it keeps the realization.
+  std::unique_ptr<OperatorRhs> rhs;
+  if (o.rhs == "operator")
+    rhs =
+        std::make_unique<OperatorRhs>(run.train->getSystem(), run.train->calcRhsParts(), run.state);
+  RowAccelerations row_acc;
+  std::vector<double> row_ydot(static_cast<std::size_t>(run.state.getNY()));
+  const std::vector<Column> columns = standardColumns(*run.train, &row_acc);
+  const std::vector<Column> optional = optionalColumns(*run.train, &row_acc);
   struct TraceSource {
     int csv = -1;                 ///< index in the CSV row, -1: optional
     const Column* get = nullptr;  ///< the optional column
@@ -217,11 +226,17 @@ RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_fro
   std::vector<std::unique_ptr<RunObserver>> watching;
   for (const RunObserverFactory& make : observers)
     if (auto w = make(run)) watching.push_back(std::move(w));
+  const bool rows_from_rhs = rhs && rhs->hasConstantMass() && watching.empty() && !o.on_row;
   RunHooks hooks;
   hooks.output_period = 1.0 / o.output_rate;
   hooks.progress = o.progress;
   hooks.output = [&](const SimTK::State& s) {
-    sys.realize(s, SimTK::Stage::Acceleration);
+    if (rows_from_rhs) {
+      rhs->calc(s, row_ydot.data());
+      row_acc.hold(row_ydot.data() + s.getNQ(), s.getNU());
+    } else {
+      sys.realize(s, SimTK::Stage::Acceleration);
+    }
     csv.write(s);
     const double t = s.getTime();
     const std::vector<double>& row = csv.lastRow();
@@ -237,6 +252,7 @@ RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_fro
     }
     for (const auto& w : watching) w->row(s);
     if (o.on_row) o.on_row(run, s, csv_names, row);
+    row_acc.release();
   };
   // At every controller sample, from the state itself: the drive-follow check and the
   // sampled signals, whatever the output rate.
@@ -276,9 +292,6 @@ RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_fro
   installStopSignalHandlers();
   const auto wall_start = std::chrono::steady_clock::now();
   try {
-    std::unique_ptr<OperatorRhs> rhs;
-    if (o.rhs == "operator")
-      rhs = std::make_unique<OperatorRhs>(sys, run.train->calcRhsParts(), run.state);
     rec.result = simulate(sys, run.train->updMonitor(), run.state, o.duration,
                           IntegratorSettings{o.integrator, o.step, rhs.get()}, hooks);
   } catch (const std::exception& e) {

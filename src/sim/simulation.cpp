@@ -149,7 +149,11 @@ class FixedStepLoop {
         countEvaluationsOf(
             [&] { sys_.reportEvents(s_, SimTK::Event::Cause::Scheduled, report_ids); });
         last_report = t;
-        continue;
+        if (stop()) return true;
+        // A report changes no state: the events due keep their times, and only the next
+        // report (after this instant) is asked for again.
+        t_report = SimTK::Infinity;
+        sys_.calcTimeOfNextScheduledReport(s_, t_report, report_ids, false);
       }
       if (t >= t_end - tol_) {
         // The end, reached within round-off (the last step ends on t_end, shortened if t_end

@@ -21,20 +21,29 @@ void MeshSwitchStops::add(const SimTK::MobilizedBody& gear, const SimTK::Mobiliz
         (!relative || gr.frame.getMobilizedBodyIndex() == frame.getMobilizedBodyIndex()))
       group = &gr;
   if (!group) {
-    groups_.push_back({gear, frame, relative, {}});
+    groups_.push_back({gear, frame, relative, {}, PinCoordinate(gear), PinCoordinate(frame)});
     group = &groups_.back();
   }
   group->meshes.push_back({(g.internal ? -1.0 : 1.0) * g.z_1, g.gamma, duty});
 }
 
+void MeshSwitchStops::findCoordinates(const SimTK::State& s) const {
+  for (Group& g : groups_) {
+    g.gear_pin.realizeModel(s);
+    g.frame_pin.realizeModel(s);
+  }
+  found_ = true;
+}
+
 SimTK::Real MeshSwitchStops::getNextEventTime(const SimTK::State& s, bool) const {
+  if (!found_) findCoordinates(s);
   const double t = s.getTime();
   double next = SimTK::Infinity;
   for (const Group& g : groups_) {
-    double rel = g.gear.getOneQ(s, 0), rate = g.gear.getOneU(s, 0);
+    double rel = g.gear_pin.getQ(s), rate = g.gear_pin.getU(s);
     if (g.relative) {
-      rel -= g.frame.getOneQ(s, 0);
-      rate -= g.frame.getOneU(s, 0);
+      rel -= g.frame_pin.getQ(s);
+      rate -= g.frame_pin.getU(s);
     }
     for (const Mesh& m : g.meshes)
       next = std::min(next, t + timeToStop(m.sign_z * rel / kTwoPi + m.gamma,

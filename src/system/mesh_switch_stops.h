@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "forces/gear_mesh.h"
+#include "forces/pin_coordinate.h"
 
 namespace shearer {
 
@@ -64,8 +65,14 @@ class MeshSwitchStops : public SimTK::ScheduledEventHandler {
     SimTK::MobilizedBody gear, frame;
     bool relative;
     std::vector<Mesh> meshes;
+    /// q and u of gear and frame, read from their places in the State (found at the first
+    /// call, when the system has realized Model).
+    PinCoordinate gear_pin, frame_pin;
   };
-  std::vector<Group> groups_;
+  /// Finds the coordinates' places once.
+  void findCoordinates(const SimTK::State& s) const;
+  mutable std::vector<Group> groups_;
+  mutable bool found_ = false;
   mutable long stops_ = 0;
 };
 

@@ -31,12 +31,20 @@ struct ForceArrays {
   SimTK::Vector& mobility;
 };
 
+/// Sets every entry of a contiguous vector to zero in place (Vector::setToZero goes through
+/// the virtual element helper, a call per element).
+template <class E>
+void zero(SimTK::Vector_<E>& v) {
+  constexpr int kScalars = SimTK::CNT<E>::NActualScalars;
+  if (v.size() > 0) std::fill_n(v.updContiguousScalarData(), v.size() * kScalars, 0.0);
+}
+
 /// Sums every force element of `parts` into `sum`; `tmp` holds one handle's contribution.
 void sumForces(const RhsParts& parts, const SimTK::State& s, const ForceArrays& sum,
                const ForceArrays& tmp) {
-  sum.body.setToZero();
-  sum.particle.setToZero();
-  sum.mobility.setToZero();
+  zero(sum.body);
+  zero(sum.particle);
+  zero(sum.mobility);
   for (const SimTK::Force::Custom::Implementation* f : parts.custom)
     f->calcForce(s, sum.body, sum.particle, sum.mobility);
   for (const SimTK::Force& f : parts.others) {
@@ -81,7 +89,10 @@ void OperatorRhs::calc(const SimTK::State& s, double* ydot) const {
   const ForceArrays sum{body_, particle_, mobility_};
   const ForceArrays tmp{body_other_, particle_other_, mobility_other_};
   if (hasConstantMass()) {
-    system_.realize(s, SimTK::Stage::Time);
+    // Nothing is realized: the custom elements read time, q, u, z and discrete state straight
+    // from the State, and the handle elements of a train (RhsParts::others, mobility constant
+    // forces) a discrete variable. Realizing Time would cost every body and element of the
+    // system a call, four times a step, and the next setTime() and updY() would pop it again.
     sumForces(parts_, s, sum, tmp);
     const double* u = s.getU().getContiguousScalarData();
     std::copy(u, u + nq, ydot);  // qdot = u for Pins

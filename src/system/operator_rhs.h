@@ -18,7 +18,8 @@ struct RhsParts {
   /// Force elements written as Force::Custom implementations (called directly; never
   /// disabled).
   std::vector<const SimTK::Force::Custom::Implementation*> custom;
-  /// Other force elements, through their handles (skipped while disabled).
+  /// Other force elements, through their handles (skipped while disabled). In the
+  /// constant-mass form they must read state variables only, no realized stage.
   std::vector<SimTK::Force> others;
   /// Elements that own continuous state z.
   std::vector<const ZDerivatives*> z_sources;
@@ -47,7 +48,8 @@ class OperatorRhs {
 
   /// Writes dy/dt for `s` (time, Y and discrete variables set) into `ydot` (s.getNY()
   /// entries, in the order of State::getY()). Units: those of y per s. The general form
-  /// realizes `s` to Stage::Velocity; the constant-mass form to Stage::Time only.
+  /// realizes `s` to Stage::Velocity; the constant-mass form realizes nothing (its elements
+  /// read state variables only).
   void calc(const SimTK::State& s, double* ydot) const;
 
   /// True when the constant-mass form is in use.
