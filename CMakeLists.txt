@@ -63,6 +63,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+# The HDF5 output of a run (--format hdf5, src/sim/hdf5_recorder.cpp): Debian's libhdf5-dev.
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 
 set(SHEARER_WARNINGS -Wall -Wextra)
 if(SHEARER_BUILD_TESTS)
@@ -92,7 +94,7 @@ list(FILTER SHEARER_SOURCES EXCLUDE REGEX "/runtime/startup_check\\.cpp$|/src/ap
 add_library(shearer ${SHEARER_SOURCES})
 target_include_directories(shearer PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shearer PUBLIC shearer_forces Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 PkgConfig::FFTW3)
+  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 PkgConfig::FFTW3 PkgConfig::HDF5)
 target_compile_options(shearer PRIVATE ${SHEARER_WARNINGS})
 target_compile_definitions(shearer PUBLIC
   SHEARER_VERSION="${PROJECT_VERSION}"

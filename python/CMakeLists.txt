@@ -18,5 +18,12 @@ foreach(f ${SHEARER_PYTHON_FILES})
   configure_file(${f} ${CMAKE_CURRENT_BINARY_DIR}/shearer/${name} COPYONLY)
 endforeach()
 
+# The one reader of timeseries.csv and timeseries.h5, shared with the figure scripts of viz/.
+set(SHEARER_TIMESERIES_IO ${PROJECT_SOURCE_DIR}/viz/timeseries_io.py)
+configure_file(${SHEARER_TIMESERIES_IO} ${CMAKE_CURRENT_BINARY_DIR}/shearer/_timeseries_io.py
+  COPYONLY)
+
 install(TARGETS _shearer LIBRARY DESTINATION ${SHEARER_PYTHON_INSTALL_DIR}/shearer)
 install(FILES ${SHEARER_PYTHON_FILES} DESTINATION ${SHEARER_PYTHON_INSTALL_DIR}/shearer)
+install(FILES ${SHEARER_TIMESERIES_IO} DESTINATION ${SHEARER_PYTHON_INSTALL_DIR}/shearer
+  RENAME _timeseries_io.py)

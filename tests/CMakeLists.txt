@@ -11,7 +11,7 @@ target_compile_options(model_reference PRIVATE ${SHEARER_WARNINGS})
 
 add_executable(shearer_tests ${SHEARER_TEST_SOURCES})
 target_link_libraries(shearer_tests PRIVATE shearer shearer_app shearer_startup_check
-  Catch2::Catch2)
+  Catch2::Catch2 PkgConfig::HDF5)
 target_include_directories(shearer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(shearer_tests PRIVATE ${SHEARER_WARNINGS})
 target_compile_definitions(shearer_tests PRIVATE

@@ -2,7 +2,7 @@
 """Overlay two schemes' results on shared axes.
 
 Run as ``/usr/bin/python3 viz/compare_figures.py RESULTS_DIR_1 RESULTS_DIR_2 OUT_DIR``.
-Reads each folder's timeseries.csv and summary.json (as viz/figures.py does) and writes
+Reads each folder's timeseries.csv (or timeseries.h5) and summary.json (as viz/figures.py does) and writes
 into OUT_DIR: compare_rms_current.png (filtered RMS current with each allowable value),
 compare_drum_load.png (drum load M_d, kN m) and compare_drum_speed.png (drum speed n_d,
 r/min). Curves are labelled from the summaries' scenario names ("scheme1" shows as "scheme 1");

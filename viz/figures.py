@@ -2,7 +2,8 @@
 """Draw the paper's figure set for one scenario's results folder.
 
 Run as ``/usr/bin/python3 viz/figures.py RESULTS_DIR`` (Debian's matplotlib belongs to
-/usr/bin/python3). Reads RESULTS_DIR/timeseries.csv, RESULTS_DIR/summary.json and, when
+/usr/bin/python3). Reads RESULTS_DIR/timeseries.csv (or timeseries.h5, the file
+summary.json names; viz/timeseries_io.py), RESULTS_DIR/summary.json and, when
 present, the STFT maps stft_alpha_d_8k.stft and stft_alpha_d_600.stft written by the C++
 library (format in viz/README.md) and the map of the sun angular acceleration
 stft_alpha_s_8k.stft; writes PNG figures into RESULTS_DIR and prints their paths. The
@@ -27,6 +28,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
 from matplotlib.transforms import blended_transform_factory  # noqa: E402
 
+sys.dont_write_bytecode = True  # importing the reader must not leave __pycache__ in viz/
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import timeseries_io  # noqa: E402  (the one reader of timeseries.csv and timeseries.h5)
+from timeseries_io import InputError, timeseries_path  # noqa: E402,F401  (used by importers)
+
 # Columns every scenario writes and the figures need (README.md, Outputs).
 REQUIRED_COLUMNS = ("time_s", "n_m_rpm", "n_d_rpm", "M_d_Nm", "T_cd_Nm", "F_sp1_N",
                     "alpha_d_rad_s2")
@@ -50,10 +56,6 @@ STFT_FALLBACK = {"8k": dict(window_s=0.05, overlap=0.75, f_min=0.0, f_max=8000.0
                  "600": dict(window_s=0.2, overlap=0.75, f_min=0.0, f_max=600.0)}
 UNIT_LABELS = {"s": "s", "rpm": "r/min", "Nm": "N m", "N": "N", "A": "A", "Wb": "Wb",
                "m_min": "m/min", "rad_s2": "rad/s$^2$", "mm": "mm", "W": "W"}
-
-
-class InputError(Exception):
-    """An input file is missing or unreadable; the message says which and why."""
 
 
 class Results:
@@ -127,36 +129,9 @@ class Results:
 
 
 def read_timeseries(path):
-    """Read a recorder CSV (header of symbol_unit names) into {name: float64 array}.
-
-    Uses numpy's C parser (np.loadtxt, numpy >= 1.23). A last line cut short by a run
-    that was killed while writing is dropped.
-    """
-    if not os.path.isfile(path):
-        raise InputError("missing %s" % path)
-    with open(path, "rb") as f:
-        raw = f.read()
-    if not raw.strip():
-        raise InputError("%s is empty" % path)
-    first_nl = raw.find(b"\n")
-    if first_nl < 0:
-        raise InputError("%s has a header but no data rows" % path)
-    names = raw[:first_nl].decode("ascii", "replace").strip().split(",")
-    complete_rows = raw.count(b"\n") - 1
-    if not raw.endswith(b"\n"):
-        print("warning: %s: last line incomplete, dropped" % path, file=sys.stderr)
-    if complete_rows < 2:
-        raise InputError("%s has fewer than two complete data rows" % path)
-    del raw
-    try:
-        table = np.loadtxt(path, delimiter=",", skiprows=1, max_rows=complete_rows,
-                           ndmin=2, dtype=np.float64)
-    except ValueError as e:
-        raise InputError("%s: cannot parse: %s" % (path, e))
-    if table.shape[1] != len(names):
-        raise InputError("%s: %d header names but %d values per row"
-                         % (path, len(names), table.shape[1]))
-    return {n: table[:, i] for i, n in enumerate(names)}
+    """Read timeseries.csv or timeseries.h5 into {name: float64 array} (viz/timeseries_io.py);
+    InputError when it holds fewer than two complete rows."""
+    return timeseries_io.read_timeseries(path, min_rows=2)
 
 
 def read_summary(path):
@@ -179,12 +154,13 @@ def load_results(folder, required=REQUIRED_COLUMNS):
     """Load a results folder; raise InputError when it or a required column is missing."""
     if not os.path.isdir(folder):
         raise InputError("results folder %s does not exist" % folder)
-    data = read_timeseries(os.path.join(folder, "timeseries.csv"))
+    summary = read_summary(os.path.join(folder, "summary.json"))
+    path = timeseries_path(folder, summary)
+    data = read_timeseries(path)
     missing = [c for c in required if c not in data]
     if missing:
-        raise InputError("%s: missing columns %s" % (os.path.join(folder, "timeseries.csv"),
-                                                     ", ".join(missing)))
-    return Results(folder, data, read_summary(os.path.join(folder, "summary.json")))
+        raise InputError("%s: missing columns %s" % (path, ", ".join(missing)))
+    return Results(folder, data, summary)
 
 
 def read_stft(path):

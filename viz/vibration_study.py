@@ -3,7 +3,7 @@
 
 Run as ``/usr/bin/python3 viz/vibration_study.py OUT.png LABEL=RESULTS_DIR ...`` on the
 results folders of scheme runs (scheme1 or scheme2 written by the C++ runner, with
-summary.json, timeseries.csv and the maps stft_alpha_d_8k.stft and stft_alpha_s_8k.stft).
+summary.json, timeseries.csv (or timeseries.h5) and the maps stft_alpha_d_8k.stft and stft_alpha_s_8k.stft).
 
 For each folder and each signal (alpha_d and alpha_s from their maps; T_sun, F_sp1 and
 T_ring from timeseries.csv with the same STFT definition, src/analysis/stft.h) the
@@ -74,7 +74,7 @@ def study(folder):
     for sym in ("alpha_s", "alpha_d"):
         h, t, f, amp = figures.read_stft(figures.find_stft(folder, "stft_%s_8k" % sym))
         maps[sym + "_rad_s2"] = (t, f, amp, float(h["window_s"]))
-    data = figures.read_timeseries(os.path.join(folder, "timeseries.csv"))
+    data = figures.read_timeseries(figures.timeseries_path(folder, summary))
     ts = data["time_s"]
     fs = (len(ts) - 1) / (ts[-1] - ts[0])
     w = maps["alpha_d_rad_s2"][3]

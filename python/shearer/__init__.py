@@ -57,8 +57,8 @@ __all__ = [
     "ModelError", "MotorParams", "OperatingPoint", "PlanetaryParams", "RunResult",
     "ShaftParams", "SpurStageParams", "SupervisorInputs", "SupervisorLawParams",
     "SupervisorParams", "SupervisorState", "ToothFaultParams", "closed_loop", "coordinated",
-    "flags", "load_model", "load_model_string", "modal", "read_csv", "ridges", "scheme1",
-    "scheme2", "steady_cut", "stft",
+    "flags", "load_model", "load_model_string", "modal", "read_csv", "read_timeseries",
+    "ridges", "scheme1", "scheme2", "steady_cut", "stft",
 ]
 
 # The file name a ModelError gives for a Model passed as an object (its line is a line of
@@ -265,6 +265,18 @@ def modal(model=None, stiffness="analytic", mesh_form="generalized", combination
     if not isinstance(model, Model):
         model = load_model(_os.fspath(model))
     return _shearer.modal(model, stiffness, mesh_form, combinations)
+
+
+def read_timeseries(path):
+    """A run's time series as {column name: numpy float64 array}: timeseries.csv (the values
+    as written, 9 significant digits) or timeseries.h5 (--format hdf5: the full doubles; h5py
+    is imported only for it; a file a killed run left reads up to its last whole block).
+    `path` is the file or a results folder (then the file its summary.json names)."""
+    from . import _timeseries_io
+    path = _os.fspath(path)
+    if _os.path.isdir(path):
+        path = _timeseries_io.timeseries_path(path)
+    return _timeseries_io.read_timeseries(path)
 
 
 def read_csv(path):

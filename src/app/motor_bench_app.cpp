@@ -79,6 +79,7 @@ void declare(OptionVisitor& v, MotorBenchOptions& f) {
                                  .decimal()
                                  .range(1.0, 200000.0));
   v.visit(f.run.out, option("--out", "", "output folder"));
+  v.visit(f.run.format, formatOption());
   v.visit(f.run.seed, option("--seed", "",
                              "seed (the bench has no random process: recorded only, the results do "
                              "not depend on it)")

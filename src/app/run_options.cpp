@@ -36,6 +36,14 @@ OptionSpec drumSpeedOption() {
       .noDefault();
 }
 
+OptionSpec formatOption() {
+  return option("--format", "",
+                "time series file: csv (timeseries.csv, 9 significant digits) or hdf5 "
+                "(timeseries.h5: a dataset per column with its unit, the full doubles, the "
+                "summary attached; docs/output_formats.md)")
+      .oneOf(timeseriesFormats());
+}
+
 OptionSpec figuresOption() {
   return option("--no-figures", "", "do not draw the PNG figures");
 }
@@ -83,6 +91,7 @@ void declareRun(OptionVisitor& v, CommonOptions& o, unsigned groups) {
                         "kinematics (Simbody's operators after realize(Velocity) for --mesh-form "
                         "spatial); realize: from realize(Acceleration) (the same numbers, slower)")
                      .oneOf({"operator", "realize"}));
+  v.visit(o.format, formatOption());
   v.visit(o.progress, option("--no-progress", "", "no progress lines (the results do not change)")
                           .resultsUnchanged());
   if (groups & kGroupFigures) v.visit(o.figures, figuresOption());

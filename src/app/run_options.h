@@ -60,8 +60,8 @@ CommonOptions runDefaults(const std::string& name, double duration, unsigned gro
 
 /// Declares the options of a run in time: --model, --out, --duration, --seed, --output-rate,
 /// --step, --overspeed, --drum-speed, --haul-speed, --integrator, --start, --mesh-form,
-/// --drive (kGroupDrive), --rhs, --no-progress, --no-figures (kGroupFigures) and the place of
-/// the extension's flags (kGroupVideo).
+/// --drive (kGroupDrive), --rhs, --format, --no-progress, --no-figures (kGroupFigures) and the
+/// place of the extension's flags (kGroupVideo).
 void declareRun(OptionVisitor& v, CommonOptions& o, unsigned groups);
 /// The combination of a run's options, once all are known: an output period not shorter
 /// than the step, --out not an existing file. Throws CLI::ValidationError naming the flag.
@@ -75,6 +75,8 @@ void checkOutFolder(const std::string& out);
 OptionSpec modelOption();
 /// The spec of --drum-speed: the operating drum speed, r/min (0: the model's).
 OptionSpec drumSpeedOption();
+/// The spec of --format: csv or hdf5, the file the time series goes to (sim/recorder.h).
+OptionSpec formatOption();
 /// The spec of --no-figures.
 OptionSpec figuresOption();
 

@@ -12,6 +12,7 @@
 #include "forces/constants.h"
 #include "sim/format.h"
 #include "sim/guards.h"
+#include "sim/hdf5_recorder.h"
 
 namespace shearer {
 namespace {
@@ -215,7 +216,9 @@ MotorBenchRun runMotorBench(MotorBench& bench, const MotorBenchRunOptions& o) {
   run.state = bench.makeState();
 
   std::filesystem::create_directories(o.out);
-  CsvRecorder csv(o.out + "/timeseries.csv", motorBenchColumns(bench));
+  const std::unique_ptr<Recorder> recorder =
+      makeRecorder(o.format, o.out, motorBenchColumns(bench));
+  Recorder& csv = *recorder;
   const int col_i_peak = csv.find("i_s_peak_A"), col_T = csv.find("T_e_Nm");
   const int col_n = csv.find("n_m_rpm"), col_irms = csv.find("i_rms_A");
   const int col_psi = csv.find("psi_s_Wb");
@@ -360,7 +363,7 @@ nlohmann::json motorBenchSummary(const MotorBenchSpec& sc, const MotorBenchRunOp
       {"t_end_s", res.t_end},     {"wall_s", res.wall_s},
       {"cpu_s", run.cpu_s},       {"wall_per_sim_s", res.t_end > 0 ? res.wall_s / res.t_end : 0},
       {"steps", res.steps},       {"realizations", res.realizations},
-      {"rows", run.rows},         {"timeseries", "timeseries.csv"}};
+      {"rows", run.rows},         {"timeseries", timeseriesFile(o.format)}};
   nlohmann::json r;
   r["final_speed_rpm"] = nullIfNan(k.w_final / kRadPerSPerRpm);
   r["final_i_rms_A"] = nullIfNan(k.i_rms_final);
@@ -398,6 +401,8 @@ nlohmann::json motorBenchSummary(const MotorBenchSpec& sc, const MotorBenchRunOp
 
 void writeMotorBenchSummary(const nlohmann::json& summary, const MotorBenchRunOptions& o) {
   std::ofstream(o.out + "/summary.json") << summary.dump(2) << "\n";
+  if (o.format == "hdf5")
+    attachSummary(o.out + "/" + timeseriesFile(o.format), summary.dump(2) + "\n");
 }
 
 std::string motorBenchReport(const MotorBenchSpec& sc, const MotorBenchRunOptions& o,
@@ -444,7 +449,8 @@ std::string motorBenchReport(const MotorBenchSpec& sc, const MotorBenchRunOption
             num(k.f_sw_mean, "%.0f").c_str(), num(k.f_sw_window, "%.0f").c_str());
   appendf(t, "  %-30s %12s of E_in\n", "energy balance residual",
           num(k.residualFraction(), "%.3g").c_str());
-  appendf(t, "results in %s/ (timeseries.csv, summary.json)\n", o.out.c_str());
+  appendf(t, "results in %s/ (%s, summary.json)\n", o.out.c_str(),
+          timeseriesFile(o.format).c_str());
   return t;
 }
 

@@ -42,6 +42,8 @@ struct MotorBenchRunOptions {
   double output_rate = 25000;   ///< output rows per simulated second, Hz
   unsigned long long seed = 1;  ///< recorded only: the bench has no random process
   bool progress = false;        ///< progress lines on stderr
+  /// "csv" (timeseries.csv) or "hdf5" (timeseries.h5 with the summary attached).
+  std::string format = "csv";
 };
 
 /// The columns of the bench's timeseries.csv (names and units in the file comment above):

@@ -21,10 +21,12 @@ namespace shearer {
 namespace fs = std::filesystem;
 namespace {
 
-/// What every recorded run writes (src/sim/run.cpp, src/analysis/run_diagnostics.cpp).
-const OutputSet kRunFiles = {"timeseries.csv",      "summary.json",       "summary.json.tmp",
-                             "model_resolved.urdf", "order_spectrum.csv", "order_map.csv",
-                             "current_spectrum.csv"};
+/// What every recorded run writes (src/sim/run.cpp, src/analysis/run_diagnostics.cpp): the
+/// time series in either format (--format; a run in one format removes the other's stale
+/// file, which would otherwise pass for its own).
+const OutputSet kRunFiles = {"timeseries.csv",   "timeseries.h5",       "summary.json",
+                             "summary.json.tmp", "model_resolved.urdf", "order_spectrum.csv",
+                             "order_map.csv",    "current_spectrum.csv"};
 /// What a scheme run adds: its time-frequency maps (src/app/scheme_run.cpp) and the
 /// figures of viz/figures.py.
 const OutputSet kSchemeFiles = {
@@ -62,7 +64,7 @@ const std::map<std::string, OutputSet>& outputSets() {
     m["mesh_stiffness"] = {"tvms.csv", "tvms.png"};
     m["calibrate"] = {"calibrated.urdf", "fit.csv",      "parameters.csv",
                       "curve.csv",       "summary.json", "fit.png"};
-    m["motor_bench"] = {"timeseries.csv", "summary.json"};
+    m["motor_bench"] = {"timeseries.csv", "timeseries.h5", "summary.json"};
     // A sweep started again on its folder resumes from sweep.json and runs.jsonl: nothing of
     // an earlier sweep is stale (each run's folder is cleared when the run starts).
     m["sweep"] = {};

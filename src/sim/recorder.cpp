@@ -8,6 +8,9 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
+
+#include "sim/hdf5_recorder.h"
 
 namespace shearer {
 namespace {
@@ -52,10 +55,61 @@ ColumnStats RunningStats::get(const std::string& why_empty) const {
   return s;
 }
 
+std::string columnUnit(const std::string& name) {
+  // Longest suffix first: "_m_min" before "_min"-free "_N", "_rad_s2" before "_s".
+  static const std::pair<const char*, const char*> kSuffixes[] = {{"_rad_s2", "rad/s^2"},
+                                                                  {"_m_min", "m/min"},
+                                                                  {"_rpm", "r/min"},
+                                                                  {"_Nm", "N m"},
+                                                                  {"_Hz", "Hz"},
+                                                                  {"_Wb", "Wb"},
+                                                                  {"_mm", "mm"},
+                                                                  {"_s", "s"},
+                                                                  {"_N", "N"},
+                                                                  {"_A", "A"},
+                                                                  {"_W", "W"}};
+  for (const auto& [suffix, unit] : kSuffixes) {
+    const std::size_t n = std::strlen(suffix);
+    if (name.size() > n && name.compare(name.size() - n, n, suffix) == 0) return unit;
+  }
+  return "1";
+}
+
+const std::vector<std::string>& timeseriesFormats() {
+  static const std::vector<std::string> formats = {"csv", "hdf5"};
+  return formats;
+}
+
+std::string timeseriesFile(const std::string& format) {
+  if (format == "csv") return "timeseries.csv";
+  if (format == "hdf5") return "timeseries.h5";
+  throw std::invalid_argument("no time-series format '" + format + "' (csv or hdf5)");
+}
+
+Recorder::Recorder(std::string path, std::vector<Column> columns)
+    : path_(std::move(path)), columns_(std::move(columns)), row_(columns_.size()) {}
+
+void Recorder::write(const SimTK::State& s) {
+  for (std::size_t i = 0; i < columns_.size(); ++i) row_[i] = columns_[i].get(s);
+  append();
+  ++rows_;
+}
+
+int Recorder::find(const std::string& name) const {
+  for (std::size_t i = 0; i < columns_.size(); ++i)
+    if (columns_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::unique_ptr<Recorder> makeRecorder(const std::string& format, const std::string& dir,
+                                       std::vector<Column> columns) {
+  const std::string path = dir + "/" + timeseriesFile(format);
+  if (format == "hdf5") return std::make_unique<Hdf5Recorder>(path, std::move(columns));
+  return std::make_unique<CsvRecorder>(path, std::move(columns));
+}
+
 CsvRecorder::CsvRecorder(const std::string& path, std::vector<Column> columns, int flush_rows)
-    : path_(path),
-      columns_(std::move(columns)),
-      row_(columns_.size()),
+    : Recorder(path, std::move(columns)),
       buffer_(kBlockBytes + columns_.size() * (kNumberChars + 1) + 1),
       flush_rows_(flush_rows) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -76,16 +130,7 @@ CsvRecorder::~CsvRecorder() {
   ::close(fd_);
 }
 
-void CsvRecorder::write(const SimTK::State& s) {
-  for (std::size_t i = 0; i < columns_.size(); ++i) row_[i] = columns_[i].get(s);
-  appendRow();
-  if (++rows_ % flush_rows_ == 0)
-    flush();
-  else if (used_ >= kBlockBytes)
-    drain();
-}
-
-void CsvRecorder::appendRow() {
+void CsvRecorder::append() {
   // std::to_chars with a precision formats exactly as printf("%.9g") does (C++17
   // [utility.to.chars]), without the locale and format-string work of printf.
   char* p = buffer_.data() + used_;
@@ -96,6 +141,10 @@ void CsvRecorder::appendRow() {
   }
   *p++ = '\n';
   used_ = static_cast<std::size_t>(p - buffer_.data());
+  if ((rows_ + 1) % flush_rows_ == 0)
+    flush();
+  else if (used_ >= kBlockBytes)
+    drain();
 }
 
 void CsvRecorder::writeAll(const char* data, std::size_t size) {
@@ -119,12 +168,6 @@ void CsvRecorder::drain() {
 
 void CsvRecorder::flush() {
   drain();
-}
-
-int CsvRecorder::find(const std::string& name) const {
-  for (std::size_t i = 0; i < columns_.size(); ++i)
-    if (columns_[i].name == name) return static_cast<int>(i);
-  return -1;
 }
 
 }  // namespace shearer

@@ -1,4 +1,5 @@
-// Streaming CSV recorder of named signals, with running statistics per column.
+// Streaming recorders (CSV; HDF5 in sim/hdf5_recorder.h) of named signals, with running statistics
+// per column.
 #pragma once
 
 #include <Simbody.h>
@@ -6,6 +7,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -48,22 +50,33 @@ class RunningStats {
   double t_min_ = 0, t_max_ = 0;
 };
 
-/// Writes one CSV row per call as the run goes, so a run that stops early keeps every row
-/// it produced. Rows are handed to the OS every `flush_rows` rows, when the buffer fills and
-/// on close, always as whole rows in one write() each, so the file ends on a whole row even
-/// when the process is killed (SIGKILL). Numbers are written as printf's %.9g would write
-/// them (std::to_chars, same text).
-class CsvRecorder {
+/// The unit of a column named symbol_unit, from its suffix: "s", "r/min", "N m", "N", "A",
+/// "Wb", "W", "Hz", "m/min", "mm", "rad/s^2"; "1" (dimensionless) for a name without a
+/// unit suffix (a switch state "S_a", a "sector").
+std::string columnUnit(const std::string& name);
+
+/// The time-series formats a run writes (--format): "csv" (timeseries.csv, CsvRecorder) or
+/// "hdf5" (timeseries.h5, Hdf5Recorder in sim/hdf5_recorder.h).
+const std::vector<std::string>& timeseriesFormats();
+
+/// The file name a run of format `format` writes into its output folder: "timeseries.csv"
+/// or "timeseries.h5". Throws std::invalid_argument for another format.
+std::string timeseriesFile(const std::string& format);
+
+/// Streams one row of named signals per output sample to a file as the run goes, so that a
+/// run that stops early keeps every row it produced. The getters are evaluated here; the
+/// derived class stores the row.
+class Recorder {
  public:
-  CsvRecorder(const std::string& path, std::vector<Column> columns, int flush_rows = 2000);
-  ~CsvRecorder();
-  CsvRecorder(const CsvRecorder&) = delete;
-  CsvRecorder& operator=(const CsvRecorder&) = delete;
+  Recorder(std::string path, std::vector<Column> columns);
+  virtual ~Recorder() = default;
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
 
   /// Appends the row for state `s` (realized to Acceleration by the caller).
   void write(const SimTK::State& s);
-  /// Hands every buffered row to the OS.
-  void flush();
+  /// Hands every buffered row to the file.
+  virtual void flush() = 0;
   /// Column index by name, -1 when absent.
   int find(const std::string& name) const;
   const std::vector<Column>& columns() const { return columns_; }
@@ -72,22 +85,42 @@ class CsvRecorder {
   long rows() const { return rows_; }
   const std::string& path() const { return path_; }
 
+ protected:
+  /// Stores row_, the row number rows_ (0-based) of the file.
+  virtual void append() = 0;
+
+  std::string path_;
+  std::vector<Column> columns_;
+  std::vector<double> row_;
+  long rows_ = 0;
+};
+
+/// The recorder of format `format` (timeseriesFormats()) writing `dir`/timeseriesFile(format).
+std::unique_ptr<Recorder> makeRecorder(const std::string& format, const std::string& dir,
+                                       std::vector<Column> columns);
+
+/// Writes one CSV row per call. Rows are handed to the OS every `flush_rows` rows, when the
+/// buffer fills and on close, always as whole rows in one write() each, so the file ends on
+/// a whole row even when the process is killed (SIGKILL). Numbers are written as printf's
+/// %.9g would write them (std::to_chars, same text).
+class CsvRecorder : public Recorder {
+ public:
+  CsvRecorder(const std::string& path, std::vector<Column> columns, int flush_rows = 2000);
+  ~CsvRecorder() override;
+
+  void flush() override;
+
  private:
-  /// Formats row_ at the end of buffer_.
-  void appendRow();
+  void append() override;
   /// Writes buffer_ to the file and empties it.
   void drain();
   /// Writes `size` bytes to the file, retrying short writes; throws on an error.
   void writeAll(const char* data, std::size_t size);
 
-  std::string path_;
-  std::vector<Column> columns_;
-  std::vector<double> row_;
   std::vector<char> buffer_;  ///< formatted rows not yet written
   std::size_t used_ = 0;      ///< bytes of buffer_ in use
   int fd_ = -1;
   int flush_rows_;
-  long rows_ = 0;
 };
 
 }  // namespace shearer

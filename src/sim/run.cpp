@@ -15,6 +15,7 @@
 #include "sim/columns.h"
 #include "sim/format.h"
 #include "sim/guards.h"
+#include "sim/hdf5_recorder.h"
 
 namespace shearer {
 
@@ -188,10 +189,11 @@ RecordedRun runAndRecord(ScenarioRun& run, const RunOptions& o, double stats_fro
     writeSummary(running, o);
   }
   rec.windows = windows;
-  rec.csv_path = o.out + "/timeseries.csv";
+  rec.csv_path = o.out + "/" + timeseriesFile(o.format);
   rec.trace_names = traces;
   rec.traces.resize(traces.size());
-  CsvRecorder csv(rec.csv_path, columns);
+  const std::unique_ptr<Recorder> recorder = makeRecorder(o.format, o.out, columns);
+  Recorder& csv = *recorder;
   std::vector<RunningStats> acc(csv.columns().size());
   std::vector<std::vector<RunningStats>> wacc(windows.size(),
                                               std::vector<RunningStats>(csv.columns().size()));
@@ -353,7 +355,7 @@ nlohmann::json summaryBase(const std::string& scenario, const RunOptions& o, con
               {"wall_per_sim_s", rec.result.t_end > 0 ? rec.result.wall_s / rec.result.t_end : 0},
               {"steps", rec.result.steps},
               {"realizations", rec.result.realizations},
-              {"timeseries", "timeseries.csv"}};
+              {"timeseries", timeseriesFile(o.format)}};
   // Over the output rows (what timeseries.csv holds); "no data" is null with its reason.
   nlohmann::json st = nlohmann::json::object();
   for (std::size_t i = 0; i < rec.names.size(); ++i) st[rec.names[i]] = toJson(rec.stats[i]);
@@ -392,6 +394,13 @@ void writeSummary(const nlohmann::json& j, const RunOptions& o) {
     if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
   }
   std::filesystem::rename(tmp, path);
+  // The final summary goes into timeseries.h5 as well (its recorder is closed by then); the
+  // one written while the run goes on finds no file yet.
+  const std::string h5 = o.out + "/" + timeseriesFile("hdf5");
+  const bool running =
+      j.contains("run") && j["run"].is_object() && j["run"].value("ended_by", "") == "running";
+  if (o.format == "hdf5" && !running && std::filesystem::exists(h5))
+    attachSummary(h5, j.dump(2) + "\n");
 }
 
 }  // namespace shearer

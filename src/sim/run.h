@@ -46,6 +46,9 @@ struct RunOptions {
   /// (src/sim/simulation.h, IntegratorSettings::rhs).
   std::string rhs = "operator";
   bool progress = true;  ///< progress lines on stderr
+  /// Format of the time series: "csv" (timeseries.csv) or "hdf5" (timeseries.h5, with the
+  /// summary attached when writeSummary() writes the final one; sim/hdf5_recorder.h).
+  std::string format = "csv";
   /// Motor speed that stops the run, r/min (0: 1.3 x the larger of the operating speed and
   /// the speed reference, see src/sim/guards.h).
   double overspeed_rpm = 0;

@@ -115,6 +115,15 @@ TEST_CASE("A scenario's groups leave out the options it does not honour", "[opti
   CHECK(declares<ClosedLoopOptions>("--after-window"));
   CHECK(declares<CompareOptions>("--after-window"));
   CHECK_FALSE(declares<FaultStudyOptions>("--after-window"));
+  // Every run that writes a time series takes its format.
+  CHECK(declares<SteadyCutOptions>("--format"));
+  CHECK(declares<Scheme1Options>("--format"));
+  CHECK(declares<Scheme2Options>("--format"));
+  CHECK(declares<CoordinatedOptions>("--format"));
+  CHECK(declares<ClosedLoopOptions>("--format"));
+  CHECK(declares<CompareOptions>("--format"));
+  CHECK(declares<FaultStudyOptions>("--format"));
+  CHECK(declares<MotorBenchOptions>("--format"));
 }
 
 TEST_CASE("The declared options and their defaults", "[options]") {

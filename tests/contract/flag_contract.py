@@ -103,6 +103,8 @@ def run_flags(figures):
         "--mesh-form": change(["--mesh-form", "spatial"]),
         "--drive": change(["--drive", "ideal"]),
         "--rhs": change(["--rhs", "realize"]),
+        # timeseries.h5 in place of timeseries.csv, and summary.json names it.
+        "--format": change(["--format", "hdf5"]),
         "--no-progress": same(["--no-progress"], "progress lines go to stderr only"),
         # The motor turns 2.25 times in 0.1 s (order tracking needs one revolution); 8 and 16
         # samples per revolution fit the 500 Hz rows.
@@ -163,7 +165,8 @@ COMPARE_SHARED = {f: shared("compare passes its run options whole to runScheme, 
                             "scheme1")
                   for f in ["--model", "--duration", "--seed", "--output-rate", "--step",
                             "--overspeed", "--drum-speed", "--haul-speed", "--integrator",
-                            "--start", "--mesh-form", "--drive", "--rhs", "--no-progress",
+                            "--start", "--mesh-form", "--drive", "--rhs", "--format",
+                            "--no-progress",
                             "--orders", "--order-signal", "--order-samples", "--order-frame",
                             "--current-signature", "--stft-window", "--allowable-current"]}
 
@@ -258,6 +261,7 @@ TABLE = {
         "--frequency": change(["--frequency", "40"], ["--supply", "dol"]),
         "--connection": change(["--connection", "delta"], ["--supply", "dol"]),
         "--switch-on": change(["--switch-on", "0.01"]),
+        "--format": change(["--format", "hdf5"]),
         "--speed-ref": change(["--speed-ref", "500"]),
         "--ramp": change(["--ramp", "100"]),
         "--load": change(["--load", "constant"]),

@@ -27,6 +27,7 @@ MISSING = {
     "calibration_fit.py": ["{d}/none"],
     "mesh_stiffness.py": ["{d}/none/tvms.csv", "{d}/tvms.png"],
     "vibration_study.py": ["{d}/vib.png", "a={d}/none"],
+    "timeseries_io.py": ["{d}/none"],
 }
 
 

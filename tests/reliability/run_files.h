@@ -60,6 +60,9 @@ CsvCheck checkCsv(const std::string& path);
 /// Parses a JSON file (throws when it cannot be read or parsed).
 nlohmann::json readJson(const std::string& path);
 
+/// The data rows of a CSV, split at the commas (the header dropped).
+std::vector<std::vector<std::string>> rowsOf(const std::string& path);
+
 /// Whole file as bytes ("" when it cannot be read).
 std::string readBytes(const std::string& path);
 

@@ -36,22 +36,6 @@ std::set<std::string> tree(const fs::path& root) {
   return all;
 }
 
-// The data rows of a CSV, split at the commas (the header dropped).
-std::vector<std::vector<std::string>> rowsOf(const std::string& path) {
-  std::istringstream in(readBytes(path));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) f.push_back(cell);
-    rows.push_back(f);
-  }
-  return rows;
-}
-
 }  // namespace
 
 TEST_CASE("An --out holding shell metacharacters gets its figures and runs nothing else",
