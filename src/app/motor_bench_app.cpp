@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "app/run_options.h"
 #include "forces/constants.h"
 #include "model/model_io.h"
 #include "sim/output_folder.h"

@@ -67,7 +67,12 @@ Hdf5Recorder::Hdf5Recorder(const std::string& path, std::vector<Column> columns,
     : Recorder(path, std::move(columns)), buffer_(columns_.size()), flush_rows_(flush_rows) {
   if (columns_.empty()) throw std::invalid_argument(path + ": a recorder needs a column");
   const Handle fapl = latestFormatAccess(path);
-  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
+  // The columns in the CSV's order: readers (h5py, pandas) iterate by creation order.
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+  check(fcpl.get(), path, "create a file creation list");
+  check(H5Pset_link_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), path,
+        "track the order of the columns");
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
   check(file_, path, "create the file");
   try {
     const hsize_t empty = 0, unlimited = H5S_UNLIMITED;
