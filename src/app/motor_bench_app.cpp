@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "app/run_options.h"
 #include "forces/constants.h"
 #include "model/model_io.h"
 #include "sim/output_folder.h"
@@ -79,6 +80,7 @@ void declare(OptionVisitor& v, MotorBenchOptions& f) {
                                  .decimal()
                                  .range(1.0, 200000.0));
   v.visit(f.run.out, option("--out", "", "output folder"));
+  v.visit(f.run.format, formatOption());
   v.visit(f.run.seed, option("--seed", "",
                              "seed (the bench has no random process: recorded only, the results do "
                              "not depend on it)")
