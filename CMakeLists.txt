@@ -40,7 +40,10 @@ include(cmake/SimbodyNdebug.cmake)
 # its headers must be compiled as the library was. cmake/SimbodyNdebug.cmake found out
 # which (SHEARER_SIMBODY_NDEBUG); the build types' own -DNDEBUG is removed and NDEBUG is
 # defined exactly when the library has it.
-set(CMAKE_CXX_FLAGS_OPTIMIZED "-O2 -g" CACHE STRING "Optimized (NDEBUG as Simbody has it)" FORCE)
+# -g1: line tables only (profiles and backtraces name functions, files and lines). Full -g
+# made each object five times larger and the build a third slower (bench/README.md, "The
+# build"); the debug preset has it.
+set(CMAKE_CXX_FLAGS_OPTIMIZED "-O2 -g1" CACHE STRING "Optimized (NDEBUG as Simbody has it)" FORCE)
 foreach(cfg RELEASE RELWITHDEBINFO MINSIZEREL)
   string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${cfg} "${CMAKE_CXX_FLAGS_${cfg}}")
 endforeach()

@@ -52,6 +52,8 @@ using nlohmann::json;
 constexpr double kConvergedRel = 0.005;
 /// Speed rise of scheme 1, relative (the paper's 10 %).
 constexpr double kSchemeRise = 0.10;
+/// Output rate of the row that shows what the rows cost, Hz (the comparison row).
+constexpr double kSparseOutputRate = 1000;
 /// Sun teeth, planet teeth and ring teeth used for five planets: (z_s + z_r) / 5 = 16 is
 /// whole, z_r = z_s + 2 z_p, and the planet tips (184 mm) clear each other (188 mm apart at
 /// the default module and 160 mm carrier radius). The default 17/25/67 has 84 / 5 = 16.8.
@@ -636,6 +638,11 @@ int main(int argc, char** argv) {
       other.rhs = rhs == "operator" ? "realize" : "operator";
       other.label = "(a) full model, " + integ.method + ", " + other.rhs;
       table.push_back({"full_other_rhs", other});
+      // The cost of the rows: the same run with 1 kHz output (a row every 50 steps).
+      Case sparse = full;
+      sparse.output_rate = kSparseOutputRate;
+      sparse.label = "(a) same, 1 kHz output";
+      table.push_back({"full_sparse_output", sparse});
       if (!skip_stepper) {
         // Simbody has no classic RK4: the loop against Simbody's TimeStepper is measured on
         // RK3 at half the step (the step RK3 needs for the same accuracy).

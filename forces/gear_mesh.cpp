@@ -5,6 +5,7 @@
 
 #include "forces/constants.h"
 #include "forces/param_checks.h"
+#include "forces/turn_trig.h"
 
 namespace shearer {
 namespace {
@@ -46,7 +47,7 @@ double deflectionRate(const GearMeshLaw& law, const GearMeshGeometry& g, double 
 }
 
 /// The deflection (m), its rate (m/s) and the mesh cycle (-) together: the profile error and
-/// its slope from one sine-cosine pair, the same values as deflection() and deflectionRate().
+/// its slope from one sine-cosine pair, the values of deflection() and deflectionRate().
 struct MeshKinematics {
   double delta, delta_dot, xi;
 };
@@ -54,10 +55,9 @@ MeshKinematics meshKinematics(const GearMeshLaw& law, const GearMeshGeometry& g,
                               double rel2, double rel1_dot, double rel2_dot) {
   const double xi = meshCycle(g, rel1);
   const double xi_dot = sign2(g) * g.z_1 * rel1_dot / kTwoPi;
-  const double arg = kTwoPi * xi + law.e_phase;
-  const double sin_e = std::sin(arg), cos_e = std::cos(arg);
-  return {g.r_b1 * rel1 + sign2(g) * g.r_b2 * rel2 - law.e_a * sin_e,
-          g.r_b1 * rel1_dot + sign2(g) * g.r_b2 * rel2_dot - kTwoPi * law.e_a * cos_e * xi_dot, xi};
+  const SinCos e = sinCosTurns(xi + law.e_phase / kTwoPi);
+  return {g.r_b1 * rel1 + sign2(g) * g.r_b2 * rel2 - law.e_a * e.sin,
+          g.r_b1 * rel1_dot + sign2(g) * g.r_b2 * rel2_dot - kTwoPi * law.e_a * e.cos * xi_dot, xi};
 }
 
 }  // namespace
@@ -176,12 +176,13 @@ double GearMeshLaw::meanStiffness() const {
   return sum * eps / static_cast<double>(k_pair.size() - 1);
 }
 
+// The error's phase is taken in turns, as xi is: sinCosTurns reduces the argument exactly.
 double GearMeshLaw::error(double xi) const {
-  return e_a * std::sin(kTwoPi * xi + e_phase);
+  return e_a * sinCosTurns(xi + e_phase / kTwoPi).sin;
 }
 
 double GearMeshLaw::errorSlope(double xi) const {
-  return kTwoPi * e_a * std::cos(kTwoPi * xi + e_phase);
+  return kTwoPi * e_a * sinCosTurns(xi + e_phase / kTwoPi).cos;
 }
 
 double GearMeshLaw::effectiveDeflection(double delta) const {

@@ -93,11 +93,23 @@ def _open_h5(path):
         raise InputError("%s: cannot read as HDF5: %s" % (path, e))
 
 
+def _creation_order(f):
+    """The names of the root group in the order the recorder created them (the CSV's
+    column order): h5py itself iterates in name order."""
+    import h5py
+    names = []
+    try:
+        f.id.links.iterate(lambda n: names.append(n.decode()), idx_type=h5py.h5.INDEX_CRT_ORDER)
+    except (KeyError, ValueError, RuntimeError, OSError):  # a file that tracks no order
+        names = list(f)
+    return names
+
+
 def _read_h5(path):
     """A timeseries.h5: every dataset, cut to the rows of time_s (written last in every
     block, so a killed run's file reads as whole rows)."""
     with _open_h5(path) as f:
-        names = [k for k in f if getattr(f[k], "ndim", None) == 1]
+        names = [k for k in _creation_order(f) if getattr(f[k], "ndim", None) == 1]
         if not names:
             raise InputError("%s holds no column" % path)
         rows = len(f["time_s"]) if "time_s" in names else min(len(f[k]) for k in names)

@@ -45,6 +45,62 @@ std::string keywordOf(const std::string& flag) {
 
 namespace detail {
 
+/// The checks of an option of field type T, in the order CLI11 applies them.
+template <class T>
+std::vector<CLI::Validator> optionChecks(const OptionSpec& s) {
+  using E = std::conditional_t<
+      std::is_same_v<T, std::vector<double>>, double,
+      std::conditional_t<std::is_same_v<T, std::vector<std::string>>, std::string, T>>;
+  std::vector<CLI::Validator> c;
+  if (s.existing_file) c.push_back(CLI::ExistingFile);
+  if (s.decimal_only) c.push_back(finiteNumber());
+  if (s.whole_only) c.push_back(wholeNumber());
+  if constexpr (std::is_same_v<E, int>) {
+    if (s.has_range) c.push_back(CLI::Range(static_cast<int>(s.lo), static_cast<int>(s.hi)));
+    if (!s.choices.empty()) {
+      std::vector<int> values;
+      for (const std::string& v : s.choices) values.push_back(std::stoi(v));
+      c.push_back(CLI::IsMember(values));
+    }
+  } else {
+    if constexpr (std::is_same_v<E, double>)
+      if (s.has_range) c.push_back(CLI::Range(s.lo, s.hi));
+    if (!s.choices.empty()) c.push_back(CLI::IsMember(s.choices));
+  }
+  if (s.extra_check)
+    c.push_back(CLI::Validator([f = s.extra_check](std::string& v) { return f(v); }, ""));
+  return c;
+}
+
+/// Registers each visited option on a CLI11 app, bound to its field.
+class CliRegistrar : public EachOptionVisitor<CliRegistrar> {
+ public:
+  /// Registers on `app`; `extension` (may be null) adds its flags at extension().
+  CliRegistrar(CLI::App& app, FlagExtension* extension) : app_(app), extension_(extension) {}
+  /// Registers one option.
+  template <class T>
+  void each(T& v, const OptionSpec& s) {
+    if constexpr (std::is_same_v<T, bool>) {
+      app_.add_flag((v ? "!" : "") + s.flag, v, s.help);
+    } else {
+      CLI::Option* o = app_.add_option(s.flag, v, s.help);
+      for (const CLI::Validator& c : optionChecks<T>(s)) o->check(c);
+      if (s.required) o->required();
+      if (s.delimiter != '\0') o->delimiter(s.delimiter);
+      if (s.show_default) o->capture_default_str();
+    }
+  }
+  /// Registers the extension's flags, if there is an extension.
+  void extension() override;
+  /// Whether the declaration had a place for the extension's flags and they were added.
+  bool extended() const { return extended_; }
+
+ private:
+  CLI::App& app_;
+  FlagExtension* extension_;
+  bool extended_ = false;
+};
+
 void CliRegistrar::extension() {
   if (!extension_) return;
   extension_->addFlags(app_);
@@ -52,6 +108,30 @@ void CliRegistrar::extension() {
 }
 
 }  // namespace detail
+
+void addOptions(CLI::App& app, const std::function<void(OptionVisitor&)>& declare,
+                std::function<void()> check, FlagExtension* extension) {
+  detail::CliRegistrar r(app, extension);
+  declare(r);
+  FlagExtension* const used = r.extended() ? extension : nullptr;
+  app.parse_complete_callback([check = std::move(check), used] {
+    check();
+    if (used) used->check();
+  });
+}
+
+int optionsMain(const std::string& title, const std::string& name, int argc, char** argv,
+                const std::function<void(OptionVisitor&)>& declare, std::function<void()> check,
+                const std::vector<NotOffered>& not_offered,
+                const std::function<void(const CLI::App&)>& after_parse, FlagExtension* extension,
+                const std::function<int()>& program) {
+  CLI::App app{title};
+  addOptions(app, declare, std::move(check), extension);
+  if (refuseNotOffered(name, argc, argv, not_offered)) return kExitBadInput;
+  if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
+  after_parse(app);
+  return guardedMain(name, program);
+}
 
 namespace {
 

@@ -148,79 +148,21 @@ struct OptionInfo {
 /// The Python keyword of `flag`: no dashes, '-' as '_' ("--t-change" -> "t_change").
 std::string keywordOf(const std::string& flag);
 
-namespace detail {
-
-/// The checks of an option of field type T, in the order CLI11 applies them.
-template <class T>
-std::vector<CLI::Validator> optionChecks(const OptionSpec& s) {
-  using E = std::conditional_t<
-      std::is_same_v<T, std::vector<double>>, double,
-      std::conditional_t<std::is_same_v<T, std::vector<std::string>>, std::string, T>>;
-  std::vector<CLI::Validator> c;
-  if (s.existing_file) c.push_back(CLI::ExistingFile);
-  if (s.decimal_only) c.push_back(finiteNumber());
-  if (s.whole_only) c.push_back(wholeNumber());
-  if constexpr (std::is_same_v<E, int>) {
-    if (s.has_range) c.push_back(CLI::Range(static_cast<int>(s.lo), static_cast<int>(s.hi)));
-    if (!s.choices.empty()) {
-      std::vector<int> values;
-      for (const std::string& v : s.choices) values.push_back(std::stoi(v));
-      c.push_back(CLI::IsMember(values));
-    }
-  } else {
-    if constexpr (std::is_same_v<E, double>)
-      if (s.has_range) c.push_back(CLI::Range(s.lo, s.hi));
-    if (!s.choices.empty()) c.push_back(CLI::IsMember(s.choices));
-  }
-  if (s.extra_check)
-    c.push_back(CLI::Validator([f = s.extra_check](std::string& v) { return f(v); }, ""));
-  return c;
-}
-
-/// Registers each visited option on a CLI11 app, bound to its field.
-class CliRegistrar : public EachOptionVisitor<CliRegistrar> {
- public:
-  /// Registers on `app`; `extension` (may be null) adds its flags at extension().
-  CliRegistrar(CLI::App& app, FlagExtension* extension) : app_(app), extension_(extension) {}
-  /// Registers one option.
-  template <class T>
-  void each(T& v, const OptionSpec& s) {
-    if constexpr (std::is_same_v<T, bool>) {
-      app_.add_flag((v ? "!" : "") + s.flag, v, s.help);
-    } else {
-      CLI::Option* o = app_.add_option(s.flag, v, s.help);
-      for (const CLI::Validator& c : optionChecks<T>(s)) o->check(c);
-      if (s.required) o->required();
-      if (s.delimiter != '\0') o->delimiter(s.delimiter);
-      if (s.show_default) o->capture_default_str();
-    }
-  }
-  /// Registers the extension's flags, if there is an extension.
-  void extension() override;
-  /// Whether the declaration had a place for the extension's flags and they were added.
-  bool extended() const { return extended_; }
-
- private:
-  CLI::App& app_;
-  FlagExtension* extension_;
-  bool extended_ = false;
-};
-
-}  // namespace detail
+/// Registers the options `declare` visits on `app`, and, where the declaration places them,
+/// the flags of `extension` (may be null). Once parsing is complete, `check` and the
+/// extension's check() test the combination (the app's parse-complete callback: a caller
+/// must not set its own). The fields `declare` binds must outlive parsing. The CLI11 work is
+/// compiled once, in option.cpp, not in every executable that declares options.
+void addOptions(CLI::App& app, const std::function<void(OptionVisitor&)>& declare,
+                std::function<void()> check, FlagExtension* extension);
 
 /// Registers the options of `o` (declare(OptionVisitor&, Options&)) on `app`, and, where the
-/// declaration places them, the flags of `extension` (may be null). Once parsing is
-/// complete, checkOptions(o) and the extension's check() test the combination (the app's
-/// parse-complete callback: a caller must not set its own). `o` must outlive parsing.
+/// declaration places them, the flags of `extension` (may be null); checkOptions(o) and the
+/// extension's check() run once parsing is complete. `o` must outlive parsing.
 template <class Options>
 void addOptions(CLI::App& app, Options& o, FlagExtension* extension = nullptr) {
-  detail::CliRegistrar r(app, extension);
-  declare(r, o);
-  FlagExtension* const used = r.extended() ? extension : nullptr;
-  app.parse_complete_callback([&o, used] {
-    checkOptions(o);
-    if (used) used->check();
-  });
+  addOptions(
+      app, [&o](OptionVisitor& v) { declare(v, o); }, [&o] { checkOptions(o); }, extension);
 }
 
 /// The flags an Options refuses with a reason before parsing (refuseNotOffered()): none,
@@ -234,18 +176,26 @@ std::vector<NotOffered> notOffered(const Options&) {
 template <class Options>
 void afterParse(Options&, const CLI::App&) {}
 
+/// The main() of an executable titled `title` and named `name`: registers the options
+/// `declare` visits (addOptions(), with `check` and `extension`, may be null), refuses the
+/// flags `not_offered` names, parses (parseOrExplain()), calls `after_parse` and runs
+/// `program` under guardedMain(). Returns the exit code.
+int optionsMain(const std::string& title, const std::string& name, int argc, char** argv,
+                const std::function<void(OptionVisitor&)>& declare, std::function<void()> check,
+                const std::vector<NotOffered>& not_offered,
+                const std::function<void(const CLI::App&)>& after_parse, FlagExtension* extension,
+                const std::function<int()>& program);
+
 /// The main() of an executable with options `o`: registers them (addOptions(), with
 /// `extension`, may be null), refuses the flags notOffered(o) names, parses
 /// (parseOrExplain()), and runs `program` under guardedMain(). Returns the exit code.
 template <class Options>
 int optionsMain(int argc, char** argv, Options& o, FlagExtension* extension,
                 const std::function<int()>& program) {
-  CLI::App app{Options::kTitle};
-  addOptions(app, o, extension);
-  if (refuseNotOffered(Options::kName, argc, argv, notOffered(o))) return kExitBadInput;
-  if (const int rc = parseOrExplain(app, argc, argv); rc >= 0) return rc;
-  afterParse(o, app);
-  return guardedMain(Options::kName, program);
+  return optionsMain(
+      Options::kTitle, Options::kName, argc, argv, [&o](OptionVisitor& v) { declare(v, o); },
+      [&o] { checkOptions(o); }, notOffered(o), [&o](const CLI::App& app) { afterParse(o, app); },
+      extension, program);
 }
 
 /// The options `declare` visits, in order, as the Python keywords see them.

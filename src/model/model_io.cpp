@@ -60,7 +60,7 @@ std::string joinNames(const std::vector<std::string>& names) {
   return s;
 }
 
-std::string quoted(const std::string& s) {
+std::string inQuotes(const std::string& s) {
   return "'" + s + "'";
 }
 
@@ -247,8 +247,8 @@ class ElementReader {
       const std::string name = a->Name();
       if (startsWith(name, "xmlns")) continue;
       if (!spec.find(name))
-        fail(name, "unknown attribute " + quoted(name),
-             quoted(nearestName(name, spec.attributeNames())) + " (the nearest valid name; " +
+        fail(name, "unknown attribute " + inQuotes(name),
+             inQuotes(nearestName(name, spec.attributeNames())) + " (the nearest valid name; " +
                  spec.name + " takes " + joinNames(spec.attributeNames()) + ")");
     }
   }
@@ -276,7 +276,7 @@ class ElementReader {
     }
     if (!why.empty()) expected += " (" + why + ")";
     SourceRef r = where();
-    throw ModelError(r, name, "missing required attribute " + quoted(name), expected);
+    throw ModelError(r, name, "missing required attribute " + inQuotes(name), expected);
   }
 
   /// A number in SI; the schema default if absent; `fallback` for a derived default.
@@ -291,7 +291,7 @@ class ElementReader {
     const ParsedValue v = parseQuantity(text, a.quantity);
     if (!v.ok) fail(name, v.problem, v.expected);
     if (!a.range.contains(v.value))
-      fail(name, quoted(text) + " is out of range", rangeExpected(a.range, a.quantity));
+      fail(name, inQuotes(text) + " is out of range", rangeExpected(a.range, a.quantity));
     return v.value;
   }
 
@@ -302,7 +302,7 @@ class ElementReader {
     const ParsedValue v = parseInteger(text);
     if (!v.ok) fail(name, v.problem, v.expected);
     if (!a.range.contains(v.value))
-      fail(name, quoted(text) + " is out of range", "a whole number " + a.range.text);
+      fail(name, inQuotes(text) + " is out of range", "a whole number " + a.range.text);
     return static_cast<int>(v.value);
   }
 
@@ -316,7 +316,7 @@ class ElementReader {
     const std::string s = t;
     if (!isSafeName(s))
       fail(name,
-           "name " + quoted(s) +
+           "name " + inQuotes(s) +
                " is empty or has other characters than letters, digits, "
                "'_', '-' and '.'",
            kNameExpected);
@@ -333,7 +333,7 @@ class ElementReader {
     const std::string s = t;
     for (const auto& c : a.choices)
       if (c == s) return s;
-    fail(name, quoted(s) + " is not a valid value",
+    fail(name, inQuotes(s) + " is not a valid value",
          "one of " + joinNames(a.choices) + " (nearest: " + nearestName(s, a.choices) + ")");
   }
 
@@ -352,11 +352,11 @@ class ElementReader {
     }
     const ParsedValue v = parseQuantity(number, Quantity::Dimensionless);
     if (!v.ok)
-      fail(name, quoted(text) + " is not a number or a percentage",
+      fail(name, inQuotes(text) + " is not a number or a percentage",
            "a plain number or a number followed by %, e.g. 0.3 or 30 %");
     const double x = v.value * scale;
     if (!a.range.contains(x))
-      fail(name, quoted(text) + " is out of range", rangeExpected(a.range, a.quantity));
+      fail(name, inQuotes(text) + " is out of range", rangeExpected(a.range, a.quantity));
     return x;
   }
 
@@ -499,7 +499,7 @@ class Loader {
         std::string element, attribute;
         const int line = src_.duplicateAttribute(doc_.ErrorLineNum(), &element, &attribute);
         if (line > 0)
-          fail(line, element, attribute, "attribute " + quoted(attribute) + " given twice",
+          fail(line, element, attribute, "attribute " + inQuotes(attribute) + " given twice",
                "each attribute once per element");
       }
       std::string detail = doc_.ErrorStr() ? doc_.ErrorStr() : "";
@@ -523,7 +523,7 @@ class Loader {
            std::string("xmlns:shearer=\"") + kShearerNamespace + "\" on <robot>");
     if (std::string(ns) != kShearerNamespace)
       fail(robot_->GetLineNum(), "robot", "xmlns:shearer",
-           "the shearer: prefix is bound to " + quoted(ns), quoted(kShearerNamespace));
+           "the shearer: prefix is bound to " + inQuotes(ns), inQuotes(kShearerNamespace));
   }
 
   // Finds every extension element, checks its name and place, and records the URDF elements'
@@ -534,7 +534,7 @@ class Loader {
     for (const tinyxml2::XMLAttribute* a = robot_->FirstAttribute(); a; a = a->Next())
       if (startsWith(a->Name(), kPrefix))
         fail(robot_->GetLineNum(), "robot", a->Name(),
-             "attribute " + quoted(a->Name()) + " of the shearer: namespace on <robot>",
+             "attribute " + inQuotes(a->Name()) + " of the shearer: namespace on <robot>",
              "no shearer: attributes on URDF elements (the extension values go in the "
              "shearer: elements, models/README.md)");
     for (const auto* e = robot_->FirstChildElement(); e; e = e->NextSiblingElement()) {
@@ -547,13 +547,13 @@ class Loader {
         if ((name == "link" || name == "joint") && e->Attribute("name") &&
             !isSafeName(e->Attribute("name")))
           fail(e->GetLineNum(), name, "name",
-               name + " name " + quoted(e->Attribute("name")) +
+               name + " name " + inQuotes(e->Attribute("name")) +
                    " is empty or has other characters than letters, digits, '_', '-' and '.'",
                kNameExpected);
         if (name == "link" && e->Attribute("name")) {
           const std::string link = e->Attribute("name");
           if (link_elements_.count(link))
-            fail(e->GetLineNum(), "link", "name", "duplicate link " + quoted(link),
+            fail(e->GetLineNum(), "link", "name", "duplicate link " + inQuotes(link),
                  "a unique link name (first at line " +
                      std::to_string(link_elements_[link]->GetLineNum()) + ")");
           link_elements_[link] = e;
@@ -564,7 +564,7 @@ class Loader {
           if (e->Attribute("name")) {
             const std::string joint = e->Attribute("name");
             if (joint_names_.count(joint))
-              fail(e->GetLineNum(), "joint", "name", "duplicate joint " + quoted(joint),
+              fail(e->GetLineNum(), "joint", "name", "duplicate joint " + inQuotes(joint),
                    "a unique joint name (first at line " +
                        std::to_string(joint_names_[joint]->GetLineNum()) + ")");
             joint_names_[joint] = e;
@@ -603,7 +603,7 @@ class Loader {
           if (const auto* second = first->NextSiblingElement(end))
             fail(second->GetLineNum(), end, "",
                  "a second <" + std::string(end) + "> in joint " +
-                     quoted(e->Attribute("name") ? e->Attribute("name") : ""),
+                     inQuotes(e->Attribute("name") ? e->Attribute("name") : ""),
                  "one <parent> and one <child> per joint (the first is at line " +
                      std::to_string(first->GetLineNum()) + ")");
       if (!pe || !ce || !pe->Attribute("link") || !ce->Attribute("link")) continue;
@@ -613,22 +613,22 @@ class Loader {
       for (const auto& [end, name] : {std::make_pair(pe, parent), std::make_pair(ce, child)})
         if (!link_elements_.count(name))
           fail(end->GetLineNum(), end->Name(), "link",
-               "joint " + quoted(e->Attribute("name") ? e->Attribute("name") : "") +
-                   " names link " + quoted(name) + ", which the file does not declare",
+               "joint " + inQuotes(e->Attribute("name") ? e->Attribute("name") : "") +
+                   " names link " + inQuotes(name) + ", which the file does not declare",
                "a <link name=\"" + name + "\"> in the file, or one of its links: " +
-                   quoted(nearestName(name, linkNamesDeclared())));
+                   inQuotes(nearestName(name, linkNamesDeclared())));
       if (parent == child)
         fail(ce->GetLineNum(), "child", "link",
-             "joint " + quoted(e->Attribute("name") ? e->Attribute("name") : "") +
-                 " connects link " + quoted(child) + " to itself",
+             "joint " + inQuotes(e->Attribute("name") ? e->Attribute("name") : "") +
+                 " connects link " + inQuotes(child) + " to itself",
              "a child link other than the parent link");
       const auto seen = parent_of.find(child);
       if (seen != parent_of.end()) {
         const char* first = seen->second.second->Attribute("name");
         fail(ce->GetLineNum(), "child", "link",
-             "link " + quoted(child) + " is the child of joint " + quoted(first ? first : "") +
+             "link " + inQuotes(child) + " is the child of joint " + inQuotes(first ? first : "") +
                  " (line " + std::to_string(seen->second.second->GetLineNum()) + ") and of joint " +
-                 quoted(e->Attribute("name") ? e->Attribute("name") : ""),
+                 inQuotes(e->Attribute("name") ? e->Attribute("name") : ""),
              "one parent joint per link (a tree rooted at 'housing')");
       }
       parent_of.emplace(child, std::make_pair(parent, e));
@@ -638,7 +638,7 @@ class Loader {
       for (std::size_t n = 0; n <= parent_of.size(); ++n) {
         if (link == kv.first)
           fail(kv.second.second->GetLineNum(), "joint", "",
-               "the joints make a loop through link " + quoted(kv.first),
+               "the joints make a loop through link " + inQuotes(kv.first),
                "a tree of joints rooted at 'housing' (mesh loops go in shearer: elements)");
         const auto up = parent_of.find(link);
         if (up == parent_of.end()) break;
@@ -654,8 +654,8 @@ class Loader {
       std::vector<std::string> names;
       for (const auto& s : modelSchema()) names.push_back(s.name);
       fail(e->GetLineNum(), name, "",
-           "unknown element " + quoted(name) + " in the shearer: namespace",
-           quoted(nearestName(name, names)) + " (the nearest valid name)");
+           "unknown element " + inQuotes(name) + " in the shearer: namespace",
+           inQuotes(nearestName(name, names)) + " (the nearest valid name)");
     }
     if (spec->parent.find(parent) == std::string::npos)
       fail(e->GetLineNum(), name, "", "<" + name + "> is not allowed inside <" + parent + ">",
@@ -685,7 +685,7 @@ class Loader {
       const std::string name = a->Name();
       if (startsWith(name, kPrefix))
         fail(e->GetLineNum(), e->Name(), name,
-             "attribute " + quoted(name) + " of the shearer: namespace on a URDF element",
+             "attribute " + inQuotes(name) + " of the shearer: namespace on a URDF element",
              "no shearer: attributes on URDF elements (the extension values go in the "
              "shearer: elements, models/README.md)");
     }
@@ -701,7 +701,7 @@ class Loader {
     for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next())
       if (std::string(a->Value()).find('%') != std::string::npos)
         fail(e->GetLineNum(), e->Name(), a->Name(),
-             "value " + quoted(a->Value()) + " has a '%' (urdfdom reads it as a format)",
+             "value " + inQuotes(a->Value()) + " has a '%' (urdfdom reads it as a format)",
              "a URDF value without '%' (a percentage is only for shearer: attributes)");
     for (const auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
       rejectFormatCharacters(c);
@@ -854,7 +854,7 @@ class Loader {
       const std::string kind = mr.choice("kind");
       const int i = kind == "sun_planet" ? 0 : kind == "ring_planet" ? 1 : -1;
       if (i < 0)
-        mr.fail("kind", "kind " + quoted(kind) + " inside <shearer:planetary>",
+        mr.fail("kind", "kind " + inQuotes(kind) + " inside <shearer:planetary>",
                 "sun_planet or ring_planet");
       if (meshes[i])
         mr.fail("kind", "duplicate " + kind + " mesh",
@@ -878,7 +878,7 @@ class Loader {
       SpurStageParams s;
       readRecord(r, spec, &s, m);
       if (names.count(s.name))
-        r.fail("name", "duplicate stage name " + quoted(s.name),
+        r.fail("name", "duplicate stage name " + inQuotes(s.name),
                "a unique name (the first is at line " + std::to_string(names[s.name]) + ")");
       names[s.name] = e->GetLineNum();
       const tinyxml2::XMLElement* mesh = nullptr;
@@ -886,16 +886,16 @@ class Loader {
         const ElementReader mr(src_, c, *findElementSpec("shearer:mesh"));
         const std::string kind = mr.has("kind") ? mr.choice("kind") : "external";
         if (kind != "external")
-          mr.fail("kind", "kind " + quoted(kind) + " inside <shearer:parallel_stage>",
+          mr.fail("kind", "kind " + inQuotes(kind) + " inside <shearer:parallel_stage>",
                   "external (or no kind)");
         if (mesh)
-          mr.fail("", "a second <shearer:mesh> in stage " + quoted(s.name),
+          mr.fail("", "a second <shearer:mesh> in stage " + inQuotes(s.name),
                   "one mesh per stage (the first is at line " + std::to_string(mesh->GetLineNum()) +
                       ")");
         mesh = c;
       }
       if (!mesh)
-        r.fail("", "stage " + quoted(s.name) + " has no <shearer:mesh>",
+        r.fail("", "stage " + inQuotes(s.name) + " has no <shearer:mesh>",
                "one <shearer:mesh> inside <shearer:parallel_stage>");
       s.mesh = readMesh(mesh, m);
       m.stages.push_back(s);
@@ -909,7 +909,7 @@ class Loader {
       ElementReader r(src_, e, spec);
       const int i = r.choice("name") == "input" ? 0 : 1;
       if (readers[i])
-        r.fail("name", "duplicate shaft " + quoted(r.choice("name")),
+        r.fail("name", "duplicate shaft " + inQuotes(r.choice("name")),
                "one input and one output shaft (the first is at line " +
                    std::to_string(readers[i]->element()->GetLineNum()) + ")");
       readers[i].emplace(r);
@@ -944,7 +944,7 @@ class Loader {
     for (const auto& [name, v] : diagonal)
       if (!(std::isfinite(v) && v > 0))
         fail(line, "inertia", name,
-             std::string(name) + " = " + formatNumber(v) + " kg m^2 of link " + quoted(link) +
+             std::string(name) + " = " + formatNumber(v) + " kg m^2 of link " + inQuotes(link) +
                  " is not a moment of inertia",
              "a finite value > 0 (kg m^2)");
     Eigen::Matrix3d I;
@@ -956,13 +956,13 @@ class Loader {
                                                                : "izz";
     if (!(p[0] > 0))
       fail(line, "inertia", largest,
-           "the inertia tensor of link " + quoted(link) + " has a principal moment " +
+           "the inertia tensor of link " + inQuotes(link) + " has a principal moment " +
                formatNumber(p[0]) + " kg m^2 (the products of inertia are too large)",
            "a positive definite tensor (all principal moments > 0)");
     if (p[0] + p[1] < p[2] * (1.0 - kTriangleRel))
       fail(line, "inertia", largest,
            "principal moments " + formatNumber(p[0]) + ", " + formatNumber(p[1]) + ", " +
-               formatNumber(p[2]) + " kg m^2 of link " + quoted(link) +
+               formatNumber(p[2]) + " kg m^2 of link " + inQuotes(link) +
                " break the triangle inequality (" + formatNumber(p[0]) + " + " +
                formatNumber(p[1]) + " < " + formatNumber(p[2]) + ")",
            "I1 + I2 >= I3 for the principal moments (a thin disc has ixx = iyy = izz / 2)");
@@ -979,13 +979,13 @@ class Loader {
                       const std::string& parent) {
     const urdf::LinkConstSharedPtr l = urdf_->getLink(link);
     if (!l)
-      fail(named.line, named.element, attribute, "link " + quoted(link) + " is not in the URDF",
-           "a URDF link (nearest: " + quoted(nearestName(link, linkNames())) + ")");
+      fail(named.line, named.element, attribute, "link " + inQuotes(link) + " is not in the URDF",
+           "a URDF link (nearest: " + inQuotes(nearestName(link, linkNames())) + ")");
     used_.insert(link);
     const auto found = link_elements_.find(link);
     if (found == link_elements_.end())
       fail(named.line, named.element, attribute,
-           "link " + quoted(link) +
+           "link " + inQuotes(link) +
                " is in urdfdom's reading of the URDF but not a <link> "
                "element of <robot>",
            "a <link name=\"" + link + "\"> directly inside <robot>");
@@ -995,13 +995,13 @@ class Loader {
       fail(named.line, named.element, attribute, "the housing cannot be a moving body",
            "a link attached to the housing by a continuous joint");
     if (!l->inertial)
-      fail(link_line, "link", "", "link " + quoted(link) + " has no <inertial>",
+      fail(link_line, "link", "", "link " + inQuotes(link) + " has no <inertial>",
            "<inertial> with <mass> and <inertia> (izz is the polar inertia J)");
     const tinyxml2::XMLElement* ie = le->FirstChildElement("inertial");
     const urdf::Inertial& in = *l->inertial;
     if (!(std::isfinite(in.mass) && in.mass > 0))
       fail(childLine(ie, "mass"), "mass", "value",
-           "mass " + formatNumber(in.mass) + " kg of link " + quoted(link),
+           "mass " + formatNumber(in.mass) + " kg of link " + inQuotes(link),
            "a finite mass > 0 (kg)");
     checkInertiaTensor(in, childLine(ie, "inertia"), link);
     double J = in.izz;
@@ -1019,11 +1019,11 @@ class Loader {
     }
     if (!(std::isfinite(J) && J > 0))
       fail(childLine(ie, "inertia"), "inertia", "izz",
-           "polar inertia " + formatNumber(J) + " kg m^2 of link " + quoted(link),
+           "polar inertia " + formatNumber(J) + " kg m^2 of link " + inQuotes(link),
            "a finite izz > 0 (kg m^2, the inertia about the rotation axis)");
     if (!(J >= kMinPolarInertia))
       fail(childLine(ie, "inertia"), "inertia", "izz",
-           "polar inertia " + formatNumber(J) + " kg m^2 of link " + quoted(link) +
+           "polar inertia " + formatNumber(J) + " kg m^2 of link " + inQuotes(link) +
                " is smaller than any body's",
            "at least " + formatNumber(kMinPolarInertia) +
                " kg m^2 (a steel disc 1 mm across and 1 mm thick)");
@@ -1033,15 +1033,15 @@ class Loader {
         joint_elements_.count(link) ? joint_elements_.at(link) : nullptr;
     const int joint_line = je ? je->GetLineNum() : link_line;
     if (!j)
-      fail(link_line, "link", "", "link " + quoted(link) + " has no parent joint",
-           "a continuous joint to " + quoted(parent));
+      fail(link_line, "link", "", "link " + inQuotes(link) + " has no parent joint",
+           "a continuous joint to " + inQuotes(parent));
     if (j->type != urdf::Joint::CONTINUOUS)
-      fail(joint_line, "joint", "type", "joint " + quoted(j->name) + " is not continuous",
+      fail(joint_line, "joint", "type", "joint " + inQuotes(j->name) + " is not continuous",
            "type=\"continuous\" (unlimited rotation about z)");
     if (j->parent_link_name != parent)
       fail(childLine(je, "parent"), "parent", "link",
-           "the parent of " + quoted(link) + " is " + quoted(j->parent_link_name),
-           "parent link " + quoted(parent));
+           "the parent of " + inQuotes(link) + " is " + inQuotes(j->parent_link_name),
+           "parent link " + inQuotes(parent));
 
     urdf::Rotation R = j->parent_to_joint_origin_transform.rotation;
     urdf::Vector3 pos = j->parent_to_joint_origin_transform.position;
@@ -1058,7 +1058,7 @@ class Loader {
     if (std::fabs(axis.x) > kAxisTol || std::fabs(axis.y) > kAxisTol ||
         std::fabs(axis.z - 1) > kAxisTol)
       fail(childLine(je, "axis"), "axis", "xyz",
-           "joint " + quoted(j->name) + " turns about (" + shortNumber(axis.x) + ", " +
+           "joint " + inQuotes(j->name) + " turns about (" + shortNumber(axis.x) + ", " +
                shortNumber(axis.y) + ", " + shortNumber(axis.z) +
                ") in the housing frame (its axis turned by the joint origins' rpy)",
            "xyz=\"0 0 1\" and no tilt: every body turns about +z (an <axis> element is "
@@ -1078,7 +1078,7 @@ class Loader {
     if (!urdf_->getRoot() || urdf_->getRoot()->name != "housing") {
       const std::string root = urdf_->getRoot() ? urdf_->getRoot()->name : "";
       fail(link_elements_.count(root) ? link_elements_[root]->GetLineNum() : robot_->GetLineNum(),
-           "link", "name", "the root link is " + quoted(root), "the root link 'housing'");
+           "link", "name", "the root link is " + inQuotes(root), "the root link 'housing'");
     }
     PlanetaryParams& p = m.planetary;
     m.motor.body = readBody(m.motor.body.link, m.motor.where, "link", "housing");
@@ -1096,8 +1096,9 @@ class Loader {
       for (const auto* l : {&s->from, &s->to})
         if (!urdf_->getLink(*l))
           fail(s->where.line, s->where.element, l == &s->from ? "from" : "to",
-               "link " + quoted(*l) + " is not in the URDF",
-               "a link of the drive train (nearest: " + quoted(nearestName(*l, linkNames())) + ")");
+               "link " + inQuotes(*l) + " is not in the URDF",
+               "a link of the drive train (nearest: " + inQuotes(nearestName(*l, linkNames())) +
+                   ")");
   }
 
   static bool hasShaft(const Model& m, const std::string& link) {
@@ -1116,12 +1117,12 @@ class Loader {
       if (l->parent_joint && l->parent_joint->type == urdf::Joint::FIXED) {
         if (l->inertial && l->inertial->mass > 0)
           warn(line, "link", "",
-               "link " + quoted(name) + " is fixed to " +
-                   quoted(l->parent_joint->parent_link_name) + "; its inertia is ignored");
+               "link " + inQuotes(name) + " is fixed to " +
+                   inQuotes(l->parent_joint->parent_link_name) + "; its inertia is ignored");
         continue;
       }
       const bool on_carrier = l->parent_joint && l->parent_joint->parent_link_name == "carrier";
-      fail(line, "link", "name", "link " + quoted(name) + " moves but no shearer element uses it",
+      fail(line, "link", "name", "link " + inQuotes(name) + " moves but no shearer element uses it",
            on_carrier ? "one planet link only: the template, whose count comes from "
                         "<shearer:planetary planets>"
                       : "a link named by a shearer element, or a fixed joint");
