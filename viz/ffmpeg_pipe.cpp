@@ -21,11 +21,21 @@ namespace {
 
 /// Pipe buffer asked for, bytes (the default maximum for an unprivileged process).
 constexpr int kPipeBytes = 1 << 20;
+/// x264 speed preset. ultrafast costs about a third of the CPU of veryfast on these frames
+/// (1280x720: about 2.5 ms against 7 ms a frame), which matters when the encoder shares two
+/// cores with the run and the renderer; the price is a larger file (viz/README.md, "Cost").
+constexpr const char* kPreset = "ultrafast";
+/// x264 constant rate factor (quality; lower is better). With ultrafast, 23 (x264's default)
+/// keeps a higher PSNR than veryfast at CRF 20 did on the same frames (about 50 dB against
+/// 48 dB) at three times the bytes.
+constexpr const char* kCrf = "23";
 
 }  // namespace
 
 FfmpegPipe::FfmpegPipe(const std::string& file, int width, int height, double fps)
     : frame_bytes_(static_cast<std::size_t>(width) * height * 3), file_(file) {
+  // bgr24 in: ffmpeg's only unscaled converter to yuv420p from packed RGB (a third of the
+  // CPU of its general path from rgb24 or rgba).
   if (width % 2 || height % 2)
     throw std::invalid_argument("video: width and height must be even for yuv420p");
   const char* env = std::getenv("SHEARER_FFMPEG");
@@ -37,13 +47,13 @@ FfmpegPipe::FfmpegPipe(const std::string& file, int width, int height, double fp
                                    "-loglevel",  "error",
                                    "-y",         "-f",
                                    "rawvideo",   "-pixel_format",
-                                   "rgb24",      "-video_size",
+                                   "bgr24",      "-video_size",
                                    size,         "-framerate",
                                    rate,         "-i",
                                    "-",          "-c:v",
                                    "libx264",    "-preset",
-                                   "veryfast",   "-crf",
-                                   "20",         "-pix_fmt",
+                                   kPreset,      "-crf",
+                                   kCrf,         "-pix_fmt",
                                    "yuv420p",    "-movflags",
                                    "+faststart", file};
   std::vector<char*> argv;
@@ -87,7 +97,7 @@ FfmpegPipe::~FfmpegPipe() {
   }
 }
 
-void FfmpegPipe::write(const unsigned char* rgb) {
+void FfmpegPipe::write(const unsigned char* bgr) {
   if (fd_ < 0) throw std::runtime_error("video: write after finish");
   // A write into a pipe whose reader has died raises SIGPIPE, which would kill the whole
   // run: block it on this thread, and swallow it if it came, so that the error is reported.
@@ -98,7 +108,7 @@ void FfmpegPipe::write(const unsigned char* rgb) {
   std::size_t done = 0;
   int err = 0;
   while (done < frame_bytes_) {
-    const ssize_t n = ::write(fd_, rgb + done, frame_bytes_ - done);
+    const ssize_t n = ::write(fd_, bgr + done, frame_bytes_ - done);
     if (n < 0) {
       if (errno == EINTR) continue;
       err = errno;

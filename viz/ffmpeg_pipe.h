@@ -1,5 +1,6 @@
-// Raw RGB frames through a pipe into the ffmpeg command line, encoded as H.264 (libx264,
-// preset veryfast) in yuv420p, in an MP4 file.
+// Raw frames (bgr24: 3 bytes a pixel, blue first, as an Image holds them) through a pipe into
+// the ffmpeg command line, encoded as H.264 (libx264, preset ultrafast, CRF 23) in yuv420p,
+// in an MP4 file.
 #pragma once
 
 #include <sys/types.h>
@@ -10,7 +11,7 @@ namespace shearer::viz {
 
 class FfmpegPipe {
  public:
-  /// Starts ffmpeg writing `file` from width x height rgb24 frames at `fps` frames per
+  /// Starts ffmpeg writing `file` from width x height bgr24 frames at `fps` frames per
   /// second. ffmpeg runs in its own process group, so a Ctrl-C meant for the run does not cut
   /// the video short: finish() still closes it properly. The program is "ffmpeg" on PATH, or
   /// the environment variable SHEARER_FFMPEG. Throws std::runtime_error if it cannot start.
@@ -20,9 +21,9 @@ class FfmpegPipe {
   FfmpegPipe(const FfmpegPipe&) = delete;
   FfmpegPipe& operator=(const FfmpegPipe&) = delete;
 
-  /// Writes one frame of width * height * 3 bytes, top row first. Throws
-  /// std::runtime_error when ffmpeg has gone.
-  void write(const unsigned char* rgb);
+  /// Writes one frame of width * height * 3 bytes, top row first, blue first in each pixel
+  /// (Image::data()). Throws std::runtime_error when ffmpeg has gone.
+  void write(const unsigned char* bgr);
   /// Ends the stream and waits for ffmpeg; throws std::runtime_error if it failed.
   void finish();
 

@@ -22,7 +22,7 @@ void Image::blend(int x, int y, const Rgba& c, float cover) {
   if (x < 0 || y < 0 || x >= w_ || y >= h_) return;
   const float a = std::clamp(c.a * cover, 0.0f, 1.0f);
   std::uint8_t* p = &px_[(static_cast<std::size_t>(y) * w_ + x) * 3];
-  const float src[3] = {c.r, c.g, c.b};
+  const float src[3] = {c.b, c.g, c.r};
   for (int k = 0; k < 3; ++k)
     p[k] = static_cast<std::uint8_t>(std::lround(p[k] * (1 - a) + 255.0f * src[k] * a));
 }
@@ -35,9 +35,9 @@ void Image::fillRect(int x0, int y0, int x1, int y1, const Rgba& c) {
   if (x1 <= x0 || y1 <= y0) return;
   if (c.a >= 1.0f) {
     // Opaque: write the first row, then copy it.
-    const std::uint8_t px[3] = {static_cast<std::uint8_t>(std::lround(255 * c.r)),
+    const std::uint8_t px[3] = {static_cast<std::uint8_t>(std::lround(255 * c.b)),
                                 static_cast<std::uint8_t>(std::lround(255 * c.g)),
-                                static_cast<std::uint8_t>(std::lround(255 * c.b))};
+                                static_cast<std::uint8_t>(std::lround(255 * c.r))};
     std::uint8_t* first = row(y0) + 3 * x0;
     for (int x = 0; x < x1 - x0; ++x) std::memcpy(first + 3 * x, px, 3);
     for (int y = y0 + 1; y < y1; ++y) std::memcpy(row(y) + 3 * x0, first, 3 * (x1 - x0));
@@ -113,6 +113,7 @@ void Image::writePng(const std::string& path) const {
   png_set_IHDR(png, info, w_, h_, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
+  png_set_bgr(png);  // the rows are stored blue first
   for (int y = 0; y < h_; ++y)
     png_write_row(png, const_cast<png_bytep>(px_.data() + static_cast<std::size_t>(y) * w_ * 3));
   png_write_end(png, nullptr);

@@ -1,5 +1,8 @@
-// An 8-bit RGB image, top row first, with the few 2D drawing operations the overlay needs
-// (translucent rectangles, anti-aliased polylines) and PNG output through libpng.
+// An 8-bit colour image, top row first, with the few 2D drawing operations the overlay needs
+// (translucent rectangles, anti-aliased polylines) and PNG output through libpng. The pixels
+// are stored blue, green, red (ffmpeg's bgr24): the renderer's BGRA frame becomes an Image by
+// dropping alpha, and ffmpeg converts that order to YUV by its unscaled fast path (viz/README.md,
+// "Cost").
 #pragma once
 
 #include <cstdint>
@@ -22,9 +25,11 @@ class Image {
   int height() const { return h_; }
   /// Pixel (x, y), x to the right, y down from the top row; channel c (0 r, 1 g, 2 b).
   std::uint8_t at(int x, int y, int c) const {
-    return px_[(static_cast<std::size_t>(y) * w_ + x) * 3 + c];
+    return px_[(static_cast<std::size_t>(y) * w_ + x) * 3 + (2 - c)];
   }
+  /// Row y, 3 bytes a pixel in the order blue, green, red.
   std::uint8_t* row(int y) { return px_.data() + static_cast<std::size_t>(y) * w_ * 3; }
+  /// All rows, top first, 3 bytes a pixel in the order blue, green, red (bgr24).
   const std::uint8_t* data() const { return px_.data(); }
   std::uint8_t* data() { return px_.data(); }
   std::size_t bytes() const { return px_.size(); }

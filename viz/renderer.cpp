@@ -92,7 +92,8 @@ out float v_y;
 void main() {
   vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);
   v_y = 0.5 * (p.y + 1.0);
-  gl_Position = vec4(p, 0.0, 1.0);
+  // On the far plane: drawn after the solids, it fills only what they left.
+  gl_Position = vec4(p, 1.0, 1.0);
 }
 )";
 
@@ -229,7 +230,9 @@ std::array<float, 16> glMatrix(const SimTK::Transform& X) {
 
 struct Renderer::Gl {
   OSMesaContext ctx = nullptr;
-  std::vector<unsigned char> buffer;  // RGBA, bottom row first
+  /// The colour buffer: blue, green, red, alpha, top row first (OSMesa copies the frame
+  /// into it at glFinish()).
+  std::vector<unsigned char> buffer;
   /// The shaded program for one number of contact spots, and its uniforms.
   struct Program {
     GLuint id = 0;
@@ -251,6 +254,9 @@ struct Renderer::Gl {
     bool in_view = true, in_inset = true;
   };
   std::vector<Item> items;
+  /// Indices into items, nearest the viewer first, for the main view and the inset: drawn in
+  /// this order, hidden fragments fail the depth test before they are shaded.
+  std::vector<int> view_order, inset_order;
   const TrainScene* scene = nullptr;
 };
 
@@ -263,8 +269,11 @@ Renderer::Renderer(int width, int height, int samples)
   // took 19 s with them, 8 s without): rasterise on the calling thread, unless the user has
   // set LP_NUM_THREADS. Mesa reads it when the first context is made.
   setenv("LP_NUM_THREADS", "0", 0);
+  // BGRA: llvmpipe's native colour format, whose first three bytes are the Image's (bgr24).
+  // (OSMESA_RGB, 3 bytes a pixel, would save the copy in render(), but llvmpipe 22.3 draws
+  // triangles into it wrongly: only clears come out right.)
   const int attribs[] = {OSMESA_FORMAT,
-                         OSMESA_RGBA,
+                         OSMESA_BGRA,
                          OSMESA_DEPTH_BITS,
                          24,
                          OSMESA_STENCIL_BITS,
@@ -282,6 +291,8 @@ Renderer::Renderer(int width, int height, int samples)
   if (!gl_->ctx) throw std::runtime_error("OSMesa: cannot create a GL 3.3 core context");
   gl_->buffer.assign(static_cast<std::size_t>(w_) * h_ * 4, 0);
   makeCurrent();
+  // Row 0 of the buffer is the top of the image, as in an Image.
+  OSMesaPixelStore(OSMESA_Y_UP, 0);
   gl_->background = link(kBackgroundVertex, kBackgroundFragment);
   glGenVertexArrays(1, &gl_->empty_vao);
   compileProgram(0);
@@ -410,15 +421,38 @@ void Renderer::setScene(const TrainScene& scene, PartSet parts, PartSet overview
   updateVisibility();
 }
 
+namespace {
+
+/// Indices of `items` sorted by the distance of their bound's centre to the viewer of `cam`,
+/// nearest first.
+std::vector<int> nearFirst(const std::vector<SweptBound>& bounds, const Camera& cam) {
+  std::vector<int> order(bounds.size());
+  std::vector<double> toward(bounds.size());
+  const SimTK::Vec3 v = cam.towardsViewer();
+  for (std::size_t i = 0; i < bounds.size(); ++i) {
+    order[i] = static_cast<int>(i);
+    const SweptBound& b = bounds[i];
+    toward[i] = SimTK::dot(b.axis + SimTK::Vec3(0, 0, 0.5 * (b.z0 + b.z1)), v);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return toward[a] > toward[b]; });
+  return order;
+}
+
+}  // namespace
+
 void Renderer::updateVisibility() {
   if (!gl_->scene) return;
   const Viewport full{0, 0, w_, h_};
   const Viewport& view = view_rect_.w > 0 && view_rect_.h > 0 ? view_rect_ : full;
+  std::vector<SweptBound> bounds;
   for (Gl::Item& g : gl_->items) {
     const SweptBound& b = gl_->scene->items()[g.item].bound;
     g.in_view = g.main && mayShow(b, camera_, view);
     g.in_inset = inset_ && g.overview && mayShow(b, inset_camera_, inset_rect_);
+    bounds.push_back(b);
   }
+  gl_->view_order = nearFirst(bounds, camera_);
+  gl_->inset_order = nearFirst(bounds, inset_camera_);
 }
 
 void Renderer::render(const SceneFrame& frame, Image& out) {
@@ -436,19 +470,24 @@ void Renderer::render(const SceneFrame& frame, Image& out) {
     glEnable(GL_SCISSOR_TEST);
     glScissor(view_rect_.x, h_ - view_rect_.y - view_rect_.h, view_rect_.w, view_rect_.h);
   }
-  glDisable(GL_DEPTH_TEST);
-  glUseProgram(gl_->background);
-  glBindVertexArray(gl_->empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
   glClear(GL_DEPTH_BUFFER_BIT);
   // The solids are closed and wound outwards: their back faces never show.
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
   drawItems(frame, camera_, false);
+  // The background last, where the depth buffer is still clear: no pixel is shaded twice.
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glUseProgram(gl_->background);
+  glBindVertexArray(gl_->empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
   glDisable(GL_SCISSOR_TEST);
   if (inset_) {
     glEnable(GL_SCISSOR_TEST);
@@ -466,15 +505,16 @@ void Renderer::render(const SceneFrame& frame, Image& out) {
   }
   glFinish();
   if (glGetError() != GL_NO_ERROR) throw std::runtime_error("GL: error while drawing");
+  // The buffer is top row first and blue first (BGRA): the Image's rows are its pixels
+  // without the alpha byte.
   if (out.width() != w_ || out.height() != h_) out.resize(w_, h_);
-  for (int y = 0; y < h_; ++y) {
-    const unsigned char* src = gl_->buffer.data() + static_cast<std::size_t>(h_ - 1 - y) * w_ * 4;
-    std::uint8_t* dst = out.row(y);
-    for (int x = 0; x < w_; ++x) {
-      dst[3 * x] = src[4 * x];
-      dst[3 * x + 1] = src[4 * x + 1];
-      dst[3 * x + 2] = src[4 * x + 2];
-    }
+  const std::size_t n = static_cast<std::size_t>(w_) * h_;
+  const unsigned char* src = gl_->buffer.data();
+  std::uint8_t* dst = out.data();
+  for (std::size_t i = 0; i < n; ++i, src += 4, dst += 3) {
+    dst[0] = src[0];
+    dst[1] = src[1];
+    dst[2] = src[2];
   }
 }
 
@@ -507,7 +547,8 @@ void Renderer::drawItems(const SceneFrame& frame, const Camera& camera, bool ove
     glUniform3f(p.u_up, float(up[0]), float(up[1]), float(up[2]));
   }
   GLuint current = 0;
-  for (const Gl::Item& g : gl_->items) {
+  for (int index : overview ? gl_->inset_order : gl_->view_order) {
+    const Gl::Item& g = gl_->items[index];
     if (!(overview ? g.in_inset : g.in_view)) continue;
     const Gl::Mesh& m = overview ? g.coarse : g.fine;
     const SceneItem& it = scene.items()[g.item];
