@@ -29,6 +29,9 @@ constexpr const char* kPreset = "ultrafast";
 /// keeps a higher PSNR than veryfast at CRF 20 did on the same frames (about 50 dB against
 /// 48 dB) at three times the bytes.
 constexpr const char* kCrf = "23";
+/// x264 threads. One: at about 3 ms a frame it keeps far ahead of the renderer, and its
+/// frame threads cost a fifth more CPU in all (1.21 s against 0.96 s for 300 frames).
+constexpr const char* kEncoderThreads = "1";
 
 }  // namespace
 
@@ -43,19 +46,34 @@ FfmpegPipe::FfmpegPipe(const std::string& file, int width, int height, double fp
   char rate[32], size[32];
   std::snprintf(rate, sizeof rate, "%.6g", fps);
   std::snprintf(size, sizeof size, "%dx%d", width, height);
-  std::vector<std::string> args = {exe,          "-hide_banner",
-                                   "-loglevel",  "error",
-                                   "-y",         "-f",
-                                   "rawvideo",   "-pixel_format",
-                                   "bgr24",      "-video_size",
-                                   size,         "-framerate",
-                                   rate,         "-i",
-                                   "-",          "-c:v",
-                                   "libx264",    "-preset",
-                                   kPreset,      "-crf",
-                                   kCrf,         "-pix_fmt",
-                                   "yuv420p",    "-movflags",
-                                   "+faststart", file};
+  std::vector<std::string> args = {exe,
+                                   "-hide_banner",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pixel_format",
+                                   "bgr24",
+                                   "-video_size",
+                                   size,
+                                   "-framerate",
+                                   rate,
+                                   "-i",
+                                   "-",
+                                   "-c:v",
+                                   "libx264",
+                                   "-preset",
+                                   kPreset,
+                                   "-crf",
+                                   kCrf,
+                                   "-threads",
+                                   kEncoderThreads,
+                                   "-pix_fmt",
+                                   "yuv420p",
+                                   "-movflags",
+                                   "+faststart",
+                                   file};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -1,6 +1,6 @@
 // Raw frames (bgr24: 3 bytes a pixel, blue first, as an Image holds them) through a pipe into
-// the ffmpeg command line, encoded as H.264 (libx264, preset ultrafast, CRF 23) in yuv420p,
-// in an MP4 file.
+// the ffmpeg command line, encoded as H.264 (libx264, preset ultrafast, CRF 23, one thread) in
+// yuv420p, in an MP4 file.
 #pragma once
 
 #include <sys/types.h>

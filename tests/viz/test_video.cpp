@@ -14,6 +14,8 @@
 #include "sim/child_process.h"
 #include "sim/simulation.h"
 #include "support/test_models.h"
+#include "viz/ffmpeg_pipe.h"
+#include "viz/image.h"
 #include "viz/video.h"
 #include "viz/video_flags.h"
 
@@ -68,7 +70,74 @@ VideoStats record(const VideoOptions& o, double t_end, double output_period) {
   return rec.stats();
 }
 
+/// A 64x32 test card: top half red, bottom left blue, bottom right green (8-bit levels).
+constexpr int kCardW = 64, kCardH = 32;
+const Rgba kCardTop{200 / 255.0f, 40 / 255.0f, 30 / 255.0f, 1};
+const Rgba kCardLeft{20 / 255.0f, 50 / 255.0f, 210 / 255.0f, 1};
+const Rgba kCardRight{30 / 255.0f, 190 / 255.0f, 60 / 255.0f, 1};
+
+Image testCard() {
+  Image img(kCardW, kCardH);
+  img.fillRect(0, 0, kCardW, kCardH / 2, kCardTop);
+  img.fillRect(0, kCardH / 2, kCardW / 2, kCardH, kCardLeft);
+  img.fillRect(kCardW / 2, kCardH / 2, kCardW, kCardH, kCardRight);
+  return img;
+}
+
+/// The first frame of a video or image file as rgb24, top row first, decoded by ffmpeg.
+std::string decodeRgb(const std::string& file) {
+  const ChildResult r = runChild({"/usr/bin/ffmpeg", "-v", "error", "-i", file, "-frames:v", "1",
+                                  "-f", "rawvideo", "-pix_fmt", "rgb24", "-"},
+                                 {ChildStream::capture(), ChildStream::discard()});
+  REQUIRE(r.succeeded());
+  REQUIRE(r.out.size() == static_cast<std::size_t>(kCardW) * kCardH * 3);
+  return r.out;
+}
+
+/// Checks pixel (x, y) of decoded rgb24 against colour c within `tol` 8-bit levels.
+void checkPixel(const std::string& rgb, int x, int y, const Rgba& c, int tol) {
+  const std::size_t i = (static_cast<std::size_t>(y) * kCardW + x) * 3;
+  const int want[3] = {static_cast<int>(std::lround(255 * c.r)),
+                       static_cast<int>(std::lround(255 * c.g)),
+                       static_cast<int>(std::lround(255 * c.b))};
+  for (int k = 0; k < 3; ++k) {
+    INFO("pixel (" << x << ", " << y << ") channel " << k);
+    CHECK(std::abs(static_cast<unsigned char>(rgb[i + k]) - want[k]) <= tol);
+  }
+}
+
 }  // namespace
+
+TEST_CASE("An image keeps its colours and orientation in the PNG and in the video", "[viz]") {
+  // The Image stores blue first and the pipe hands ffmpeg bgr24: decoded, red must still be
+  // red and the top row still on top.
+  const Image card = testCard();
+  CHECK(card.at(1, 1, 0) == 200);  // at() speaks r, g, b whatever the storage order
+  CHECK(card.at(1, 1, 2) == 30);
+  const int probes[3][2] = {
+      {kCardW / 2, kCardH / 4}, {kCardW / 4, 3 * kCardH / 4}, {3 * kCardW / 4, 3 * kCardH / 4}};
+  const Rgba* colours[3] = {&kCardTop, &kCardLeft, &kCardRight};
+  SECTION("PNG: lossless") {
+    const std::string png = tempPath("card.png");
+    card.writePng(png);
+    const std::string rgb = decodeRgb(png);
+    for (int k = 0; k < 3; ++k) checkPixel(rgb, probes[k][0], probes[k][1], *colours[k], 0);
+    std::filesystem::remove(png);
+  }
+  SECTION("MP4: through yuv420p") {
+    // Levels lost to the 8-bit BT.601 studio-range round trip and to the encoder at CRF 23,
+    // inside flat areas (probes 8 pixels or more from any edge, so chroma subsampling and
+    // blocks across an edge do not reach them).
+    constexpr int kYuvTol = 8;
+    const std::string mp4 = tempPath("card.mp4");
+    FfmpegPipe pipe(mp4, kCardW, kCardH, 30);
+    for (int f = 0; f < 3; ++f) pipe.write(card.data());
+    pipe.finish();
+    const std::string rgb = decodeRgb(mp4);
+    for (int k = 0; k < 3; ++k) checkPixel(rgb, probes[k][0], probes[k][1], *colours[k], kYuvTol);
+    std::filesystem::remove(mp4);
+  }
+}
 
 TEST_CASE("Frame times follow the frame rate and the slowdown", "[viz]") {
   // Frame k at t_start + k / (fps slowdown); a run of T s gives T slowdown fps frames when
