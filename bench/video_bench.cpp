@@ -75,8 +75,12 @@ int main(int argc, char** argv) {
   CLI::App app{
       "video_bench: wall and CPU time of a scenario run with --video against the same run "
       "without, in alternating pairs of whole-process runs (bench/README.md, \"Video\")"};
+  // Default: scheme1 of the same build tree (this program lives in its bench/ folder).
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
   std::string exe =
-      (std::filesystem::path(argv[0]).parent_path().parent_path() / "scheme1").string();
+      ((ec ? std::filesystem::path(argv[0]) : self).parent_path().parent_path() / "scheme1")
+          .string();
   double duration = 6.0;
   int pairs = 5;
   std::string out = (std::filesystem::temp_directory_path() / "shearer_video_bench").string();
@@ -99,6 +103,8 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
+  // Line-buffered even into a file, so that the pairs printed survive an interrupted run.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   try {
     std::filesystem::create_directories(out);
     // One record a run as it ends, so that an interrupted bench keeps what it measured.
@@ -153,7 +159,6 @@ int main(int argc, char** argv) {
       wait_s.push_back(v["run_wait_ms"].get<double>() / 1000.0);
       std::printf("%4d %10.2f %10.2f %9.2f %10.2f %10.2f\n", p + 1, run[0].wall_s, run[1].wall_s,
                   ratios.back(), run[0].cpu_s, run[1].cpu_s);
-      std::fflush(stdout);
     }
     const double n_frames = median(frames);
     std::printf("median %8.2f %10.2f %9.2f %10.2f %10.2f   (ratio: median of the pair ratios)\n",
