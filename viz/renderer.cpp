@@ -23,16 +23,6 @@ namespace {
 constexpr double kCreaseAngle = 40.0 * kPi / 180.0;
 /// Contact spots a single item can be coloured by (a sun or ring with up to this many planets).
 constexpr int kMaxContacts = 12;
-/// Angular sectors of a coloured item's triangles (about its own axis): each frame, only the
-/// sectors a contact spot can reach are drawn with the colouring shader, the rest with the
-/// plain one. 64 sectors of 5.6 degrees: about a tooth pitch of the ring.
-constexpr int kSectors = 64;
-/// How much wider than its radius a spot is taken when choosing sectors, as a fraction of the
-/// radius: float round-off of the positions is micrometres, the radius millimetres.
-constexpr double kSpotMargin = 0.05;
-/// An item's axis counts as parallel to z when 1 - cos(tilt) is below this (a tilt of 4.5e-5
-/// rad: micrometres across a face width); else it is drawn all with the colouring shader.
-constexpr double kAxisTol = 1e-9;
 
 // Lighting per vertex (directional lights and an orthographic camera: exact on flat faces,
 // smooth enough on the flanks), so that the fragment work stays small on llvmpipe; only the
@@ -207,94 +197,6 @@ MeshData triangles(const SimTK::PolygonalMesh& m, const SimTK::Transform& X) {
   return out;
 }
 
-/// Angle of (x, y) in [0, 2 pi).
-double angleOf(double x, double y) {
-  const double a = std::atan2(y, x);
-  return a < 0 ? a + kTwoPi : a;
-}
-
-/// Sorts the triangles of `data` by the angular sector (about the z axis) they lie in; a
-/// triangle wider than a sector, or around the axis, goes last. Returns where each sector's
-/// triangles start in data.indices, kSectors + 2 offsets (the last: the end).
-std::vector<GLsizei> sortBySector(MeshData& data) {
-  const double width = kTwoPi / kSectors;
-  const std::size_t n = data.indices.size() / 3;
-  std::vector<int> bucket(n);
-  std::vector<GLsizei> count(kSectors + 1, 0);
-  for (std::size_t t = 0; t < n; ++t) {
-    double a[3];
-    for (int k = 0; k < 3; ++k) {
-      const float* v = &data.vertices[6 * data.indices[3 * t + k]];
-      a[k] = angleOf(v[0], v[1]);
-    }
-    // Angles of the corners relative to the first, in (-pi, pi]: a triangle that does not
-    // contain the axis spans less than pi, between its corners' angles.
-    double lo = 0, hi = 0, turn = 0;
-    for (int k = 1; k < 3; ++k) {
-      double d = a[k] - a[0];
-      if (d > kPi) d -= kTwoPi;
-      if (d <= -kPi) d += kTwoPi;
-      lo = std::min(lo, d);
-      hi = std::max(hi, d);
-      double e = a[(k + 1) % 3] - a[k];
-      if (e > kPi) e -= kTwoPi;
-      if (e <= -kPi) e += kTwoPi;
-      turn += e;
-    }
-    double e = a[1] - a[0];
-    if (e > kPi) e -= kTwoPi;
-    if (e <= -kPi) e += kTwoPi;
-    turn += e;
-    const bool around = std::abs(turn) > kPi;  // the corners wind once round the axis
-    const double start = std::fmod(a[0] + lo + kTwoPi, kTwoPi);
-    bucket[t] = around || hi - lo > width ? kSectors
-                                          : std::min(kSectors - 1, static_cast<int>(start / width));
-    ++count[bucket[t]];
-  }
-  std::vector<GLsizei> first(kSectors + 2, 0);
-  for (int b = 0; b <= kSectors; ++b) first[b + 1] = first[b] + 3 * count[b];
-  std::vector<unsigned> sorted(data.indices.size());
-  std::vector<GLsizei> fill(first.begin(), first.end() - 1);
-  for (std::size_t t = 0; t < n; ++t) {
-    const GLsizei at = fill[bucket[t]];
-    fill[bucket[t]] += 3;
-    std::copy(data.indices.begin() + 3 * t, data.indices.begin() + 3 * t + 3, sorted.begin() + at);
-  }
-  data.indices.swap(sorted);
-  return first;
-}
-
-/// Which angular sectors of scene item `item` (coloured by its first `contacts` spots), in
-/// its own frame, a contact spot of `frame` can reach; all when that cannot be told (an axis
-/// not along z, a spot on the axis).
-std::vector<bool> spotSectors(const TrainScene& scene, const SceneFrame& frame, int item,
-                              int contacts) {
-  // The shader's spot weight is 0 beyond the spot's radius from its centre (in the xy plane):
-  // a sector no spot can reach comes out the same with the plain shader. With the item's
-  // axis along z, a spot at distance rho from it reaches the angles within
-  // asin(radius / rho) of its own.
-  const SceneItem& it = scene.items()[item];
-  const SimTK::Transform& X = frame.X_GB[item];
-  std::vector<bool> spot(kSectors, false);
-  if (!(1.0 - X.R()[2][2] < kAxisTol)) return std::vector<bool>(kSectors, true);
-  const double width = kTwoPi / kSectors;
-  for (int n = 0; n < contacts; ++n) {
-    const int ci = it.contacts[n];
-    const SimTK::Vec3 c = ~X * frame.contact_p[ci];
-    const double rho = std::hypot(c[0], c[1]);
-    const double reach = (1 + kSpotMargin) * scene.contacts()[ci].radius;
-    if (!(rho > reach)) return std::vector<bool>(kSectors, true);
-    const double half = std::asin(reach / rho), theta = angleOf(c[0], c[1]);
-    // Sector s holds triangles that start in it and span at most one sector: [s, s + 2) w.
-    for (int s = 0; s < kSectors; ++s) {
-      double d = std::fmod(std::abs(theta - (s + 1) * width), kTwoPi);
-      if (d > kPi) d = kTwoPi - d;
-      if (d <= width + half) spot[s] = true;
-    }
-  }
-  return spot;
-}
-
 /// Whether a swept bound can show inside the pixel rectangle of a camera.
 bool mayShow(const SweptBound& b, const Camera& cam, const Viewport& rect) {
   double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
@@ -345,12 +247,9 @@ struct Renderer::Gl {
     GLsizei count = 0;
   };
   struct Item {
-    int item = 0;       ///< index in the scene
-    Mesh fine, coarse;  ///< full detail, and the coarse mesh for the overview
-    int contacts = 0;   ///< contact spots that colour it
-    /// With contacts: where each angular sector's triangles start in the fine mesh's
-    /// indices (sortBySector()).
-    std::vector<GLsizei> sector_first;
+    int item = 0;                       ///< index in the scene
+    Mesh fine, coarse;                  ///< full detail, and the coarse mesh for the overview
+    int contacts = 0;                   ///< contact spots that colour it
     bool main = true, overview = true;  ///< drawn in the main view, in the overview
     bool in_view = true, in_inset = true;
   };
@@ -512,9 +411,7 @@ void Renderer::setScene(const TrainScene& scene, PartSet parts, PartSet overview
     g.main = parts.has(it.part);
     g.overview = overview_parts.has(it.part);
     const SimTK::Transform& X = it.mesh.getTransform();
-    MeshData fine = triangles(it.mesh.getMesh(), X);
-    if (g.contacts > 0) g.sector_first = sortBySector(fine);
-    upload(fine, g.fine.vao, g.fine.vbo, g.fine.ebo, g.fine.count);
+    upload(triangles(it.mesh.getMesh(), X), g.fine.vao, g.fine.vbo, g.fine.ebo, g.fine.count);
     if (it.coarse.getNumFaces() > 0)
       upload(triangles(it.coarse, X), g.coarse.vao, g.coarse.vbo, g.coarse.ebo, g.coarse.count);
     else
@@ -649,58 +546,36 @@ void Renderer::drawItems(const SceneFrame& frame, const Camera& camera, bool ove
     glUniform3f(p.u_fill, float(fill[0]), float(fill[1]), float(fill[2]));
     glUniform3f(p.u_up, float(up[0]), float(up[1]), float(up[2]));
   }
+  GLuint current = 0;
   for (int index : overview ? gl_->inset_order : gl_->view_order) {
     const Gl::Item& g = gl_->items[index];
     if (!(overview ? g.in_inset : g.in_view)) continue;
     const Gl::Mesh& m = overview ? g.coarse : g.fine;
     const SceneItem& it = scene.items()[g.item];
-    const auto model = glMatrix(frame.X_GB[g.item]);
-    const SimTK::Vec3 c = it.mesh.getColor();
-    // Sets the item's uniforms of program p and makes it current.
-    auto use = [&](const Gl::Program& p) {
-      glUseProgram(p.id);
-      glUniformMatrix4fv(p.u_model, 1, GL_FALSE, model.data());
-      glUniform3f(p.u_color, float(c[0]), float(c[1]), float(c[2]));
-      glUniform1f(p.u_spec, static_cast<float>(it.specular));
-    };
-    glBindVertexArray(m.vao);
     // The overview is too small for the load colours.
-    if (overview || g.contacts == 0) {
-      use(gl_->programs.at(0));
-      glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
-      continue;
+    const Gl::Program& p = gl_->programs.at(overview ? 0 : g.contacts);
+    if (p.id != current) {
+      glUseProgram(p.id);
+      current = p.id;
     }
-    const Gl::Program& p = gl_->programs.at(g.contacts);
-    use(p);
-    float spots[4 * kMaxContacts] = {};
-    float radii[kMaxContacts] = {};
-    for (int n = 0; n < g.contacts; ++n) {
-      const int ci = it.contacts[n];
-      for (int k = 0; k < 3; ++k) spots[4 * n + k] = static_cast<float>(frame.contact_p[ci][k]);
-      spots[4 * n + 3] = static_cast<float>(frame.contact_load[ci]);
-      radii[n] = static_cast<float>(scene.contacts()[ci].radius);
-    }
-    glUniform4fv(p.u_contact, g.contacts, spots);
-    glUniform1fv(p.u_contact_r, g.contacts, radii);
-    const std::vector<bool> spot = spotSectors(scene, frame, g.item, g.contacts);
-    // Runs of sectors with the same shader, then the triangles wider than a sector.
-    for (int s0 = 0; s0 < kSectors;) {
-      int s1 = s0 + 1;
-      while (s1 < kSectors && spot[s1] == spot[s0]) ++s1;
-      const GLsizei first = g.sector_first[s0], count = g.sector_first[s1] - first;
-      if (count > 0) {
-        use(gl_->programs.at(spot[s0] ? g.contacts : 0));
-        glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
-                       reinterpret_cast<const void*>(first * sizeof(unsigned)));
+    glUniformMatrix4fv(p.u_model, 1, GL_FALSE, glMatrix(frame.X_GB[g.item]).data());
+    const SimTK::Vec3 c = it.mesh.getColor();
+    glUniform3f(p.u_color, float(c[0]), float(c[1]), float(c[2]));
+    glUniform1f(p.u_spec, static_cast<float>(it.specular));
+    if (!overview && g.contacts > 0) {
+      float spots[4 * kMaxContacts] = {};
+      float radii[kMaxContacts] = {};
+      for (int n = 0; n < g.contacts; ++n) {
+        const int ci = it.contacts[n];
+        for (int k = 0; k < 3; ++k) spots[4 * n + k] = static_cast<float>(frame.contact_p[ci][k]);
+        spots[4 * n + 3] = static_cast<float>(frame.contact_load[ci]);
+        radii[n] = static_cast<float>(scene.contacts()[ci].radius);
       }
-      s0 = s1;
+      glUniform4fv(p.u_contact, g.contacts, spots);
+      glUniform1fv(p.u_contact_r, g.contacts, radii);
     }
-    const GLsizei wide = g.sector_first[kSectors];
-    if (m.count > wide) {
-      use(p);
-      glDrawElements(GL_TRIANGLES, m.count - wide, GL_UNSIGNED_INT,
-                     reinterpret_cast<const void*>(wide * sizeof(unsigned)));
-    }
+    glBindVertexArray(m.vao);
+    glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
   }
   glBindVertexArray(0);
 }
