@@ -70,6 +70,9 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 
 set(SHEARER_WARNINGS -Wall -Wextra)
+# The test programs' own code is setup and assertions: it compiles without optimization. What
+# the tests exercise, the libraries, keeps the build type's -O2 (bench/README.md, "The build").
+set(SHEARER_TEST_CODE_FLAGS -O0)
 if(SHEARER_BUILD_TESTS)
   enable_testing()
 endif()

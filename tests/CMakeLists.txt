@@ -7,13 +7,13 @@ list(FILTER SHEARER_TEST_SOURCES EXCLUDE REGEX "/consumer/|/fuzz/|/viz/|/tools/"
 # Rewrites the element sections of models/README.md from the schema (tests/tools).
 add_executable(model_reference ${CMAKE_CURRENT_SOURCE_DIR}/tools/model_reference.cpp)
 target_link_libraries(model_reference PRIVATE shearer shearer_startup_check)
-target_compile_options(model_reference PRIVATE ${SHEARER_WARNINGS})
+target_compile_options(model_reference PRIVATE ${SHEARER_WARNINGS} ${SHEARER_TEST_CODE_FLAGS})
 
 add_executable(shearer_tests ${SHEARER_TEST_SOURCES})
 target_link_libraries(shearer_tests PRIVATE shearer shearer_app shearer_startup_check
   Catch2::Catch2 PkgConfig::HDF5)
 target_include_directories(shearer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(shearer_tests PRIVATE ${SHEARER_WARNINGS})
+target_compile_options(shearer_tests PRIVATE ${SHEARER_WARNINGS} ${SHEARER_TEST_CODE_FLAGS})
 target_compile_definitions(shearer_tests PRIVATE
   SHEARER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SHEARER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

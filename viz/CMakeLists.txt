@@ -50,7 +50,7 @@ if(SHEARER_BUILD_TESTS)
     ${PROJECT_SOURCE_DIR}/tests/support/test_models.cpp)
   target_link_libraries(shearer_viz_tests PRIVATE shearer_viz shearer_startup_check Catch2::Catch2)
   target_include_directories(shearer_viz_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_options(shearer_viz_tests PRIVATE ${SHEARER_WARNINGS})
+  target_compile_options(shearer_viz_tests PRIVATE ${SHEARER_WARNINGS} ${SHEARER_TEST_CODE_FLAGS})
   target_compile_definitions(shearer_viz_tests PRIVATE
     SHEARER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     SHEARER_BIN_DIR="${PROJECT_BINARY_DIR}")
