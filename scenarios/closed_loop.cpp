@@ -16,13 +16,9 @@
 // value (less a margin) from some time on to the end, for at least the last second; with it
 // the time above the allowable value, the peak, and whether the speed reference ran to its
 // limit (src/app/scheme_run.h).
-#include "app/scheme_run.h"
+#include "app/mains.h"
 #include "video/video_extension.h"
 
 int main(int argc, char** argv) {
-  using namespace shearer;
-  ClosedLoopOptions o;
-  const std::unique_ptr<RunExtension> video = makeVideoExtension();
-  o.run.extension = video.get();
-  return optionsMain(argc, argv, o, video.get(), [&] { return closedLoopProgram(o); });
+  return shearer::closedLoopMain(argc, argv, shearer::makeVideoExtension);
 }

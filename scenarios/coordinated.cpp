@@ -3,13 +3,9 @@
 // torque, picks the speed at which the load falls to the allowable value, and dips the haul
 // speed during the acceleration just enough that load plus acceleration torque stay under
 // the allowable torque (src/app/scheme_run.h).
-#include "app/scheme_run.h"
+#include "app/mains.h"
 #include "video/video_extension.h"
 
 int main(int argc, char** argv) {
-  using namespace shearer;
-  CoordinatedOptions o;
-  const std::unique_ptr<RunExtension> video = makeVideoExtension();
-  o.run.extension = video.get();
-  return optionsMain(argc, argv, o, video.get(), [&] { return coordinatedProgram(o); });
+  return shearer::coordinatedMain(argc, argv, shearer::makeVideoExtension);
 }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/run_options.h"
 #include "sim/format.h"
 #ifdef SHEARER_HAVE_VIZ
 #include "viz/video_flags.h"

@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "app/run_options.h"
+#include "app/mains.h"
 
 namespace shearer {
 
