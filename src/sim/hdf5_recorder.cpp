@@ -87,8 +87,7 @@ Hdf5Recorder::Hdf5Recorder(const std::string& path, std::vector<Column> columns,
     check(H5Pset_fill_value(dcpl.get(), H5T_NATIVE_DOUBLE, &fill), path, "set the fill value");
     // No creation times in the object headers: two equal runs write equal files.
     check(H5Pset_obj_track_times(dcpl.get(), false), path, "turn off the time stamps");
-    // Every write is one whole chunk per column, written once: no chunk cache (HDF5's
-    // default, 1 MiB per open dataset, held 30 MB for the 25 columns of a scheme run).
+    // Every write is one whole chunk per column, written once: no chunk cache is needed.
     Handle dapl(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
     check(dapl.get(), path, "create a dataset access list");
     check(H5Pset_chunk_cache(dapl.get(), 0, 0, 1.0), path, "turn off the chunk cache");
